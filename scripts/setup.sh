@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Sets up a Debian bookworm machine for inhand and builds everything:
+#   1. installs the Debian packages that are missing (apt-get; needs root or sudo),
+#   2. configures the CMake build in build/ (Release) and builds it.
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+# Sourced or run by scripts/run_demo.sh and scripts/run_tests.sh.
+set -euo pipefail
+
+INHAND_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+INHAND_BUILD_DIR=${INHAND_BUILD_DIR:-$INHAND_ROOT/build}
+INHAND_JOBS=${INHAND_JOBS:-2}
+
+# Everything the library, its tests, benchmarks and examples need.
+packages=(
+  build-essential cmake
+  libeigen3-dev          # the one dependency of the headers
+  libgtest-dev           # unit tests
+  libbenchmark-dev       # benchmarks
+  libsimbody-dev         # simulation harness (examples, end-to-end tests)
+  liborocos-kdl-dev      # cross-checks and benchmarks against KDL
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "inhand setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$INHAND_ROOT" -B "$INHAND_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$INHAND_BUILD_DIR" -j"$INHAND_JOBS"

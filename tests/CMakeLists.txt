@@ -1,0 +1,45 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Every unit-test program: warnings as errors, Eigen/inhand assertions on even
+# in Release (-UNDEBUG), matrices initialised with NaN so that a read of an
+# unwritten coefficient shows up.
+function(inhand_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE inhand_dev_flags GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(${name} PRIVATE -UNDEBUG)
+  target_compile_definitions(${name} PRIVATE EIGEN_INITIALIZE_MATRICES_BY_NAN)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
+inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp)
+# Separate program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions, so
+# it must not share a binary with translation units built without it.
+inhand_add_test(test_no_allocation kinematics/test_no_allocation.cpp)
+target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+
+# --- every public header compiles on its own -----------------------------------
+file(GLOB_RECURSE INHAND_PUBLIC_HEADERS CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/inhand/*.hpp)
+set(_header_tus)
+foreach(header IN LISTS INHAND_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER ${header} tu_name)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${tu_name}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${header}>\n// ${header} compiles on its own.\n")
+  list(APPEND _header_tus ${tu})
+endforeach()
+add_library(inhand_header_check OBJECT ${_header_tus})
+target_link_libraries(inhand_header_check PRIVATE inhand_dev_flags)
+# Build the header check whenever the tests are built.
+add_dependencies(test_core inhand_header_check)
+
+# --- packaging: install + find_package, and add_subdirectory ----------------------
+add_test(NAME packaging.find_package_and_add_subdirectory
+  COMMAND ${CMAKE_COMMAND}
+    -DINHAND_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
+    -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
+set_tests_properties(packaging.find_package_and_add_subdirectory PROPERTIES LABELS packaging TIMEOUT 600)

@@ -1,0 +1,62 @@
+// Forward kinematics, contact attachment and the contact Jacobians do not touch
+// the heap for compile-time-sized hands: Eigen's run-time malloc check
+// (EIGEN_RUNTIME_NO_MALLOC, set for this program) and a counting global
+// operator new both watch the loop.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "allocation_counter.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using inhand::Status;
+using namespace inhand_test;
+
+template <typename Model>
+long allocationsInKinematicsLoop(const Model& model, int cycles) {
+  using Scalar = typename Model::Scalar;
+  using Data = inhand::HandData<Scalar, Model::kFingers, Model::kMaxJoints>;
+  Data data(model);
+  std::mt19937 rng(1);
+  std::vector<typename Model::JointVector> qs;
+  for (int i = 0; i < 16; ++i) qs.push_back(randomConfiguration(model, rng).template cast<Scalar>());
+  const inhand::Vector3<Scalar> normal(Scalar(0), Scalar(-1), Scalar(0));
+
+  CountAllocations guard;
+  Eigen::internal::set_is_malloc_allowed(false);
+  int ok = 0;
+  for (int c = 0; c < cycles; ++c) {
+    const auto& q = qs[std::size_t(c % 16)];
+    ok += inhand::forwardKinematics(model, data, q) == Status::kOk;
+    for (int f = 0; f < model.numFingers(); ++f) {
+      const auto& chain = model.fingers[std::size_t(f)];
+      const inhand::Vector3<Scalar> p = data.finger[std::size_t(f)].link.back().act(chain.fingertip.center);
+      ok += inhand::setContact(model, data, f, p, normal) == Status::kOk;
+    }
+    ok += inhand::computeContactJacobians(model, data) == Status::kOk;
+    inhand::computeHandJacobian(model, data);
+    if (c % 7 == 0) inhand::clearContact(data, c % model.numFingers());
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(ok, cycles * (2 + model.numFingers()));
+  return guard.allocations();
+}
+
+TEST(NoAllocation, ShadowHandDouble) { EXPECT_EQ(allocationsInKinematicsLoop(inhand::shadowHand<double>(), 10000), 0); }
+TEST(NoAllocation, ShadowHandFloat) { EXPECT_EQ(allocationsInKinematicsLoop(inhand::shadowHand<float>(), 10000), 0); }
+TEST(NoAllocation, ShadowHandWithWrist) {
+  EXPECT_EQ(allocationsInKinematicsLoop(inhand::shadowHand<double>({true, inhand::ShadowTipFrame::kUrdf}), 10000), 0);
+}
+TEST(NoAllocation, AllegroHandDouble) { EXPECT_EQ(allocationsInKinematicsLoop(inhand::allegroHand<double>(), 10000), 0); }
+
+// The counter itself works: a std::vector allocation is seen.
+TEST(NoAllocation, CounterSeesAllocations) {
+  CountAllocations guard;
+  std::vector<int> v(100);
+  v[0] = 1;
+  EXPECT_GE(guard.allocations(), 1);
+}
+
+}  // namespace
