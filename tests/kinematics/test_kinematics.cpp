@@ -161,8 +161,7 @@ TYPED_TEST(KinematicsTest, ContactJacobianMatchesFiniteDifferencesAndAutodiff) {
     const Eigen::MatrixXd jac = toDouble(this->data.finger[std::size_t(f)].jacobian);
     ASSERT_EQ(jac.cols(), this->ref.fingers[std::size_t(f)].numJoints());
     worst_fd = std::max(worst_fd, (jac - this->finiteDifferenceJacobian(q, f, local)).cwiseAbs().maxCoeff());
-    if (trial % 4 == 0)  // autodiff reference is slower; a quarter of the samples suffices
-      worst_ad = std::max(worst_ad, (jac - this->autodiffJacobian(q, f, local)).cwiseAbs().maxCoeff());
+    worst_ad = std::max(worst_ad, (jac - this->autodiffJacobian(q, f, local)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_fd, Tol<Scalar>::kFiniteDiff);
   EXPECT_LT(worst_ad, Tol<Scalar>::kExact);
