@@ -15,6 +15,14 @@ endfunction()
 
 inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp)
+inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
+
+# Cross-check against KDL (test-only dependency, Debian liborocos-kdl-dev).
+find_package(orocos_kdl CONFIG REQUIRED)
+inhand_add_test(test_kdl_crosscheck ik/test_kdl_crosscheck.cpp)
+target_include_directories(test_kdl_crosscheck SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
+
 # Separate program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions, so
 # it must not share a binary with translation units built without it.
 inhand_add_test(test_no_allocation kinematics/test_no_allocation.cpp)

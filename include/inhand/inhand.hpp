@@ -8,6 +8,8 @@
 #include "inhand/core/scalar.hpp"
 #include "inhand/core/status.hpp"
 #include "inhand/core/types.hpp"
+#include "inhand/ik/hand_ik.hpp"
+#include "inhand/ik/wdls.hpp"
 #include "inhand/kinematics/contact_jacobian.hpp"
 #include "inhand/kinematics/forward_kinematics.hpp"
 #include "inhand/kinematics/hand_data.hpp"

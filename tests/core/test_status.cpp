@@ -16,9 +16,14 @@ TEST(Status, SignConventionAndNames) {
   EXPECT_TRUE(inhand::isFailure(Status::kNonFiniteInput));
   EXPECT_TRUE(inhand::isFailure(Status::kSizeMismatch));
   EXPECT_TRUE(inhand::isFailure(Status::kInvalidIndex));
+  EXPECT_TRUE(inhand::isFailure(Status::kInvalidParameter));
+  EXPECT_TRUE(inhand::isFailure(Status::kNumericalFailure));
+  EXPECT_TRUE(inhand::isUsable(Status::kDamped));
+  EXPECT_TRUE(inhand::isUsable(Status::kVelocityLimited));
   EXPECT_FALSE(inhand::isFailure(Status::kOk));
   for (Status s : {Status::kOk, Status::kInactive, Status::kInvalidNormal, Status::kNonFiniteInput,
-                   Status::kSizeMismatch, Status::kInvalidIndex}) {
+                   Status::kSizeMismatch, Status::kInvalidIndex, Status::kDamped, Status::kVelocityLimited,
+                   Status::kInvalidParameter, Status::kNumericalFailure}) {
     const std::string name = inhand::toString(s);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown status");

@@ -1,4 +1,5 @@
-// Forward kinematics, contact attachment and the contact Jacobians do not touch
+// Forward kinematics, contact attachment, the contact Jacobians and the hand IK
+// (WDLS, both methods) do not touch
 // the heap for compile-time-sized hands: Eigen's run-time malloc check
 // (EIGEN_RUNTIME_NO_MALLOC, set for this program) and a counting global
 // operator new both watch the loop.
@@ -24,6 +25,11 @@ long allocationsInKinematicsLoop(const Model& model, int cycles) {
   for (int i = 0; i < 16; ++i) qs.push_back(randomConfiguration(model, rng).template cast<Scalar>());
   const inhand::Vector3<Scalar> normal(Scalar(0), Scalar(-1), Scalar(0));
 
+  inhand::HandIkParameters<Scalar, Model::kFingers, Model::kMaxJoints> ik_params(model);
+  inhand::HandIkResult<Scalar, Model::kFingers, Model::kMaxJoints> ik(model);
+  typename Model::JointVector u = Model::JointVector::Zero(3 * model.numFingers());
+  for (int i = 0; i < u.size(); ++i) u[i] = Scalar(0.001 * (i % 5) - 0.002);
+
   CountAllocations guard;
   Eigen::internal::set_is_malloc_allowed(false);
   int ok = 0;
@@ -37,10 +43,12 @@ long allocationsInKinematicsLoop(const Model& model, int cycles) {
     }
     ok += inhand::computeContactJacobians(model, data) == Status::kOk;
     inhand::computeHandJacobian(model, data);
+    ik_params.options.method = c % 2 ? inhand::WdlsMethod::kCholesky : inhand::WdlsMethod::kSvd;
+    ok += inhand::isUsable(inhand::solveHandIk(model, data, u, q, Scalar(0.001), ik_params, ik));
     if (c % 7 == 0) inhand::clearContact(data, c % model.numFingers());
   }
   Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(ok, cycles * (2 + model.numFingers()));
+  EXPECT_EQ(ok, cycles * (3 + model.numFingers()));
   return guard.allocations();
 }
 

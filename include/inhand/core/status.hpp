@@ -13,9 +13,13 @@ enum class Status : int {
   kOk = 0,                ///< Computed as asked.
   kInactive = 1,          ///< Nothing to do for this part (e.g. a finger without contact).
   kInvalidNormal = 2,     ///< Contact point accepted, its normal rejected (zero, NaN).
+  kDamped = 3,            ///< Solved with singularity damping active (near a singular configuration).
+  kVelocityLimited = 4,   ///< Solved, then scaled down uniformly to respect joint velocity limits.
   kNonFiniteInput = -1,   ///< NaN or Inf in an input; output left safe (see function).
   kSizeMismatch = -2,     ///< A vector or matrix argument has the wrong size.
   kInvalidIndex = -3,     ///< A finger or joint index is out of range.
+  kInvalidParameter = -4, ///< A parameter is out of its domain (zero weight, negative damping, dt <= 0).
+  kNumericalFailure = -5, ///< The computation itself produced NaN/Inf; a safe fallback was output.
 };
 
 /// True for kOk and the degraded (positive) values.
@@ -32,6 +36,10 @@ constexpr const char* toString(Status s) {
     case Status::kNonFiniteInput: return "non-finite input";
     case Status::kSizeMismatch: return "size mismatch";
     case Status::kInvalidIndex: return "invalid index";
+    case Status::kDamped: return "damped";
+    case Status::kVelocityLimited: return "velocity limited";
+    case Status::kInvalidParameter: return "invalid parameter";
+    case Status::kNumericalFailure: return "numerical failure";
   }
   return "unknown status";
 }

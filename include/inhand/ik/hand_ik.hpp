@@ -1,0 +1,137 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Hand-level inverse kinematics: per-finger WDLS on the contact Jacobians,
+/// joint velocities and joint targets clamped into the limits.
+#pragma once
+
+#include "inhand/ik/wdls.hpp"
+#include "inhand/kinematics/hand_data.hpp"
+
+namespace inhand {
+
+/// Weights and options of the hand solve, sized for one model.
+template <typename Scalar, int Fingers, int MaxJoints>
+struct HandIkParameters {
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
+  WdlsOptions<Scalar> options;                          ///< Shared by every finger.
+  typename Model::JointVector joint_weights;            ///< Base W_q per joint (q order), > 0; default 1.
+  FixedOrDynamicArray<Vector3<Scalar>, Fingers> task_weights;  ///< W_x per finger, > 0; default (1, 1, 1).
+  FixedOrDynamicArray<bool, Fingers> enabled;  ///< The caller's choice: false makes a finger inactive.
+
+  /// Defaults for @p model: unit weights, every finger enabled.
+  explicit HandIkParameters(const Model& model) {
+    joint_weights.setOnes(model.nq());
+    if constexpr (Fingers == Dynamic) {
+      task_weights.resize(model.fingers.size());
+      enabled.resize(model.fingers.size());
+    }
+    for (auto& w : task_weights) w.setOnes();
+    for (auto& e : enabled) e = true;
+  }
+};
+
+/// Output of solveHandIk(), sized for one model.
+template <typename Scalar, int Fingers, int MaxJoints>
+struct HandIkResult {
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
+  typename Model::JointVector qdot;      ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
+  typename Model::JointVector q_target;  ///< q + qdot dt clamped into the joint limits [rad].
+  FixedOrDynamicArray<WdlsReport<Scalar, 3>, Fingers> finger;  ///< Per-finger report.
+
+  /// Sized for @p model (zero velocities, zero targets).
+  explicit HandIkResult(const Model& model) {
+    qdot.setZero(model.nq());
+    q_target.setZero(model.nq());
+    if constexpr (Fingers == Dynamic) finger.resize(model.fingers.size());
+  }
+};
+
+/// Resolved-rate inverse kinematics of the whole hand.
+///
+/// For every finger f that is enabled and in contact (HandData::Finger::in_contact,
+/// contact Jacobians computed), solves  u_f = J_f q_dot_f  by solveWdls() with
+/// the finger's joints; other fingers are inactive and hold (q_dot_f = 0). The
+/// mount joints, if any, hold too (q_dot = 0). Then q_target = q + q_dot dt,
+/// clamped into the joint limits (report.joint_limited marks a clamp).
+///
+/// @param u   desired contact-point velocities [m/s], 3 per finger (3F), in R.
+/// @param q   current joint angles [rad], q order.
+/// @param dt  control period [s], > 0.
+/// @return kOk, kInactive (no finger active) or the first failure: kSizeMismatch,
+///         kInvalidParameter (dt, weights), kNonFiniteInput (q). Per-finger
+///         failures (NaN in u_f or J_f ...) zero that finger only and show in
+///         result.finger[f].status. Outputs are always finite and q_target is
+///         always inside the limits.
+template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
+[[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                                 const HandData<Scalar, Fingers, MaxJoints>& data,
+                                 const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedQ>& q,
+                                 const Scalar& dt, const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 HandIkResult<Scalar, Fingers, MaxJoints>& result) {
+  const int nq = model.nq();
+  const int nf = model.numFingers();
+  result.qdot.setZero(nq);
+  result.q_target.resize(nq);
+  for (auto& r : result.finger) r = WdlsReport<Scalar, 3>();
+
+  // Safe targets first: q clamped into the limits (non-finite q_j -> 0 clamped).
+  const bool sizes_ok = q.size() == nq && u.size() == 3 * nf && params.joint_weights.size() == nq;
+  {
+    int i = 0;
+    const auto hold = [&](const RevoluteJoint<Scalar>& j) {
+      const Scalar qi = (sizes_ok && isFinite(q[i])) ? Scalar(q[i]) : Scalar(0);
+      result.q_target[i++] = clamp(qi, j.lower, j.upper);
+    };
+    for (const auto& j : model.mount) hold(j);
+    for (const auto& c : model.fingers)
+      for (const auto& j : c.joints) hold(j);
+  }
+  if (!sizes_ok) return Status::kSizeMismatch;
+  if (!isFinite(dt) || !(dt > Scalar(0))) return Status::kInvalidParameter;
+  if (!allFinite(q)) return Status::kNonFiniteInput;
+
+  Status overall = Status::kInactive;
+  WdlsJoints<Scalar, MaxJoints> joints;
+  BoundedVector<Scalar, MaxJoints> qdot_f;
+  for (int f = 0; f < nf; ++f) {
+    const auto fs = static_cast<std::size_t>(f);
+    const auto& chain = model.fingers[fs];
+    const auto& fd = data.finger[fs];
+    auto& report = result.finger[fs];
+    if (!params.enabled[fs] || !fd.in_contact) {
+      report.status = Status::kInactive;
+      continue;
+    }
+    const int n = chain.numJoints();
+    const int off = model.fingerOffset(f);
+    joints.q = q.segment(off, n);
+    joints.weight = params.joint_weights.segment(off, n);
+    joints.lower.resize(n);
+    joints.upper.resize(n);
+    joints.velocity_limit.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+      joints.lower[j] = jt.lower;
+      joints.upper[j] = jt.upper;
+      joints.velocity_limit[j] = jt.velocity_limit;
+    }
+    const Vector3<Scalar> uf = u.template segment<3>(3 * f);
+    const Status s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
+    if (isFailure(s)) {
+      if (!isFailure(overall)) overall = s;
+      continue;
+    }
+    if (overall == Status::kInactive) overall = Status::kOk;
+    result.qdot.segment(off, n) = qdot_f;
+    for (int j = 0; j < n; ++j) {
+      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+      const Scalar target = q[off + j] + qdot_f[j] * dt;
+      const Scalar clamped = clamp(target, jt.lower, jt.upper);
+      if (clamped != target) report.joint_limited = true;
+      result.q_target[off + j] = clamped;
+    }
+  }
+  return overall;
+}
+
+}  // namespace inhand

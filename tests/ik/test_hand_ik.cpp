@@ -1,0 +1,163 @@
+// The hand-level IK: per-finger WDLS over the contact Jacobians, inactive
+// fingers, joint targets clamped into the limits, statuses, bad input.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+
+namespace {
+
+using inhand::Status;
+using namespace inhand_test;
+
+template <typename Scalar>
+class HandIkTest : public ::testing::Test {
+ protected:
+  using Model = inhand::ShadowHandModel<Scalar>;
+  HandIkTest() : model(inhand::shadowHand<Scalar>()), data(model), params(model), result(model) {}
+
+  /// Grasp-like pose with contacts at the pads of FF, MF, RF and TH (LF free).
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> setUpGrasp() {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
+    for (const char* f : {"FF", "MF", "RF", "LF"}) {
+      const std::string p = f;
+      q[model.jointIndex(p + "J3")] = 0.8;
+      q[model.jointIndex(p + "J2")] = 0.6;
+      q[model.jointIndex(p + "J1")] = 0.4;
+    }
+    q[model.jointIndex("THJ5")] = 0.6;
+    q[model.jointIndex("THJ4")] = 1.1;
+    q[model.jointIndex("THJ2")] = -0.3;
+    q[model.jointIndex("THJ1")] = 0.3;
+    const auto qs = castVector<Scalar>(q);
+    EXPECT_EQ(inhand::forwardKinematics(model, data, qs), Status::kOk);
+    for (int f : {0, 1, 2, 4}) {
+      const auto& c = model.fingers[std::size_t(f)];
+      const auto& distal = data.finger[std::size_t(f)].link.back();
+      const inhand::Vector3<Scalar> local = c.fingertip.center - c.fingertip.radius * inhand::Vector3<Scalar>::UnitY();
+      EXPECT_EQ(inhand::setContact(model, data, f, distal.act(local), (-distal.rotation.col(1)).eval()), Status::kOk);
+    }
+    inhand::computeContactJacobians(model, data);
+    return qs;
+  }
+
+  Model model;
+  inhand::HandData<Scalar, 5, 5> data;
+  inhand::HandIkParameters<Scalar, 5, 5> params;
+  inhand::HandIkResult<Scalar, 5, 5> result;
+};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(HandIkTest, Scalars);
+
+TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
+  using S = TypeParam;
+  const auto q = this->setUpGrasp();
+  std::mt19937 rng(1);
+  Eigen::Matrix<S, Eigen::Dynamic, 1> u(15);
+  for (int f = 0; f < 5; ++f) u.template segment<3>(3 * f) = (randomUnitVector(rng) * 0.005).cast<S>();
+  const S dt = S(0.001);
+  ASSERT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, this->result), Status::kOk);
+  EXPECT_EQ(this->result.finger[inhand::kShadowLF].status, Status::kInactive);
+  EXPECT_EQ(toDouble(this->result.qdot.segment(this->model.fingerOffset(3), 5)).cwiseAbs().maxCoeff(), 0.0);
+  for (int f : {0, 1, 2, 4}) {
+    const auto& rep = this->result.finger[std::size_t(f)];
+    EXPECT_TRUE(rep.status == Status::kOk || rep.status == Status::kDamped) << inhand::toString(rep.status);
+    const int off = this->model.fingerOffset(f), n = this->model.fingers[std::size_t(f)].numJoints();
+    // The block's own solve gives the same q_dot.
+    inhand::WdlsJoints<S, 5> joints;
+    joints.q = q.segment(off, n);
+    joints.weight.setOnes(n);
+    joints.lower.resize(n);
+    joints.upper.resize(n);
+    joints.velocity_limit.resize(n);
+    for (int j = 0; j < n; ++j) {
+      joints.lower[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].lower;
+      joints.upper[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].upper;
+      joints.velocity_limit[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].velocity_limit;
+    }
+    inhand::BoundedVector<S, 5> qdot;
+    inhand::WdlsReport<S, 3> r;
+    const inhand::Vector3<S> uf = u.template segment<3>(3 * f);
+    (void)inhand::solveWdls(this->data.finger[std::size_t(f)].jacobian, uf, joints,
+                            inhand::Vector3<S>::Ones().eval(), this->params.options, qdot, r);
+    EXPECT_EQ(toDouble(qdot), toDouble(this->result.qdot.segment(off, n)));
+    if (rep.status == Status::kOk)  // undamped: u is met
+      EXPECT_LT(double(rep.residual), 1e-4 * 0.005) << "finger " << f;
+    else  // damped near a singularity: u is approached
+      EXPECT_LT(double(rep.residual), 0.005) << "finger " << f;
+  }
+  // Moving by q_dot dt moves each contact by J q_dot dt (to first order).
+  inhand::HandData<S, 5, 5> moved(this->model);
+  moved.finger = this->data.finger;
+  ASSERT_EQ(inhand::forwardKinematics(this->model, moved, this->result.q_target), Status::kOk);
+  for (int f : {0, 1, 2, 4}) {
+    const Eigen::Vector3d dc = toDouble(moved.finger[std::size_t(f)].contact_point - this->data.finger[std::size_t(f)].contact_point);
+    const Eigen::Vector3d expected =
+        toDouble(this->data.finger[std::size_t(f)].jacobian) * toDouble(this->result.qdot.segment(this->model.fingerOffset(f), this->model.fingers[std::size_t(f)].numJoints())) * 0.001;
+    EXPECT_LT((dc - expected).norm(), 1e-3 * expected.norm() + (std::is_same<S, float>::value ? 1e-7 : 1e-12));
+  }
+}
+
+TYPED_TEST(HandIkTest, TargetsAreClampedIntoTheLimits) {
+  using S = TypeParam;
+  auto q = this->setUpGrasp();
+  Eigen::Matrix<S, Eigen::Dynamic, 1> u = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(15);
+  u.template segment<3>(0) = inhand::Vector3<S>(S(0), S(-0.5), S(0));  // FF toward the palm, fast
+  this->params.options.joint_limit_weighting = false;
+  this->params.options.velocity_limits = false;
+  const S dt = S(0.5);  // a huge step: targets would leave the limits
+  ASSERT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, this->result), Status::kOk);
+  EXPECT_TRUE(this->result.finger[0].joint_limited);
+  const auto lo = this->model.lowerLimits(), hi = this->model.upperLimits();
+  for (int i = 0; i < this->model.nq(); ++i) {
+    EXPECT_GE(this->result.q_target[i], lo[i]);
+    EXPECT_LE(this->result.q_target[i], hi[i]);
+  }
+}
+
+TYPED_TEST(HandIkTest, DisabledFingersAndBadInputs) {
+  using S = TypeParam;
+  auto q = this->setUpGrasp();
+  Eigen::Matrix<S, Eigen::Dynamic, 1> u = Eigen::Matrix<S, Eigen::Dynamic, 1>::Constant(15, S(0.001));
+  const S dt = S(0.001);
+  this->params.enabled[1] = false;
+  ASSERT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, this->result), Status::kOk);
+  EXPECT_EQ(this->result.finger[1].status, Status::kInactive);
+  EXPECT_EQ(toDouble(this->result.qdot.segment(4, 4)).cwiseAbs().maxCoeff(), 0.0);
+
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  auto u_bad = u;
+  u_bad[3 * 2 + 1] = nan;  // RF
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u_bad, q, dt, this->params, this->result),
+            Status::kNonFiniteInput);
+  EXPECT_EQ(this->result.finger[2].status, Status::kNonFiniteInput);
+  EXPECT_TRUE(inhand::isUsable(this->result.finger[0].status));
+  EXPECT_TRUE(toDouble(this->result.qdot).allFinite());
+  EXPECT_TRUE(toDouble(this->result.q_target).allFinite());
+
+  for (S bad_dt : {S(0), S(-0.001), nan, std::numeric_limits<S>::infinity()}) {
+    EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q, bad_dt, this->params, this->result),
+              Status::kInvalidParameter);
+    EXPECT_EQ(toDouble(this->result.qdot).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(toDouble(this->result.q_target), toDouble(q)) << "hold the current (in-limit) pose";
+  }
+  auto q_bad = q;
+  q_bad[5] = nan;
+  q_bad[0] = S(10);  // also past its limit
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q_bad, dt, this->params, this->result),
+            Status::kNonFiniteInput);
+  EXPECT_TRUE(toDouble(this->result.q_target).allFinite());
+  EXPECT_EQ(this->result.q_target[0], this->model.fingers[0].joints[0].upper);
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u.head(12), q, dt, this->params, this->result),
+            Status::kSizeMismatch);
+  EXPECT_EQ(this->result.qdot.size(), this->model.nq());
+
+  this->params.joint_weights[0] = S(0);
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, this->result),
+            Status::kInvalidParameter);
+  EXPECT_EQ(this->result.finger[0].status, Status::kInvalidParameter);
+}
+
+}  // namespace
