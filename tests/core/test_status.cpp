@@ -23,7 +23,9 @@ TEST(Status, SignConventionAndNames) {
   EXPECT_FALSE(inhand::isFailure(Status::kOk));
   for (Status s : {Status::kOk, Status::kInactive, Status::kInvalidNormal, Status::kNonFiniteInput,
                    Status::kSizeMismatch, Status::kInvalidIndex, Status::kDamped, Status::kVelocityLimited,
-                   Status::kInvalidParameter, Status::kNumericalFailure}) {
+                   Status::kInvalidParameter, Status::kNumericalFailure, Status::kInvalidObjectPose,
+                   Status::kContactLost, Status::kNoGrasp, Status::kJointOutOfLimits, Status::kInvalidContact,
+                   Status::kInvalidTimeStep}) {
     const std::string name = inhand::toString(s);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown status");

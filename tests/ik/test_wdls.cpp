@@ -163,6 +163,8 @@ TYPED_TEST(WdlsTest, BoundedAndSmoothThroughASingularity) {
   inhand::WdlsOptions<S> opt;
   opt.joint_limit_weighting = false;
   opt.velocity_limits = false;
+  opt.lambda_max = S(0.01);
+  opt.singular_region = S(0.01);
   // Push the fingertip along the finger (z), the direction a stretched finger cannot move.
   const Eigen::Matrix<S, 3, 1> u(S(0), S(0), S(0.01));
   const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();

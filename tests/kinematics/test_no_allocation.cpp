@@ -8,6 +8,7 @@
 #include <random>
 
 #include "allocation_counter.hpp"
+#include "spring_grasp.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -58,6 +59,45 @@ TEST(NoAllocation, ShadowHandWithWrist) {
   EXPECT_EQ(allocationsInKinematicsLoop(inhand::shadowHand<double>({true, inhand::ShadowTipFrame::kUrdf}), 10000), 0);
 }
 TEST(NoAllocation, AllegroHandDouble) { EXPECT_EQ(allocationsInKinematicsLoop(inhand::allegroHand<double>(), 10000), 0); }
+
+// 10 000 controller cycles: inputs recorded from a closed loop on the spring
+// grasp (so the controller sees real, changing contacts), replayed while both
+// allocation checks watch.
+TEST(NoAllocation, HierarchicalControllerStep) {
+  using Controller = inhand::HierarchicalController<double, 5, 5>;
+  const auto model = inhand::shadowHand<double>();
+  SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
+  Controller controller(model, Controller::Config(model));
+  std::vector<Controller::Input> inputs;
+  Controller::Output out(model);
+  for (int k = 0; k < 500; ++k) {
+    Controller::Input in(model);
+    grasp.measure(in, 0.001 * k);
+    inputs.push_back(in);
+    ASSERT_TRUE(inhand::isUsable(controller.step(in, out)));
+    grasp.apply(out.q_target);
+  }
+  const auto traj = inhand::reciprocatingTranslation<double>(grasp.object, 0.0, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
+  controller.setTrajectory(traj);
+  controller.reset();
+  controller.setTrajectory(traj);
+  int usable = 0;
+  long allocations = 0;
+  {
+    CountAllocations guard;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int k = 0; k < 10000; ++k) {
+      Controller::Input& in = inputs[std::size_t(k % 500)];
+      in.time = 0.001 * k;
+      if (k % 1000 == 999) in.contact[1].valid = !in.contact[1].valid;  // losses and re-acquisitions too
+      usable += inhand::isUsable(controller.step(in, out));
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+    allocations = guard.allocations();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(usable, 10000);
+}
 
 // The counter itself works: a std::vector allocation is seen.
 TEST(NoAllocation, CounterSeesAllocations) {

@@ -3,11 +3,17 @@
 // typed property suites.
 #pragma once
 
+#include <ostream>
 #include <random>
 #include <string>
 
 #include <inhand/core/autodiff.hpp>
 #include <inhand/inhand.hpp>
+
+namespace inhand {
+/// Prints a Status by name in GoogleTest messages.
+inline void PrintTo(Status s, std::ostream* os) { *os << toString(s) << " (" << static_cast<int>(s) << ")"; }
+}  // namespace inhand
 
 namespace inhand_test {
 

@@ -15,11 +15,17 @@ enum class Status : int {
   kInvalidNormal = 2,     ///< Contact point accepted, its normal rejected (zero, NaN).
   kDamped = 3,            ///< Solved with singularity damping active (near a singular configuration).
   kVelocityLimited = 4,   ///< Solved, then scaled down uniformly to respect joint velocity limits.
+  kInvalidObjectPose = 5, ///< Object pose NaN or not a rotation: pose feedback skipped, forces still controlled.
+  kContactLost = 6,       ///< A finger lost (or had rejected) its contact; it holds its command.
+  kNoGrasp = 7,           ///< Fewer than two contacts: no grasp to control; the hand holds its command.
+  kJointOutOfLimits = 8,  ///< Measured joint angles past their limits were clamped before use.
+  kInvalidContact = 9,    ///< A contact measurement was rejected (NaN, zero normal, absurd force).
   kNonFiniteInput = -1,   ///< NaN or Inf in an input; output left safe (see function).
   kSizeMismatch = -2,     ///< A vector or matrix argument has the wrong size.
   kInvalidIndex = -3,     ///< A finger or joint index is out of range.
   kInvalidParameter = -4, ///< A parameter is out of its domain (zero weight, negative damping, dt <= 0).
   kNumericalFailure = -5, ///< The computation itself produced NaN/Inf; a safe fallback was output.
+  kInvalidTimeStep = -6,  ///< dt <= 0, not finite or larger than allowed: the hand holds its command.
 };
 
 /// True for kOk and the degraded (positive) values.
@@ -40,6 +46,12 @@ constexpr const char* toString(Status s) {
     case Status::kVelocityLimited: return "velocity limited";
     case Status::kInvalidParameter: return "invalid parameter";
     case Status::kNumericalFailure: return "numerical failure";
+    case Status::kInvalidObjectPose: return "invalid object pose";
+    case Status::kContactLost: return "contact lost";
+    case Status::kNoGrasp: return "no grasp";
+    case Status::kJointOutOfLimits: return "joint out of limits";
+    case Status::kInvalidContact: return "invalid contact";
+    case Status::kInvalidTimeStep: return "invalid time step";
   }
   return "unknown status";
 }

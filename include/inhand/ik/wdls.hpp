@@ -47,8 +47,8 @@ struct WdlsOptions {
   WdlsMethod method = WdlsMethod::kCholesky;  ///< Solver, see WdlsMethod.
   DampingMode damping = DampingMode::kAdaptive;  ///< Damping scheme, see DampingMode.
   Scalar lambda = Scalar(0);             ///< kConstant: damping lambda [m], >= 0.
-  Scalar lambda_max = Scalar(0.01);      ///< kAdaptive: lambda at sigma_min = 0 [m], >= 0.
-  Scalar singular_region = Scalar(0.01); ///< kAdaptive: epsilon [m], > 0: damping only below it.
+  Scalar lambda_max = Scalar(0.005);      ///< kAdaptive: lambda at sigma_min = 0 [m], >= 0.
+  Scalar singular_region = Scalar(0.005); ///< kAdaptive: epsilon [m], > 0: damping only below it.
   /// Raise the weight of a joint that moves toward its nearer limit (Chan and
   /// Dubey's gradient weights, see docs/inverse_kinematics.md).
   bool joint_limit_weighting = true;

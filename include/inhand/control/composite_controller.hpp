@@ -1,0 +1,80 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The composite position/force controller of one contact (paper, sec. V):
+///   u_i = kPp (c_i* - c_i)/dt + n_i (kPf e_i + kIf int e_i dt),  e_i = f_i^t - f_i,
+/// a velocity command for the contact point, realised by the IK on top of the
+/// joint position servos; the compliant contact turns the normal motion into force.
+#pragma once
+
+#include "inhand/core/scalar.hpp"
+#include "inhand/core/types.hpp"
+
+namespace inhand {
+
+/// Gains of one contact. Units: kPp dimensionless (1 follows the micro-step
+/// exactly in one cycle); kPf [m/(s N)]: contact speed per newton of force
+/// error; kIf [m/(s^2 N)]: per newton-second of integrated error.
+template <typename Scalar>
+struct CompositeGains {
+  Scalar kPp = Scalar(1);      ///< Position gain [-].
+  Scalar kPf = Scalar(0.02);   ///< Force proportional gain [m/(s N)].
+  Scalar kIf = Scalar(0.2);    ///< Force integral gain [m/(s^2 N)].
+  /// Bound on the force part |kPf e + kIf I| [m/s]; the integral stops growing
+  /// (anti-windup) while the bound is hit, and |kIf I| is kept below it.
+  Scalar max_force_speed = Scalar(0.05);
+};
+
+/// Controller state of one contact (the force integral).
+template <typename Scalar>
+struct CompositeState {
+  Scalar integral = Scalar(0);  ///< int e dt [N s].
+  /// Forget the integral (contact lost or re-acquired).
+  void reset() { integral = Scalar(0); }
+};
+
+/// The velocity command of one contact, split as the paper's Fig. 8 plots it.
+template <typename Scalar>
+struct ContactVelocity {
+  Vector3<Scalar> position_part = Vector3<Scalar>::Zero();  ///< kPp (c* - c) / dt [m/s].
+  Vector3<Scalar> force_part = Vector3<Scalar>::Zero();     ///< n (kPf e + kIf I) [m/s].
+  Vector3<Scalar> total = Vector3<Scalar>::Zero();          ///< Their sum [m/s].
+  Scalar force_error = Scalar(0);                           ///< e = f^t - f [N].
+  bool saturated = false;                                   ///< The force part hit max_force_speed.
+};
+
+/// One cycle of the composite controller for one contact.
+/// @param contact        measured contact point c [m], in R.
+/// @param target         contact target c* from the finger motion solver [m], in R.
+/// @param normal         unit contact normal n, pointing from the fingertip into
+///                       the object: a force deficit (e > 0) moves the contact along +n.
+/// @param target_force   f^t [N];  @param force  measured f [N];  @param dt  [s] > 0.
+template <typename Scalar>
+ContactVelocity<Scalar> compositeControl(const CompositeGains<Scalar>& g, const Vector3<Scalar>& contact,
+                                         const Vector3<Scalar>& target, const Vector3<Scalar>& normal,
+                                         const Scalar& target_force, const Scalar& force, const Scalar& dt,
+                                         CompositeState<Scalar>& state) {
+  using std::abs;
+  ContactVelocity<Scalar> out;
+  out.position_part = g.kPp * (target - contact) / dt;
+  const Scalar e = target_force - force;
+  out.force_error = e;
+  const Scalar vmax = g.max_force_speed;
+  // Conditional integration: integrate, then undo if that drives the saturated output further out.
+  Scalar integral = state.integral + e * dt;
+  if (g.kIf > Scalar(0)) {
+    const Scalar limit = vmax / g.kIf;  // |kIf I| <= vmax
+    integral = clamp(integral, -limit, limit);
+  }
+  Scalar v = g.kPf * e + g.kIf * integral;
+  if (abs(v) > vmax) {
+    out.saturated = true;
+    if (abs(g.kPf * e + g.kIf * state.integral) <= abs(v)) integral = state.integral;  // no windup
+    v = clamp(Scalar(g.kPf * e + g.kIf * integral), -vmax, vmax);
+  }
+  state.integral = integral;
+  out.force_part = v * normal;
+  out.total = out.position_part + out.force_part;
+  return out;
+}
+
+}  // namespace inhand

@@ -1,0 +1,62 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Finger motion solver under the micro-manipulation assumption: the contacts
+/// stay fixed on the object during one control cycle, so they must move
+/// rigidly with it from its measured to its desired pose.
+#pragma once
+
+#include "inhand/control/pose_error.hpp"
+
+namespace inhand {
+
+/// Limits of the object correction requested in one cycle.
+template <typename Scalar>
+struct FingerMotionOptions {
+  /// Largest object translation speed requested [m/s] (the pose error is
+  /// clipped to max_linear_speed * dt per cycle). +inf disables.
+  Scalar max_linear_speed = Scalar(0.05);
+  /// Largest object rotation speed requested [rad/s]. +inf disables.
+  Scalar max_angular_speed = Scalar(1.0);
+};
+
+/// The rigid object motion for this cycle: the (clipped) pose error.
+template <typename Scalar>
+struct ObjectStep {
+  Vector3<Scalar> translation = Vector3<Scalar>::Zero();  ///< dp [m], in R.
+  Vector3<Scalar> rotation = Vector3<Scalar>::Zero();     ///< dR as a rotation vector [rad], in R.
+  Matrix3<Scalar> rotation_matrix = Matrix3<Scalar>::Identity();  ///< Exp(dR).
+  bool clipped = false;  ///< The error was larger than the speed limits allow in one cycle.
+};
+
+/// The object motion for one cycle of period @p dt [s]: from the measured pose
+/// to the desired pose, clipped to the speed limits of @p options.
+template <typename Scalar>
+ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& measured, const Scalar& dt,
+                              const FingerMotionOptions<Scalar>& options) {
+  const PoseError<Scalar> e = poseError(desired, measured);
+  ObjectStep<Scalar> step;
+  step.translation = e.translation;
+  step.rotation = e.rotation;
+  const Scalar max_p = options.max_linear_speed * dt, max_r = options.max_angular_speed * dt;
+  const Scalar np = step.translation.norm(), nr = step.rotation.norm();
+  if (isFinite(max_p) && np > max_p) {
+    step.translation *= max_p / np;
+    step.clipped = true;
+  }
+  if (isFinite(max_r) && nr > max_r) {
+    step.rotation *= max_r / nr;
+    step.clipped = true;
+  }
+  step.rotation_matrix = expSO3<Scalar>(step.rotation);
+  return step;
+}
+
+/// New target of a contact point @p contact (in R) fixed on the object at its
+/// measured pose @p measured: c* = p_o + dp + Exp(dR) (c - p_o).
+template <typename Scalar>
+Vector3<Scalar> contactTarget(const Vector3<Scalar>& contact, const Pose<Scalar>& measured,
+                              const ObjectStep<Scalar>& step) {
+  return measured.translation + step.translation + step.rotation_matrix * (contact - measured.translation);
+}
+
+}  // namespace inhand

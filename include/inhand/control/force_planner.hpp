@@ -1,0 +1,230 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Online force balancers: target normal-force magnitudes f_i^t along the
+/// contact normals n_i with a zero resultant sum_i f_i^t n_i = 0.
+#pragma once
+
+#include <Eigen/Cholesky>
+
+#include "inhand/core/bounded_array.hpp"
+#include "inhand/core/scalar.hpp"
+#include "inhand/core/status.hpp"
+#include "inhand/core/types.hpp"
+
+namespace inhand {
+
+/// Which planner.
+enum class ForcePlannerType {
+  /// The paper's: for opposing, roughly collinear normals. Every contact keeps
+  /// its desired force except the opposing one (the thumb), which takes the
+  /// sum of the others projected on its normal.
+  kOpposing,
+  /// Beyond the paper: f_i >= f_min,i as close as possible to the desired
+  /// forces, zero resultant (and optionally zero moment) in least squares.
+  kGeneral,
+};
+
+/// Parameters of planContactForces().
+template <typename Scalar>
+struct ForcePlannerOptions {
+  ForcePlannerType type = ForcePlannerType::kOpposing;  ///< Planner.
+  /// kOpposing: finger index of the opposing contact (the thumb).
+  int opposing_finger = 0;
+  /// Lower bound of every target as a fraction of that contact's desired force:
+  /// f_i >= min_force_ratio * f_d,i. With 1 (default) no contact grips less than
+  /// asked and the general planner reproduces the paper's on collinear normals.
+  Scalar min_force_ratio = Scalar(1);
+  /// Absolute lower bound of every target [N] (on top of the ratio).
+  Scalar min_force = Scalar(0.05);
+  /// Upper bound of every target [N].
+  Scalar max_force = Scalar(20);
+  /// kGeneral: weight of the balance term ||sum f_i n_i||^2 against
+  /// ||f - f_d||^2 (both in N^2). Larger is more exact; 1e4 leaves a residual
+  /// of ~1e-4 of the imbalance.
+  Scalar balance_weight = Scalar(1e4);
+  /// kGeneral: also drive the net moment about the reference point to zero.
+  bool balance_moment = false;
+  /// kGeneral: length [m] that turns moments [N m] into forces [N] in the objective.
+  Scalar moment_length = Scalar(0.05);
+};
+
+/// Inputs and outputs of the planner for up to @p MaxContacts contacts.
+template <typename Scalar, int MaxContacts>
+struct ForcePlan {
+  FixedOrDynamicArray<bool, MaxContacts> active{};              ///< Contact present.
+  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> normal{};   ///< Unit normal (finger into object).
+  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> point{};    ///< Contact point in R (moments only).
+  FixedOrDynamicArray<Scalar, MaxContacts> desired{};           ///< Desired grip force [N].
+  FixedOrDynamicArray<Scalar, MaxContacts> target{};            ///< Output: target force [N] (0 if inactive).
+  Vector3<Scalar> reference_point = Vector3<Scalar>::Zero();    ///< Moment reference (object origin).
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();     ///< Output: sum f_i^t n_i [N].
+  Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();    ///< Output: sum (c_i - p) x f_i^t n_i [N m].
+
+  /// Sized for @p n contacts (only needed for a run-time count).
+  explicit ForcePlan(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
+    if constexpr (MaxContacts == Dynamic) {
+      active.assign(std::size_t(n), false);
+      normal.assign(std::size_t(n), Vector3<Scalar>::Zero());
+      point.assign(std::size_t(n), Vector3<Scalar>::Zero());
+      desired.assign(std::size_t(n), Scalar(0));
+      target.assign(std::size_t(n), Scalar(0));
+    } else {
+      (void)n;
+      for (auto& a : active) a = false;
+      for (auto& v : normal) v.setZero();
+      for (auto& v : point) v.setZero();
+      for (auto& d : desired) d = Scalar(0);
+      for (auto& d : target) d = Scalar(0);
+    }
+  }
+  /// Number of contact slots.
+  int size() const { return static_cast<int>(active.size()); }
+};
+
+namespace detail {
+
+/// min 1/2 x^T H x + c^T x  s.t.  lo <= x <= hi  (H positive definite, n <= Max)
+/// by a primal active-set method; exact, allocation-free, at most 4n iterations.
+template <typename Scalar, int Max>
+void boxQp(const BoundedMatrix<Scalar, Max, Max>& h, const BoundedVector<Scalar, Max>& c,
+           const BoundedVector<Scalar, Max>& lo, const BoundedVector<Scalar, Max>& hi,
+           BoundedVector<Scalar, Max>& x) {
+  const Eigen::Index n = c.size();
+  // state: 0 free, -1 at lower, +1 at upper
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
+  x = lo.cwiseMax(hi.cwiseMin(BoundedVector<Scalar, Max>::Zero(n)));
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(x[i], lo[i], hi[i]);
+  for (int iter = 0; iter < 4 * int(n) + 4; ++iter) {
+    // Solve for the free variables with the bound ones fixed.
+    BoundedMatrix<Scalar, Max, Max> hr = h;
+    BoundedVector<Scalar, Max> rhs = -c;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (state[i] != 0) {
+        const Scalar xi = state[i] < 0 ? lo[i] : hi[i];
+        for (Eigen::Index r = 0; r < n; ++r)
+          if (state[r] == 0) rhs[r] -= h(r, i) * xi;
+        hr.row(i).setZero();
+        hr.col(i).setZero();
+        hr(i, i) = Scalar(1);
+        rhs[i] = xi;
+      }
+    }
+    const Eigen::LLT<BoundedMatrix<Scalar, Max, Max>> llt(hr);
+    const BoundedVector<Scalar, Max> y = llt.solve(rhs);
+    // Step from x toward y until the first free variable hits a bound.
+    Scalar alpha = Scalar(1);
+    Eigen::Index blocking = -1;
+    int side = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (state[i] != 0) continue;
+      if (y[i] < lo[i] && y[i] < x[i]) {
+        const Scalar a = (lo[i] - x[i]) / (y[i] - x[i]);
+        if (a < alpha) { alpha = a; blocking = i; side = -1; }
+      } else if (y[i] > hi[i] && y[i] > x[i]) {
+        const Scalar a = (hi[i] - x[i]) / (y[i] - x[i]);
+        if (a < alpha) { alpha = a; blocking = i; side = +1; }
+      }
+    }
+    x += alpha * (y - x);
+    if (blocking >= 0) {
+      state[blocking] = side;
+      x[blocking] = side < 0 ? lo[blocking] : hi[blocking];
+      continue;
+    }
+    // Optimal on this active set: release the bound variable whose multiplier has the wrong sign.
+    const BoundedVector<Scalar, Max> g = h * x + c;
+    Eigen::Index release = -1;
+    Scalar worst = Scalar(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar m = state[i] < 0 ? -g[i] : (state[i] > 0 ? g[i] : Scalar(0));
+      if (m > worst) { worst = m; release = i; }
+    }
+    if (release < 0) return;
+    state[release] = 0;
+  }
+}
+
+}  // namespace detail
+
+/// Plans target normal forces for the active contacts of @p plan (writes
+/// plan.target and the residuals). Never allocates for a compile-time
+/// MaxContacts, never throws.
+/// @return kOk; kInactive when fewer than two contacts are active (targets =
+///         the desired forces, clamped); kInvalidParameter for options out of
+///         domain or an opposing finger without contact (kOpposing), with the
+///         targets then equal to the clamped desired forces.
+template <typename Scalar, int MaxContacts>
+Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<Scalar, MaxContacts>& plan) {
+  const int n = plan.size();
+  int active = 0;
+  const auto lower = [&](int i) {
+    const Scalar a = options.min_force_ratio * plan.desired[std::size_t(i)];
+    return a > options.min_force ? a : options.min_force;
+  };
+  for (int i = 0; i < n; ++i) {
+    const auto iu = std::size_t(i);
+    plan.target[iu] = plan.active[iu] ? clamp(plan.desired[iu], lower(i), options.max_force) : Scalar(0);
+    active += plan.active[iu] ? 1 : 0;
+  }
+  const auto finish = [&](Status s) {
+    plan.residual_force.setZero();
+    plan.residual_moment.setZero();
+    for (int i = 0; i < n; ++i) {
+      const auto iu = std::size_t(i);
+      if (!plan.active[iu]) continue;
+      const Vector3<Scalar> f = plan.target[iu] * plan.normal[iu];
+      plan.residual_force += f;
+      plan.residual_moment += (plan.point[iu] - plan.reference_point).cross(f);
+    }
+    return s;
+  };
+  const bool options_ok = isFinite(options.min_force_ratio) && options.min_force_ratio >= Scalar(0) &&
+                          isFinite(options.min_force) && options.min_force >= Scalar(0) &&
+                          isFinite(options.max_force) && options.max_force >= options.min_force &&
+                          isFinite(options.balance_weight) && options.balance_weight > Scalar(0) &&
+                          isFinite(options.moment_length) && options.moment_length > Scalar(0);
+  if (!options_ok) return finish(Status::kInvalidParameter);
+  if (active < 2) return finish(Status::kInactive);
+
+  if (options.type == ForcePlannerType::kOpposing) {
+    const int o = options.opposing_finger;
+    if (o < 0 || o >= n || !plan.active[std::size_t(o)]) return finish(Status::kInvalidParameter);
+    const Vector3<Scalar>& no = plan.normal[std::size_t(o)];
+    Scalar sum = Scalar(0);
+    for (int i = 0; i < n; ++i)
+      if (i != o && plan.active[std::size_t(i)]) sum -= plan.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
+    plan.target[std::size_t(o)] = clamp(sum, lower(o), options.max_force);
+    return finish(Status::kOk);
+  }
+
+  // General: min ||f - f_d||^2 + rho ||A f||^2, lower <= f <= max, over the active contacts;
+  // A = [n_1 ... n_k] (3 x k), or with moments [n_i ; (c_i - p) x n_i / L] (6 x k).
+  constexpr int kMax = MaxContacts;
+  int k = 0;
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMax, 1> index(active);
+  for (int i = 0; i < n; ++i)
+    if (plan.active[std::size_t(i)]) index[k++] = i;
+  BoundedColsMatrix<Scalar, 6, kMax> a = BoundedColsMatrix<Scalar, 6, kMax>::Zero(6, k);
+  BoundedVector<Scalar, kMax> fd(k), lo(k), hi(k), c(k), f(k);
+  for (int j = 0; j < k; ++j) {
+    const auto iu = std::size_t(index[j]);
+    a.col(j).template head<3>() = plan.normal[iu];
+    if (options.balance_moment)
+      a.col(j).template tail<3>() =
+          (plan.point[iu] - plan.reference_point).cross(plan.normal[iu]) / options.moment_length;
+    fd[j] = plan.desired[iu];
+    lo[j] = lower(index[j]);
+    hi[j] = options.max_force;
+  }
+  BoundedMatrix<Scalar, kMax, kMax> h = options.balance_weight * (a.transpose() * a);
+  h.diagonal().array() += Scalar(1);
+  c = -fd;
+  detail::boxQp<Scalar, kMax>(h, c, lo, hi, f);
+  for (int j = 0; j < k; ++j) {
+    const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];
+    plan.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
+  }
+  return finish(Status::kOk);
+}
+
+}  // namespace inhand

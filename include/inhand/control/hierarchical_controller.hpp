@@ -1,0 +1,395 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The hierarchical manipulation controller (paper, Fig. 3): one step() per
+/// control cycle from measured joint angles, contacts and object pose to joint
+/// position targets.
+///
+///   trajectory -> finger motion solver (micro-manipulation) + online force
+///   planner -> composite position/force controller -> WDLS IK -> joint targets
+#pragma once
+
+#include <cstdint>
+
+#include "inhand/control/composite_controller.hpp"
+#include "inhand/control/finger_motion.hpp"
+#include "inhand/control/force_planner.hpp"
+#include "inhand/control/state_monitor.hpp"
+#include "inhand/control/trajectory.hpp"
+#include "inhand/ik/hand_ik.hpp"
+#include "inhand/kinematics/contact_jacobian.hpp"
+#include "inhand/kinematics/forward_kinematics.hpp"
+
+namespace inhand {
+
+/// Bits of ControllerOutput::flags: everything step() noticed this cycle.
+enum ControllerFlag : std::uint32_t {
+  kFlagNonFiniteJoints = 1u << 0,     ///< q had NaN/Inf: held the command.
+  kFlagJointsOutOfLimits = 1u << 1,   ///< q past a limit: clamped before use.
+  kFlagInvalidTimeStep = 1u << 2,     ///< dt <= 0, not finite or too large: held the command.
+  kFlagInvalidObjectPose = 1u << 3,   ///< Object pose rejected: no pose feedback this cycle.
+  kFlagContactLost = 1u << 4,         ///< A finger's contact disappeared (or was rejected).
+  kFlagContactAcquired = 1u << 5,     ///< A finger's contact (re)appeared.
+  kFlagInvalidContact = 1u << 6,      ///< A contact measurement was rejected (NaN, zero normal, absurd force).
+  kFlagNonUnitNormal = 1u << 7,       ///< A normal was not unit length (normalised).
+  kFlagNegativeForce = 1u << 8,       ///< A measured force was negative (used as 0).
+  kFlagNoGrasp = 1u << 9,             ///< Fewer than two contacts.
+  kFlagIkDegraded = 1u << 10,         ///< Some finger's IK was damped or velocity limited.
+  kFlagIkFailure = 1u << 11,          ///< Some finger's IK rejected its input (that finger held).
+  kFlagMotionClipped = 1u << 12,      ///< The object correction was clipped to the speed limits.
+  kFlagLimitNear = 1u << 13,          ///< The state monitor reports a configuration-space limit near.
+  kFlagCommandLeadLimited = 1u << 14, ///< A joint command was held within max_command_lead of the measurement.
+  kFlagForcePlanner = 1u << 15,       ///< The force planner rejected its input (desired forces used).
+};
+
+/// One contact measurement (tactile sensor + estimation), all in R.
+template <typename Scalar>
+struct ContactMeasurement {
+  bool valid = false;                                  ///< A contact is sensed on this finger.
+  Vector3<Scalar> point = Vector3<Scalar>::Zero();     ///< Contact point [m].
+  Vector3<Scalar> normal = Vector3<Scalar>::Zero();    ///< Normal, fingertip into object (normalised here).
+  Scalar force = Scalar(0);                            ///< Normal force magnitude [N].
+};
+
+/// Settings of the controller, sized for a model.
+template <typename Scalar, int Fingers, int MaxJoints>
+struct ControllerConfig {
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
+  Scalar period = Scalar(0.001);      ///< Nominal control period [s]: dt of the first cycle.
+  Scalar max_period = Scalar(0.05);   ///< Larger dt is rejected (kInvalidTimeStep) [s].
+  FixedOrDynamicArray<CompositeGains<Scalar>, Fingers> gains{};  ///< Per finger.
+  FixedOrDynamicArray<Scalar, Fingers> desired_force{};          ///< Desired grip force per finger [N].
+  ForcePlannerOptions<Scalar> planner;     ///< Force planner (opposing finger defaults to the last).
+  FingerMotionOptions<Scalar> motion;      ///< Object correction limits.
+  HandIkParameters<Scalar, Fingers, MaxJoints> ik;  ///< WDLS options and weights.
+  StateMonitorOptions<Scalar> monitor;     ///< Monitor thresholds.
+  Scalar max_contact_force = Scalar(50);   ///< Measured forces above this are rejected as absurd [N].
+  /// Joint commands are kept within this of the measured angles [rad]: bounds
+  /// the force a blocked finger can build through its servo.
+  Scalar max_command_lead = Scalar(0.35);
+
+  /// Defaults for @p model: 1 N per finger, the last finger opposes the others.
+  explicit ControllerConfig(const Model& model) : ik(model) {
+    if constexpr (Fingers == Dynamic) {
+      gains.resize(model.fingers.size());
+      desired_force.resize(model.fingers.size());
+    }
+    for (auto& g : gains) g = CompositeGains<Scalar>();
+    for (auto& f : desired_force) f = Scalar(1);
+    planner.opposing_finger = model.numFingers() - 1;
+  }
+};
+
+/// Everything step() reads.
+template <typename Scalar, int Fingers, int MaxJoints>
+struct ControllerInput {
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
+  typename Model::JointVector q;                          ///< Measured joint angles [rad].
+  FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers> contact{};  ///< Per finger.
+  Pose<Scalar> object_pose;                               ///< Measured object pose in R.
+  Scalar time = Scalar(0);                                ///< [s], increasing.
+
+  /// Sized for @p model (q = 0, no contacts).
+  explicit ControllerInput(const Model& model) {
+    q.setZero(model.nq());
+    if constexpr (Fingers == Dynamic) contact.resize(model.fingers.size());
+  }
+};
+
+/// What one finger did this cycle.
+template <typename Scalar>
+struct FingerOutput {
+  bool active = false;                                       ///< In contact and controlled.
+  Scalar force_measured = Scalar(0);                         ///< f [N] as used.
+  Scalar force_target = Scalar(0);                           ///< f^t from the planner [N].
+  Scalar force_integral = Scalar(0);                         ///< int e dt [N s].
+  Vector3<Scalar> contact_target = Vector3<Scalar>::Zero();  ///< c* [m].
+  ContactVelocity<Scalar> velocity;                          ///< u and its parts [m/s].
+  WdlsReport<Scalar, 3> ik;                                  ///< IK report.
+  FingerMonitor<Scalar> monitor;                             ///< State monitor.
+};
+
+/// Everything step() writes.
+template <typename Scalar, int Fingers, int MaxJoints>
+struct ControllerOutput {
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
+  typename Model::JointVector q_target;  ///< Joint position targets for the servos [rad], inside the limits.
+  typename Model::JointVector qdot;      ///< Joint velocities from the IK [rad/s].
+  FixedOrDynamicArray<FingerOutput<Scalar>, Fingers> finger{};  ///< Per finger.
+  TrajectorySample<Scalar> desired;     ///< Desired object pose/twist used (at t + dt).
+  PoseError<Scalar> object_error;       ///< Desired minus measured object pose.
+  ObjectStep<Scalar> object_step;       ///< The (clipped) correction requested this cycle.
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n [N].
+  int active_contacts = 0;              ///< Fingers in contact and controlled.
+  Status status = Status::kOk;          ///< Most severe problem (same as step()'s return).
+  std::uint32_t flags = 0;              ///< ControllerFlag bits: everything noticed.
+
+  /// Sized for @p model.
+  explicit ControllerOutput(const Model& model) {
+    q_target.setZero(model.nq());
+    qdot.setZero(model.nq());
+    if constexpr (Fingers == Dynamic) finger.resize(model.fingers.size());
+  }
+};
+
+/// The reactive in-hand manipulation controller. Owns all its state; after
+/// construction step() never allocates (compile-time sizes) and never throws.
+/// The model must outlive the controller.
+template <typename Scalar, int Fingers, int MaxJoints, int MaxSegments = 16>
+class HierarchicalController {
+ public:
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;              ///< Hand model type.
+  using Config = ControllerConfig<Scalar, Fingers, MaxJoints>;       ///< Settings type.
+  using Input = ControllerInput<Scalar, Fingers, MaxJoints>;         ///< step() input.
+  using Output = ControllerOutput<Scalar, Fingers, MaxJoints>;       ///< step() output.
+  using Trajectory = ObjectTrajectory<Scalar, MaxSegments>;          ///< Object trajectory type.
+
+  /// Builds the controller; throws std::invalid_argument for an invalid model.
+  HierarchicalController(const Model& model, const Config& config)
+      : model_(model), config_(config), data_(model), ik_(model), plan_(model.numFingers()),
+        q_cmd_(model.neutralConfiguration()), lower_(model.lowerLimits()), upper_(model.upperLimits()) {
+    model.checkValid();
+    if constexpr (Fingers == Dynamic) {
+      state_.resize(model.fingers.size());
+      was_active_.resize(model.fingers.size());
+    }
+    reset();
+  }
+
+  /// Forgets all state: integrals, contacts, the command, the time and the
+  /// trajectory (the next valid object pose is then held).
+  void reset() {
+    for (auto& s : state_) s.reset();
+    for (auto& a : was_active_) a = false;
+    initialized_ = false;
+    has_trajectory_ = false;
+  }
+
+  /// Follows @p trajectory from now on (absolute times, as step()'s input.time).
+  void setTrajectory(const Trajectory& trajectory) {
+    trajectory_ = trajectory;
+    has_trajectory_ = true;
+  }
+  /// Holds @p pose from now on.
+  void holdPose(const Pose<Scalar>& pose) { setTrajectory(Trajectory::hold(pose)); }
+  /// The current trajectory (valid after setTrajectory(), holdPose() or the first valid step()).
+  const Trajectory& trajectory() const { return trajectory_; }
+  /// Settings (may be changed between steps, e.g. gains).
+  Config& config() { return config_; }
+  /// The kinematics workspace of the last step (contact frames, Jacobians).
+  const HandData<Scalar, Fingers, MaxJoints>& data() const { return data_; }
+
+  /// One control cycle. Safe for any input: outputs are finite, q_target is
+  /// inside the joint limits, and the returned status (also out.status) names
+  /// the most severe problem; out.flags lists all of them.
+  /// @return kOk or kDamped/kVelocityLimited (IK), kJointOutOfLimits, kContactLost,
+  ///         kInvalidContact, kInvalidObjectPose, kNoGrasp (hold), or the
+  ///         failures kNonFiniteInput (q), kSizeMismatch, kInvalidTimeStep (hold).
+  [[nodiscard]] Status step(const Input& in, Output& out) {
+    out.flags = 0;
+    out.active_contacts = 0;
+    const int nq = model_.nq(), nf = model_.numFingers();
+    if (in.q.size() != nq || out.q_target.size() != nq) return hold(in, out, Status::kSizeMismatch, true);
+
+    // Time step.
+    const bool time_ok = isFinite(in.time);
+    const Scalar dt = initialized_ ? Scalar(in.time - last_time_) : config_.period;
+    if (!time_ok || !(dt > Scalar(0)) || dt > config_.max_period) {
+      if (time_ok && initialized_ && dt > config_.max_period) last_time_ = in.time;  // re-anchor after a pause
+      out.flags |= kFlagInvalidTimeStep;
+      return hold(in, out, Status::kInvalidTimeStep, false);
+    }
+    // Joint angles.
+    if (!allFinite(in.q)) {
+      out.flags |= kFlagNonFiniteJoints;
+      return hold(in, out, Status::kNonFiniteInput, false);
+    }
+    q_ = in.q;
+    for (int i = 0; i < nq; ++i) {
+      const Scalar c = clamp(q_[i], lower_[i], upper_[i]);
+      if (c != q_[i]) out.flags |= kFlagJointsOutOfLimits;
+      q_[i] = c;
+    }
+    if (!initialized_) q_cmd_ = q_;
+    initialized_ = true;
+    last_time_ = in.time;
+
+    // Object pose.
+    const Pose<Scalar>& pose = in.object_pose;
+    const bool pose_ok = allFinite(pose.translation) && isRotation<Scalar>(pose.rotation);
+    if (!pose_ok) out.flags |= kFlagInvalidObjectPose;
+
+    // Kinematics and contacts.
+    (void)forwardKinematics(model_, data_, q_);  // q_ is finite and sized: always kOk
+    int active = 0;
+    for (int f = 0; f < nf; ++f) {
+      const auto fu = std::size_t(f);
+      const ContactMeasurement<Scalar>& m = in.contact[fu];
+      bool ok = m.valid;
+      Scalar force = m.force;
+      Vector3<Scalar> normal = m.normal;
+      if (ok) {
+        const Scalar nn = normal.norm();
+        if (!allFinite(m.point) || !allFinite(normal) || !isFinite(nn) || !(nn > minNormalNorm<Scalar>()) ||
+            !isFinite(force) || force > config_.max_contact_force) {
+          ok = false;
+          out.flags |= kFlagInvalidContact;
+        } else {
+          using std::abs;
+          if (abs(nn - Scalar(1)) > Scalar(0.1)) out.flags |= kFlagNonUnitNormal;
+          normal /= nn;
+          if (force < Scalar(0)) {
+            out.flags |= kFlagNegativeForce;
+            force = Scalar(0);
+          }
+        }
+      }
+      if (ok && setContact(model_, data_, f, m.point, normal) != Status::kOk) ok = false;
+      if (!ok) clearContact(data_, f);
+      if (ok != was_active_[fu]) {
+        out.flags |= ok ? kFlagContactAcquired : kFlagContactLost;
+        state_[fu].reset();
+      }
+      was_active_[fu] = ok;
+      FingerOutput<Scalar>& fo = out.finger[fu];
+      fo = FingerOutput<Scalar>();
+      fo.active = ok;
+      fo.force_measured = ok ? force : Scalar(0);
+      active += ok ? 1 : 0;
+    }
+    out.active_contacts = active;
+    if (active < 2) {
+      out.flags |= kFlagNoGrasp;
+      for (auto& s : state_) s.reset();
+      return hold(in, out, Status::kNoGrasp, false);
+    }
+
+    // Desired object motion (feed-forward: the trajectory at t + dt).
+    if (!has_trajectory_ && pose_ok) holdPose(pose);
+    out.desired = trajectory_.evaluate(in.time + dt);
+    if (pose_ok && has_trajectory_) {
+      out.object_error = poseError(out.desired.pose, pose);
+      out.object_step = objectStep(out.desired.pose, pose, dt, config_.motion);
+      if (out.object_step.clipped) out.flags |= kFlagMotionClipped;
+    } else {
+      out.object_error = PoseError<Scalar>();
+      out.object_step = ObjectStep<Scalar>();
+    }
+
+    // Force planner.
+    Vector3<Scalar> centroid = Vector3<Scalar>::Zero();
+    for (int f = 0; f < nf; ++f) {
+      const auto fu = std::size_t(f);
+      plan_.active[fu] = out.finger[fu].active;
+      plan_.normal[fu] = data_.finger[fu].contact_normal;
+      plan_.point[fu] = data_.finger[fu].contact_point;
+      plan_.desired[fu] = config_.desired_force[fu];
+      if (out.finger[fu].active) centroid += data_.finger[fu].contact_point;
+    }
+    plan_.reference_point = pose_ok ? Vector3<Scalar>(pose.translation) : Vector3<Scalar>(centroid / Scalar(active));
+    if (isFailure(planContactForces(config_.planner, plan_))) out.flags |= kFlagForcePlanner;
+    out.residual_force = plan_.residual_force;
+
+    // Composite controller -> contact velocities.
+    u_.setZero(3 * nf);
+    for (int f = 0; f < nf; ++f) {
+      const auto fu = std::size_t(f);
+      FingerOutput<Scalar>& fo = out.finger[fu];
+      if (!fo.active) continue;
+      const auto& fd = data_.finger[fu];
+      fo.contact_target = pose_ok ? contactTarget(fd.contact_point, pose, out.object_step) : fd.contact_point;
+      fo.force_target = plan_.target[fu];
+      fo.velocity = compositeControl(config_.gains[fu], fd.contact_point, fo.contact_target, fd.contact_normal,
+                                     fo.force_target, fo.force_measured, dt, state_[fu]);
+      fo.force_integral = state_[fu].integral;
+      if (!allFinite(fo.velocity.total)) {  // only reachable through non-finite gains
+        fo.velocity = ContactVelocity<Scalar>();
+        state_[fu].reset();
+      }
+      u_.template segment<3>(3 * f) = fo.velocity.total;
+    }
+
+    // Inverse kinematics from the previous command (the servo target carries the
+    // contact preload), then bounds: lead over the measurement, joint limits.
+    for (int f = 0; f < nf; ++f) config_.ik.enabled[std::size_t(f)] = out.finger[std::size_t(f)].active;
+    computeContactJacobians(model_, data_);
+    const Status ik_status = solveHandIk(model_, data_, u_, q_cmd_, dt, config_.ik, ik_);
+    Status status = Status::kOk;
+    if (isFailure(ik_status)) out.flags |= kFlagIkFailure;
+    for (int i = 0; i < nq; ++i) {
+      const Scalar lead = config_.max_command_lead;
+      Scalar t = ik_.q_target[i];
+      if (t > q_[i] + lead || t < q_[i] - lead) {
+        t = clamp(t, Scalar(q_[i] - lead), Scalar(q_[i] + lead));
+        out.flags |= kFlagCommandLeadLimited;
+      }
+      t = clamp(t, lower_[i], upper_[i]);
+      if (!isFinite(t)) t = clamp(q_cmd_[i], lower_[i], upper_[i]);
+      out.q_target[i] = t;
+      out.qdot[i] = isFinite(ik_.qdot[i]) ? Scalar(ik_.qdot[i]) : Scalar(0);
+    }
+    q_cmd_ = out.q_target;
+
+    // Monitor and per-finger reports.
+    bool degraded_ik = false;
+    for (int f = 0; f < nf; ++f) {
+      const auto fu = std::size_t(f);
+      FingerOutput<Scalar>& fo = out.finger[fu];
+      fo.ik = ik_.finger[fu];
+      if (fo.active && isFailure(fo.ik.status)) state_[fu].reset();
+      degraded_ik = degraded_ik || fo.ik.status == Status::kDamped || fo.ik.status == Status::kVelocityLimited;
+      monitorFinger(model_.fingers[fu], q_.segment(model_.fingerOffset(f), model_.fingers[fu].numJoints()),
+                    fo.active, fo.ik, config_.monitor, fo.monitor);
+      if (fo.monitor.limit_near) out.flags |= kFlagLimitNear;
+    }
+    if (degraded_ik) out.flags |= kFlagIkDegraded;
+
+    // The most severe status.
+    if (out.flags & kFlagInvalidObjectPose) status = Status::kInvalidObjectPose;
+    else if (out.flags & kFlagInvalidContact) status = Status::kInvalidContact;
+    else if (out.flags & kFlagContactLost) status = Status::kContactLost;
+    else if (out.flags & kFlagJointsOutOfLimits) status = Status::kJointOutOfLimits;
+    else if (out.flags & kFlagIkFailure) status = ik_status;
+    else if (out.flags & kFlagIkDegraded) status = Status::kDamped;
+    out.status = status;
+    return status;
+  }
+
+ private:
+  /// Safe output: keep the previous command (clamped into the limits); zero velocities.
+  Status hold(const Input& in, Output& out, Status s, bool size_error) {
+    const int nq = model_.nq();
+    if (out.q_target.size() != nq) out.q_target.resize(nq);  // only a run-time-sized output can differ
+    if (out.qdot.size() != nq) out.qdot.resize(nq);
+    if (!initialized_) {
+      // Nothing commanded yet: the measured angles if usable, else the neutral pose.
+      const bool q_ok = !size_error && in.q.size() == nq && allFinite(in.q);
+      for (int i = 0; i < nq; ++i) q_cmd_[i] = clamp(q_ok ? Scalar(in.q[i]) : Scalar(0), lower_[i], upper_[i]);
+    }
+    for (int i = 0; i < nq; ++i) out.q_target[i] = clamp(q_cmd_[i], lower_[i], upper_[i]);
+    out.qdot.setZero();
+    for (auto& fo : out.finger) {
+      const bool active = fo.active;
+      fo = FingerOutput<Scalar>();
+      fo.active = s == Status::kNoGrasp ? active : false;
+    }
+    out.residual_force.setZero();
+    out.status = s;
+    return s;
+  }
+
+  const Model& model_;
+  Config config_;
+  HandData<Scalar, Fingers, MaxJoints> data_;
+  HandIkResult<Scalar, Fingers, MaxJoints> ik_;
+  ForcePlan<Scalar, Fingers> plan_;
+  FixedOrDynamicArray<CompositeState<Scalar>, Fingers> state_{};
+  FixedOrDynamicArray<bool, Fingers> was_active_{};
+  typename Model::JointVector q_cmd_, q_, lower_, upper_;
+  BoundedVector<Scalar, Model::kMaxContactRows> u_;
+  Trajectory trajectory_;
+  Scalar last_time_ = Scalar(0);
+  bool initialized_ = false;
+  bool has_trajectory_ = false;
+};
+
+}  // namespace inhand

@@ -1,0 +1,271 @@
+// The hierarchical controller: closed loop on a quasi-static spring grasp
+// (force targets and the paper's trajectories), and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "spring_grasp.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using inhand::Status;
+using namespace inhand_test;
+using Controller = inhand::HierarchicalController<double, 5, 5>;
+
+struct ClosedLoop {
+  inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
+  SpringGrasp grasp{model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5};
+  Controller::Config config{model};
+  std::unique_ptr<Controller> controller;
+  Controller::Input in{model};
+  Controller::Output out{model};
+  double t = 0;
+  const double dt = 0.001;
+
+  explicit ClosedLoop(inhand::ForcePlannerType planner = inhand::ForcePlannerType::kGeneral) {
+    config.planner.type = planner;
+    controller = std::make_unique<Controller>(model, config);
+  }
+  Status cycle() {
+    grasp.measure(in, t);
+    const Status s = controller->step(in, out);
+    grasp.apply(out.q_target);
+    t += dt;
+    return s;
+  }
+  double forceError() const {
+    double worst = 0;
+    for (int f : grasp.fingers) {
+      const auto& fo = out.finger[std::size_t(f)];
+      worst = std::max(worst, std::abs(fo.force_measured - fo.force_target) / fo.force_target);
+    }
+    return worst;
+  }
+};
+
+TEST(ControllerClosedLoop, ReachesForceTargetsAndHoldsThePose) {
+  ClosedLoop loop;
+  for (int k = 0; k < 3000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
+  EXPECT_LT(loop.forceError(), 0.02);
+  EXPECT_LT(loop.out.residual_force.norm(), 0.01);
+  const auto& hold = loop.controller->trajectory().evaluate(loop.t);
+  EXPECT_LT((loop.grasp.object.translation - hold.pose.translation).norm(), 0.2e-3);
+  EXPECT_LT(inhand::logSO3<double>(loop.grasp.object.rotation * hold.pose.rotation.transpose()).norm(), 0.005);
+}
+
+TEST(ControllerClosedLoop, FollowsThePapersTranslation) {
+  ClosedLoop loop;
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  const inhand::Pose<double> start = loop.grasp.object;
+  const auto traj = inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
+  loop.controller->setTrajectory(traj);
+  double worst_p = 0, worst_r = 0, worst_f = 0;
+  while (loop.t < traj.startTime() + traj.duration() + 0.5) {
+    ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const auto want = traj.evaluate(loop.t);
+    worst_p = std::max(worst_p, (loop.grasp.object.translation - want.pose.translation).norm());
+    worst_r = std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+    worst_f = std::max(worst_f, loop.forceError());
+  }
+  EXPECT_LT(worst_p, 0.2e-3);
+  EXPECT_LT(worst_r, 0.005);
+  EXPECT_LT(loop.forceError(), 0.02);
+  RecordProperty("worst_position_error_m", std::to_string(worst_p));
+}
+
+TEST(ControllerClosedLoop, FollowsThePapersRotation) {
+  ClosedLoop loop;
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  const inhand::Pose<double> start = loop.grasp.object;
+  const auto traj = inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2,
+                                                    1.0, 0.5);
+  loop.controller->setTrajectory(traj);
+  double worst_p = 0, worst_r = 0;
+  while (loop.t < traj.startTime() + traj.duration() + 0.5) {
+    ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const auto want = traj.evaluate(loop.t);
+    worst_p = std::max(worst_p, (loop.grasp.object.translation - want.pose.translation).norm());
+    worst_r = std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+  }
+  EXPECT_LT(worst_p, 0.2e-3);
+  EXPECT_LT(worst_r, 0.005);
+  EXPECT_LT(loop.forceError(), 0.02);
+}
+
+// ---------------------------------------------------------------------------
+// Bad input: a safe output and a status that names the problem.
+
+class ControllerBadInput : public ::testing::Test {
+ protected:
+  ClosedLoop loop;
+  void SetUp() override {
+    for (int k = 0; k < 200; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  }
+  Status stepWith(const std::function<void(Controller::Input&)>& corrupt) {
+    loop.grasp.measure(loop.in, loop.t);
+    corrupt(loop.in);
+    const Status s = loop.controller->step(loop.in, loop.out);
+    loop.t += loop.dt;
+    expectSafe();
+    return s;
+  }
+  void expectSafe() const {
+    const auto lo = loop.model.lowerLimits(), hi = loop.model.upperLimits();
+    ASSERT_EQ(loop.out.q_target.size(), loop.model.nq());
+    for (int i = 0; i < loop.model.nq(); ++i) {
+      ASSERT_TRUE(std::isfinite(loop.out.q_target[i]));
+      ASSERT_TRUE(std::isfinite(loop.out.qdot[i]));
+      ASSERT_GE(loop.out.q_target[i], lo[i]);
+      ASSERT_LE(loop.out.q_target[i], hi[i]);
+    }
+    for (const auto& f : loop.out.finger) {
+      ASSERT_TRUE(f.velocity.total.allFinite());
+      ASSERT_TRUE(std::isfinite(f.force_target));
+    }
+  }
+};
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST_F(ControllerBadInput, NonFiniteJointsHoldTheCommand) {
+  const Eigen::VectorXd before = loop.out.q_target;
+  EXPECT_EQ(stepWith([](auto& in) { in.q[3] = kNaN; }), Status::kNonFiniteInput);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagNonFiniteJoints);
+  EXPECT_EQ(loop.out.q_target, before);
+  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = kInf; }), Status::kNonFiniteInput);
+}
+
+TEST_F(ControllerBadInput, JointsPastTheirLimitsAreClamped) {
+  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = 5.0; }), Status::kJointOutOfLimits);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
+}
+
+TEST_F(ControllerBadInput, BadTimeStepsHold) {
+  const Eigen::VectorXd before = loop.out.q_target;
+  const double last_valid = loop.t - loop.dt;
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid - 0.01; }), Status::kInvalidTimeStep);  // backwards
+  EXPECT_EQ(loop.out.q_target, before);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid; }), Status::kInvalidTimeStep);  // dt = 0
+  EXPECT_EQ(stepWith([](auto& in) { in.time = kNaN; }), Status::kInvalidTimeStep);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = loop.t + 10.0; }), Status::kInvalidTimeStep);  // huge
+  loop.t += 10.0;  // the controller re-anchored at the huge time: the next regular cycle works
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+}
+
+TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.x() = kNaN; }), Status::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation(0, 0) = 3.0; }), Status::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation = -in.object_pose.rotation; }),
+            Status::kInvalidObjectPose);  // det = -1
+  EXPECT_TRUE(loop.out.finger[0].active) << "force control goes on";
+  EXPECT_GT(loop.out.finger[4].force_target, 0.0);
+}
+
+TEST_F(ControllerBadInput, ContactLossAndReappearance) {
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[1].valid = false; }), Status::kContactLost);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagContactLost);
+  EXPECT_FALSE(loop.out.finger[1].active);
+  EXPECT_EQ(loop.out.finger[1].force_integral, 0.0);
+  EXPECT_EQ(loop.out.qdot.segment(loop.model.fingerOffset(1), 4).cwiseAbs().maxCoeff(), 0.0);
+  const Status back = stepWith([](auto&) {});
+  EXPECT_TRUE(inhand::isUsable(back));
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagContactAcquired);
+  EXPECT_TRUE(loop.out.finger[1].active);
+}
+
+TEST_F(ControllerBadInput, BadContactMeasurementsAreRejected) {
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.y() = kNaN; }), Status::kInvalidContact);
+  EXPECT_FALSE(loop.out.finger[0].active);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].normal.setZero(); }), Status::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = kInf; }), Status::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), Status::kInvalidContact);  // absurd
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));  // noise: used as 0
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagNegativeForce);
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].normal *= 3.0; })));
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagNonUnitNormal);
+}
+
+TEST_F(ControllerBadInput, FewerThanTwoContactsIsNoGrasp) {
+  const Eigen::VectorXd before = loop.out.q_target;
+  EXPECT_EQ(stepWith([](auto& in) {
+              for (int f : {0, 1, 2}) in.contact[std::size_t(f)].valid = false;
+            }),
+            Status::kNoGrasp);
+  EXPECT_EQ(loop.out.q_target, before);
+  EXPECT_EQ(stepWith([](auto& in) {
+              for (auto& c : in.contact) c.valid = false;
+            }),
+            Status::kNoGrasp);
+}
+
+TEST(ControllerBadInput2, FirstStepWithGarbageStillGivesAnInLimitCommand) {
+  const auto model = inhand::shadowHand<double>();
+  Controller c(model, Controller::Config(model));
+  Controller::Input in(model);
+  Controller::Output out(model);
+  in.q.setConstant(kNaN);
+  EXPECT_EQ(c.step(in, out), Status::kNonFiniteInput);
+  EXPECT_EQ(out.q_target, model.neutralConfiguration());
+  Controller::Input wrong(model);
+  wrong.q.resize(3);
+  EXPECT_EQ(c.step(wrong, out), Status::kSizeMismatch);
+  EXPECT_TRUE(out.q_target.allFinite());
+}
+
+// >= 100 000 random inputs, including NaN, Inf, huge and degenerate values:
+// the output is always finite, inside the joint limits, with a status.
+TEST(ControllerFuzz, RandomInputsGiveFiniteInLimitOutputs) {
+  const auto model = inhand::shadowHand<double>();
+  Controller c(model, Controller::Config(model));
+  Controller::Input in(model);
+  Controller::Output out(model);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double specials[] = {kNaN, kInf, -kInf, 1e300, -1e300, 0.0, 1e-300, -0.0};
+  auto value = [&](double typical) {
+    const double r = u(rng);
+    if (r < 0.03) return specials[std::size_t(u(rng) * 8) % 8];
+    if (r < 0.06) return typical * 1e6 * (u(rng) - 0.5);
+    return typical * (2 * u(rng) - 1);
+  };
+  const auto lo = model.lowerLimits(), hi = model.upperLimits();
+  double time = 0;
+  int statuses[32] = {};
+  for (int k = 0; k < 100000; ++k) {
+    for (int i = 0; i < model.nq(); ++i) in.q[i] = u(rng) < 0.9 ? lo[i] + (hi[i] - lo[i]) * u(rng) : value(3.0);
+    for (auto& ct : in.contact) {
+      ct.valid = u(rng) < 0.8;
+      ct.point = Eigen::Vector3d(value(0.1), value(0.1), value(0.2));
+      ct.normal = u(rng) < 0.1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(value(1), value(1), value(1));
+      ct.force = value(3.0);
+    }
+    in.object_pose.translation = Eigen::Vector3d(value(0.1), value(0.1), value(0.2));
+    in.object_pose.rotation = u(rng) < 0.8 ? inhand::expSO3<double>(Eigen::Vector3d(value(3), value(3), value(3)))
+                                           : Eigen::Matrix3d::Random() * value(2);
+    const double r = u(rng);
+    time = r < 0.9 ? time + 0.001 : (r < 0.95 ? value(1.0) : time + value(0.1));
+    in.time = time;
+    const Status s = c.step(in, out);
+    ++statuses[(static_cast<int>(s) + 16) & 31];
+    ASSERT_EQ(s, out.status);
+    for (int i = 0; i < model.nq(); ++i) {
+      ASSERT_TRUE(std::isfinite(out.q_target[i])) << "cycle " << k;
+      ASSERT_TRUE(std::isfinite(out.qdot[i])) << "cycle " << k;
+      ASSERT_GE(out.q_target[i], lo[i]) << "cycle " << k;
+      ASSERT_LE(out.q_target[i], hi[i]) << "cycle " << k;
+    }
+    for (const auto& f : out.finger) {
+      ASSERT_TRUE(f.velocity.total.allFinite()) << "cycle " << k;
+      ASSERT_TRUE(std::isfinite(f.force_target)) << "cycle " << k;
+    }
+  }
+  int kinds = 0;
+  for (int n : statuses) kinds += n > 0;
+  EXPECT_GE(kinds, 5) << "the fuzzer should reach many different statuses";
+}
+
+}  // namespace
