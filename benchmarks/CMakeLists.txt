@@ -1,6 +1,6 @@
 find_package(benchmark CONFIG REQUIRED)
 
-foreach(name kinematics ik)
+foreach(name kinematics ik controller)
   add_executable(bench_${name} bench_${name}.cpp)
   target_link_libraries(bench_${name} PRIVATE inhand_dev_flags benchmark::benchmark)
   if(INHAND_BUILD_TESTS)
@@ -9,3 +9,7 @@ foreach(name kinematics ik)
     set_tests_properties(benchmark_smoke.${name} PROPERTIES LABELS benchmark_smoke)
   endif()
 endforeach()
+# The controller benchmark replays inputs recorded on the tests' spring grasp.
+find_package(GTest CONFIG REQUIRED)
+target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_controller PRIVATE GTest::gtest)

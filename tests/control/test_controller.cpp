@@ -95,6 +95,51 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   EXPECT_LT(loop.forceError(), 0.02);
 }
 
+// The same controller template in float and run-time sized, on the same grasp.
+template <typename Scalar, int F, int M>
+void closedLoopHold(double* force_error, double* position_error) {
+  using C = inhand::HierarchicalController<Scalar, F, M>;
+  const auto model_d = inhand::shadowHand<double>();
+  const auto model = inhand::shadowHand<double>().resized<F, M>().template cast<Scalar>();
+  SpringGrasp grasp(model_d, shadowGraspPose(model_d), {0, 1, 2, 4}, 0.5);
+  typename C::Config config(model);
+  config.planner.type = inhand::ForcePlannerType::kGeneral;
+  C controller(model, config);
+  Controller::Input in_d(model_d);
+  typename C::Input in(model);
+  typename C::Output out(model);
+  for (int k = 0; k < 3000; ++k) {
+    grasp.measure(in_d, 0.001 * k);
+    in.q = in_d.q.cast<Scalar>();
+    for (std::size_t f = 0; f < 5; ++f) {
+      in.contact[f].valid = in_d.contact[f].valid;
+      in.contact[f].point = in_d.contact[f].point.cast<Scalar>();
+      in.contact[f].normal = in_d.contact[f].normal.cast<Scalar>();
+      in.contact[f].force = Scalar(in_d.contact[f].force);
+    }
+    in.object_pose = in_d.object_pose.cast<Scalar>();
+    in.time = Scalar(in_d.time);
+    ASSERT_TRUE(inhand::isUsable(controller.step(in, out)));
+    grasp.apply(out.q_target.template cast<double>());
+  }
+  *force_error = 0;
+  for (int f : grasp.fingers) {
+    const auto& fo = out.finger[std::size_t(f)];
+    *force_error = std::max(*force_error, std::abs(double(fo.force_measured - fo.force_target) / double(fo.force_target)));
+  }
+  *position_error = (grasp.object.translation - controller.trajectory().evaluate(Scalar(3)).pose.translation.template cast<double>()).norm();
+}
+
+TEST(ControllerClosedLoop, FloatAndRuntimeSizedControllersHoldToo) {
+  double fe = 1, pe = 1;
+  closedLoopHold<float, 5, 5>(&fe, &pe);
+  EXPECT_LT(fe, 0.02);
+  EXPECT_LT(pe, 0.2e-3);
+  closedLoopHold<double, inhand::Dynamic, inhand::Dynamic>(&fe, &pe);
+  EXPECT_LT(fe, 0.02);
+  EXPECT_LT(pe, 0.2e-3);
+}
+
 // ---------------------------------------------------------------------------
 // Bad input: a safe output and a status that names the problem.
 

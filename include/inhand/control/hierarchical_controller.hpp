@@ -159,7 +159,7 @@ class HierarchicalController {
   /// trajectory (the next valid object pose is then held).
   void reset() {
     for (auto& s : state_) s.reset();
-    for (auto& a : was_active_) a = false;
+    for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     initialized_ = false;
     has_trajectory_ = false;
   }

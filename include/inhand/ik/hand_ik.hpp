@@ -26,7 +26,7 @@ struct HandIkParameters {
       enabled.resize(model.fingers.size());
     }
     for (auto& w : task_weights) w.setOnes();
-    for (auto& e : enabled) e = true;
+    for (std::size_t f = 0; f < enabled.size(); ++f) enabled[f] = true;  // (std::vector<bool> for run-time sizes)
   }
 };
 
