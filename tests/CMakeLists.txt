@@ -24,6 +24,12 @@ inhand_add_test(test_kdl_crosscheck ik/test_kdl_crosscheck.cpp)
 target_include_directories(test_kdl_crosscheck SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
 
+# Simbody harness: kinematics cross-check and contact sensing (label sim).
+if(TARGET inhand_sim)
+  inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp)
+  target_link_libraries(test_sim PRIVATE inhand_sim)
+endif()
+
 # Separate program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions, so
 # it must not share a binary with translation units built without it.
 inhand_add_test(test_no_allocation kinematics/test_no_allocation.cpp)

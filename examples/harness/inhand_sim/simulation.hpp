@@ -1,0 +1,129 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The Simbody harness: the Shadow hand built from the same inhand model data,
+/// an object, compliant contact with friction, joint position servos,
+/// freeze/unfreeze of the object and contact sensing. Example/test code only:
+/// the inhand headers never depend on Simbody.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <inhand/inhand.hpp>
+
+namespace inhand_sim {
+
+/// Object shapes of the paper (sphere, cylinder, box) plus an ellipsoid.
+enum class ObjectShape { kSphere, kCylinder, kBox, kEllipsoid };
+
+/// Name of a shape ("sphere", "cylinder", "box", "ellipsoid").
+const char* toString(ObjectShape s);
+
+/// The object. Defaults are the paper's: sphere r = 2.5 cm; cylinder r = 1.4 cm,
+/// h = 9 cm; box 6 x 4 x 21 cm; ellipsoid semi-axes 2.0 x 2.5 x 3.5 cm (ours).
+struct ObjectParams {
+  ObjectShape shape = ObjectShape::kCylinder;
+  double radius = -1;                       ///< Sphere/cylinder radius [m]; < 0: the shape's default.
+  double height = 0.09;                     ///< Cylinder height [m] (axis along z of the object).
+  Eigen::Vector3d box_size{0.06, 0.04, 0.21};        ///< Box edge lengths [m].
+  Eigen::Vector3d semi_axes{0.020, 0.025, 0.035};    ///< Ellipsoid semi-axes [m].
+  double mass = 0.05;                       ///< [kg].
+  double mesh_edge = 0.002;                 ///< Target triangle edge of meshed shapes [m].
+  inhand::Pose<double> pose;                ///< Initial pose in the palm frame.
+  /// Effective radius of the shape's default (for sphere/cylinder).
+  double effectiveRadius() const;
+};
+
+/// Compliant contact (Hunt-Crossley / elastic foundation) with Stribeck-like
+/// smoothed friction.
+struct ContactParams {
+  double stiffness = 1e6;        ///< Contact material stiffness [Pa] (Hertz / elastic foundation).
+  double dissipation = 0.5;      ///< Hunt-Crossley dissipation [s/m].
+  double static_friction = 1.0;  ///< mu_s.
+  double dynamic_friction = 0.8; ///< mu_d.
+  double viscous_friction = 0.0; ///< mu_v [s/m].
+  double transition_velocity = 1e-3;  ///< Below this slip speed friction is smoothed [m/s].
+  double mesh_layer = 0.002;     ///< Elastic-foundation layer thickness of meshed objects [m].
+};
+
+/// Joint position servos: a spring-damper per joint toward its target.
+struct ServoParams {
+  double kp = 2.0;   ///< [N m / rad].
+  double kd = 0.03;  ///< [N m s / rad].
+};
+
+/// Everything the harness needs.
+struct SimConfig {
+  ObjectParams object;
+  ContactParams contact;
+  ServoParams servo;
+  bool gravity = true;                         ///< Gravity on/off.
+  Eigen::Vector3d gravity_vector{0, 0, -9.81}; ///< In the palm frame [m/s^2] (fingers point +z).
+  double accuracy = 1e-2;                      ///< CPodes (BDF, Newton) accuracy.
+  double max_step = 1e-3;                      ///< Largest integrator step [s].
+  bool with_object = true;                     ///< Build the object (off: the hand alone).
+};
+
+/// What the simulation knows about one fingertip's contact with the object.
+struct ContactReading {
+  bool in_contact = false;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();         ///< Contact point, palm frame [m].
+  Eigen::Vector3d point_local = Eigen::Vector3d::Zero();   ///< Same, in the distal link frame.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();        ///< Unit, fingertip into the object.
+  double normal_force = 0;                                  ///< Force on the object along normal [N].
+  Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();  ///< Rest of the force on the object [N].
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();          ///< Total force of the finger on the object [N].
+};
+
+/// The simulated hand and object (pimpl: Simbody stays out of this header).
+class HandSimulation {
+ public:
+  using Model = inhand::ShadowHandModel<double>;
+
+  /// Builds the system; @p model must outlive the simulation.
+  HandSimulation(const Model& model, const SimConfig& config);
+  ~HandSimulation();
+  HandSimulation(const HandSimulation&) = delete;
+  HandSimulation& operator=(const HandSimulation&) = delete;
+
+  /// Sets the joint angles (and zero velocities) directly, and the servo targets to them.
+  void setJointAngles(const Eigen::VectorXd& q);
+  /// Sets the servo targets (q order) [rad].
+  void setJointTargets(const Eigen::VectorXd& q_target);
+  /// Freezes the object at its current pose (it does not move under contact forces).
+  void freezeObject();
+  /// Releases a frozen object.
+  void unfreezeObject();
+  /// Whether the object is frozen.
+  bool objectFrozen() const;
+  /// Integrates to absolute time @p t [s].
+  void advanceTo(double t);
+  /// Current time [s].
+  double time() const;
+
+  /// Joint angles [rad] and velocities [rad/s], q order.
+  Eigen::VectorXd jointAngles() const;
+  Eigen::VectorXd jointVelocities() const;
+  /// Object pose in the palm frame, and its twist (linear velocity of its origin, angular velocity).
+  inhand::Pose<double> objectPose() const;
+  Eigen::Matrix<double, 6, 1> objectTwist() const;
+  /// Per-finger contact readings (true values, no noise).
+  std::vector<ContactReading> contacts() const;
+  /// Summed force of all fingertips on the object [N], palm frame.
+  Eigen::Vector3d totalContactForce() const;
+
+  /// Pose of the child link of joint @p joint of finger @p finger (Simbody's body transform).
+  inhand::Pose<double> linkPose(int finger, int joint) const;
+  /// Simbody's station Jacobian (3 x nq, hand joints only) of a point fixed on the
+  /// distal link of @p finger, given in that link's frame.
+  Eigen::MatrixXd stationJacobian(int finger, const Eigen::Vector3d& point_local) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace inhand_sim

@@ -1,0 +1,319 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+#include "inhand_sim/simulation.hpp"
+
+#include <stdexcept>
+
+#include <Simbody.h>
+
+namespace inhand_sim {
+
+using namespace SimTK;
+
+const char* toString(ObjectShape s) {
+  switch (s) {
+    case ObjectShape::kSphere: return "sphere";
+    case ObjectShape::kCylinder: return "cylinder";
+    case ObjectShape::kBox: return "box";
+    case ObjectShape::kEllipsoid: return "ellipsoid";
+  }
+  return "unknown";
+}
+
+double ObjectParams::effectiveRadius() const {
+  if (radius > 0) return radius;
+  return shape == ObjectShape::kSphere ? 0.025 : 0.014;
+}
+
+namespace {
+
+Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d toEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Rotation toRotation(const Eigen::Matrix3d& r) {
+  Mat33 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
+  return Rotation(m, true);
+}
+Transform toTransform(const inhand::Pose<double>& p) { return Transform(toRotation(p.rotation), toVec3(p.translation)); }
+inhand::Pose<double> toPose(const Transform& x) {
+  inhand::Pose<double> p;
+  const Mat33& m = x.R().asMat33();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) p.rotation(i, j) = m(i, j);
+  p.translation = toEigen(x.p());
+  return p;
+}
+
+}  // namespace
+
+struct HandSimulation::Impl {
+  const Model& model;
+  SimConfig config;
+  MultibodySystem system;
+  SimbodyMatterSubsystem matter{system};
+  GeneralForceSubsystem forces{system};
+  ContactTrackerSubsystem tracker{system};
+  CompliantContactSubsystem contact{system, tracker};
+  std::vector<MobilizedBody> joint_body;        // q order
+  std::vector<Force::MobilityLinearSpring> spring;  // q order
+  std::vector<std::vector<int>> finger_joint;   // finger -> q indices
+  std::vector<ContactSurfaceIndex> tip_surface; // finger -> fingertip surface
+  MobilizedBody::Free object;
+  bool has_object = false;
+  bool frozen = false;
+  State state;
+  std::unique_ptr<CPodesIntegrator> integrator;
+
+  Impl(const Model& m, const SimConfig& c) : model(m), config(c) {
+    if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
+    contact.setTransitionVelocity(c.contact.transition_velocity);
+    if (c.gravity) Force::UniformGravity(forces, matter, toVec3(c.gravity_vector));
+    const ContactMaterial material(c.contact.stiffness, c.contact.dissipation, c.contact.static_friction,
+                                   c.contact.dynamic_friction, c.contact.viscous_friction);
+    const ContactCliqueId hand_clique = ContactSurface::createNewContactClique();
+
+    // The hand: one Pin per joint. inhand: child = parent * origin * Rot(axis, q).
+    // Simbody Pin turns about the common z of F and M: X_PF = origin * R_a,
+    // X_BM = R_a with R_a's z along the axis, so X_PB = origin * Rot(axis, q).
+    finger_joint.resize(std::size_t(m.numFingers()));
+    for (int f = 0; f < m.numFingers(); ++f) {
+      const auto& chain = m.fingers[std::size_t(f)];
+      MobilizedBody parent = matter.Ground();
+      for (int j = 0; j < chain.numJoints(); ++j) {
+        const auto& jt = chain.joints[std::size_t(j)];
+        const double mass = jt.link_mass > 0 ? jt.link_mass : 0.005;
+        Body::Rigid body(MassProperties(mass, Vec3(0), UnitInertia::sphere(0.01)));
+        if (j + 1 == chain.numJoints()) {
+          body.addContactSurface(Transform(toVec3(chain.fingertip.center)),
+                                 ContactSurface(ContactGeometry::Sphere(chain.fingertip.radius), material)
+                                     .joinClique(hand_clique));
+        }
+        const Rotation r_a(UnitVec3(toVec3(jt.axis)), ZAxis);
+        const Transform x_pf = toTransform(jt.origin) * Transform(r_a);
+        MobilizedBody::Pin pin(parent, x_pf, body, Transform(r_a));
+        pin.setDefaultQ(0);
+        finger_joint[std::size_t(f)].push_back(int(joint_body.size()));
+        joint_body.push_back(pin);
+        spring.emplace_back(forces, pin, MobilizerQIndex(0), c.servo.kp, 0.0);
+        Force::MobilityLinearDamper(forces, pin, MobilizerUIndex(0), c.servo.kd);
+        parent = pin;
+      }
+    }
+    if (c.with_object) addObject(material);
+    state = system.realizeTopology();
+    system.realizeModel(state);
+    // Fingertip surfaces, for telling contacts apart.
+    for (int f = 0; f < m.numFingers(); ++f) {
+      const MobilizedBody& distal = joint_body[std::size_t(finger_joint[std::size_t(f)].back())];
+      tip_surface.push_back(tracker.getContactSurfaceIndex(distal.getMobilizedBodyIndex(), 0));
+    }
+    system.realize(state, Stage::Position);
+    resetIntegrator();
+  }
+
+  void addObject(const ContactMaterial& material) {
+    const ObjectParams& o = config.object;
+    Body::Rigid body;
+    const double m = o.mass;
+    const double r = o.effectiveRadius();
+    switch (o.shape) {
+      case ObjectShape::kSphere:
+        body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::sphere(r)));
+        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Sphere(r), material));
+        break;
+      case ObjectShape::kEllipsoid: {
+        const Vec3 a = toVec3(o.semi_axes);
+        body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::ellipsoid(a)));
+        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Ellipsoid(a), material));
+        break;
+      }
+      case ObjectShape::kCylinder: {
+        const double half = o.height / 2;
+        body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::cylinderAlongZ(r, half)));
+        // createCylinderMesh: resolution n gives ~edge length r / n around and along.
+        const int res = std::max(1, int(std::ceil(r / o.mesh_edge)));
+        const PolygonalMesh mesh = PolygonalMesh::createCylinderMesh(ZAxis, r, half, res);
+        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
+                                                           config.contact.mesh_layer));
+        break;
+      }
+      case ObjectShape::kBox: {
+        const Vec3 h = toVec3(o.box_size / 2);
+        body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::brick(h)));
+        const int res = std::max(1, int(std::ceil(std::min(h[0], std::min(h[1], h[2])) / o.mesh_edge)));
+        const PolygonalMesh mesh = PolygonalMesh::createBrickMesh(h, res);
+        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
+                                                           config.contact.mesh_layer));
+        break;
+      }
+    }
+    object = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
+    object.setDefaultTransform(toTransform(o.pose));
+    has_object = true;
+  }
+
+  void resetIntegrator() {
+    integrator = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+    integrator->setAccuracy(config.accuracy);
+    integrator->setAllowInterpolation(false);
+    integrator->setMaximumStepSize(config.max_step);
+    integrator->initialize(state);
+  }
+  /// The integrator's state, to be modified; call changed() after.
+  State& editState() {
+    state = integrator->getState();
+    return state;
+  }
+  /// Restarts the integrator from the edited state (continuous variables kept;
+  /// only the integrator's step history is lost).
+  void changed() {
+    system.realize(state, Stage::Position);
+    resetIntegrator();
+  }
+  const State& current() const { return integrator->getState(); }
+};
+
+HandSimulation::HandSimulation(const Model& model, const SimConfig& config)
+    : impl_(std::make_unique<Impl>(model, config)) {}
+HandSimulation::~HandSimulation() = default;
+
+void HandSimulation::setJointAngles(const Eigen::VectorXd& q) {
+  State& s = impl_->editState();
+  for (std::size_t i = 0; i < impl_->joint_body.size(); ++i) {
+    impl_->joint_body[i].setOneQ(s, 0, q[Eigen::Index(i)]);
+    impl_->joint_body[i].setOneU(s, 0, 0.0);
+    impl_->spring[i].setQZero(s, q[Eigen::Index(i)]);
+  }
+  impl_->changed();
+}
+
+void HandSimulation::setJointTargets(const Eigen::VectorXd& q_target) {
+  State& s = impl_->editState();
+  for (std::size_t i = 0; i < impl_->spring.size(); ++i) impl_->spring[i].setQZero(s, q_target[Eigen::Index(i)]);
+  impl_->changed();
+}
+
+void HandSimulation::freezeObject() {
+  if (!impl_->has_object) return;
+  State& s = impl_->editState();
+  impl_->object.lock(s, Motion::Position);
+  impl_->frozen = true;
+  impl_->changed();
+}
+
+void HandSimulation::unfreezeObject() {
+  if (!impl_->has_object) return;
+  State& s = impl_->editState();
+  impl_->object.unlock(s);
+  impl_->frozen = false;
+  impl_->changed();
+}
+
+bool HandSimulation::objectFrozen() const { return impl_->frozen; }
+
+void HandSimulation::advanceTo(double t) {
+  // stepTo() also returns at the start of a continuous interval (right after
+  // initialize) and at events: step until the time is reached.
+  for (int guard = 0; guard < 1000000 && impl_->integrator->getTime() < t; ++guard) {
+    const Integrator::SuccessfulStepStatus s = impl_->integrator->stepTo(t);
+    if (s == Integrator::EndOfSimulation) break;
+  }
+  impl_->state = impl_->integrator->getState();
+}
+
+double HandSimulation::time() const { return impl_->current().getTime(); }
+
+Eigen::VectorXd HandSimulation::jointAngles() const {
+  Eigen::VectorXd q(Eigen::Index(impl_->joint_body.size()));
+  for (std::size_t i = 0; i < impl_->joint_body.size(); ++i)
+    q[Eigen::Index(i)] = impl_->joint_body[i].getOneQ(impl_->current(), 0);
+  return q;
+}
+
+Eigen::VectorXd HandSimulation::jointVelocities() const {
+  Eigen::VectorXd u(Eigen::Index(impl_->joint_body.size()));
+  for (std::size_t i = 0; i < impl_->joint_body.size(); ++i)
+    u[Eigen::Index(i)] = impl_->joint_body[i].getOneU(impl_->current(), 0);
+  return u;
+}
+
+inhand::Pose<double> HandSimulation::objectPose() const {
+  if (!impl_->has_object) return {};
+  return toPose(impl_->object.getBodyTransform(impl_->current()));
+}
+
+Eigen::Matrix<double, 6, 1> HandSimulation::objectTwist() const {
+  Eigen::Matrix<double, 6, 1> t = Eigen::Matrix<double, 6, 1>::Zero();
+  if (!impl_->has_object) return t;
+  const State& s = impl_->current();
+  impl_->system.realize(s, Stage::Velocity);
+  t.head<3>() = toEigen(impl_->object.getBodyOriginVelocity(s));
+  t.tail<3>() = toEigen(impl_->object.getBodyAngularVelocity(s));
+  return t;
+}
+
+std::vector<ContactReading> HandSimulation::contacts() const {
+  std::vector<ContactReading> out(std::size_t(impl_->model.numFingers()));
+  if (!impl_->has_object) return out;
+  const State& s = impl_->current();
+  impl_->system.realize(s, Stage::Dynamics);
+  const ContactSnapshot& snapshot = impl_->tracker.getActiveContacts(s);
+  const int n = impl_->contact.getNumContactForces(s);
+  for (int i = 0; i < n; ++i) {
+    const ContactForce& cf = impl_->contact.getContactForce(s, i);
+    const Contact& c = snapshot.getContactById(cf.getContactId());
+    for (std::size_t f = 0; f < out.size(); ++f) {
+      const ContactSurfaceIndex tip = impl_->tip_surface[f];
+      if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
+      // Force on surface 2; the object's share is that or its opposite.
+      const Vec3 f2 = cf.getForceOnSurface2()[1];
+      const Vec3 on_object = c.getSurface2() == tip ? Vec3(-f2) : f2;
+      ContactReading& r = out[f];
+      r.in_contact = true;
+      r.force += toEigen(on_object);
+      r.point = toEigen(cf.getContactPoint());  // one contact per fingertip-object pair
+    }
+  }
+  for (std::size_t f = 0; f < out.size(); ++f) {
+    ContactReading& r = out[f];
+    if (!r.in_contact) continue;
+    const auto& chain = impl_->model.fingers[f];
+    const MobilizedBody& distal = impl_->joint_body[std::size_t(impl_->finger_joint[f].back())];
+    const Transform x = distal.getBodyTransform(s);
+    r.point_local = toEigen(~x * toVec3(r.point));
+    // Normal: from the fingertip sphere centre through the contact point.
+    const Eigen::Vector3d centre = toEigen(x * toVec3(chain.fingertip.center));
+    r.normal = (r.point - centre).normalized();
+    r.normal_force = r.force.dot(r.normal);
+    r.tangential_force = r.force - r.normal_force * r.normal;
+  }
+  return out;
+}
+
+Eigen::Vector3d HandSimulation::totalContactForce() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& c : contacts()) sum += c.force;
+  return sum;
+}
+
+inhand::Pose<double> HandSimulation::linkPose(int finger, int joint) const {
+  const MobilizedBody& b =
+      impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)][std::size_t(joint)])];
+  return toPose(b.getBodyTransform(impl_->current()));
+}
+
+Eigen::MatrixXd HandSimulation::stationJacobian(int finger, const Eigen::Vector3d& point_local) const {
+  const State& s = impl_->current();
+  impl_->system.realize(s, Stage::Position);
+  const MobilizedBody& distal = impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)].back())];
+  Matrix js;
+  impl_->matter.calcStationJacobian(s, distal.getMobilizedBodyIndex(), toVec3(point_local), js);
+  Eigen::MatrixXd out(3, Eigen::Index(impl_->joint_body.size()));
+  for (std::size_t i = 0; i < impl_->joint_body.size(); ++i) {
+    const int u = impl_->joint_body[i].getFirstUIndex(s);
+    for (int r = 0; r < 3; ++r) out(r, Eigen::Index(i)) = js(r, u);
+  }
+  return out;
+}
+
+}  // namespace inhand_sim

@@ -1,0 +1,77 @@
+// The harness's contact sensing and freezing, on a sphere pressed against the
+// first finger's pad.
+#include <gtest/gtest.h>
+
+#include "inhand_sim/simulation.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace inhand_test;
+
+/// Neutral hand (fingers straight up, pads facing -y); a 2.5 cm sphere
+/// touching the FF pad sphere with @p penetration.
+inhand_sim::SimConfig sphereOnFirstFinger(double penetration) {
+  const auto model = inhand::shadowHand<double>();
+  inhand::HandData<double, 5, 5> data(model);
+  EXPECT_EQ(inhand::forwardKinematics(model, data, model.neutralConfiguration()), inhand::Status::kOk);
+  const auto& tip = model.fingers[0].fingertip;
+  const Eigen::Vector3d centre = data.finger[0].link.back().act(tip.center);
+  inhand_sim::SimConfig config;
+  config.gravity = false;
+  config.object.shape = inhand_sim::ObjectShape::kSphere;
+  config.object.pose.translation = centre - Eigen::Vector3d::UnitY() * (tip.radius + 0.025 - penetration);
+  return config;
+}
+
+TEST(SimbodyContact, SensedPointNormalAndForceOfASpherePair) {
+  const auto model = inhand::shadowHand<double>();
+  const auto config = sphereOnFirstFinger(0.5e-3);
+  inhand_sim::HandSimulation sim(model, config);
+  sim.setJointAngles(model.neutralConfiguration());
+  sim.freezeObject();
+  sim.advanceTo(0.05);
+  const auto contacts = sim.contacts();
+  ASSERT_TRUE(contacts[0].in_contact);
+  for (int f = 1; f < 5; ++f) EXPECT_FALSE(contacts[std::size_t(f)].in_contact) << f;
+  const auto& c = contacts[0];
+  // Normal: from the fingertip into the object, here -y.
+  EXPECT_LT((c.normal - Eigen::Vector3d(0, -1, 0)).norm(), 2e-2);
+  EXPECT_GT(c.normal_force, 0.0);
+  // The point lies on both surfaces within the deformation (0.5 mm).
+  inhand::HandData<double, 5, 5> data(model);
+  ASSERT_EQ(inhand::forwardKinematics(model, data, sim.jointAngles()), inhand::Status::kOk);
+  const Eigen::Vector3d tip_centre = data.finger[0].link.back().act(model.fingers[0].fingertip.center);
+  EXPECT_NEAR((c.point - tip_centre).norm(), model.fingers[0].fingertip.radius, 0.6e-3);
+  EXPECT_NEAR((c.point - sim.objectPose().translation).norm(), 0.025, 0.6e-3);
+  EXPECT_LT((c.point_local - data.finger[0].link.back().actInverse(c.point)).norm(), 1e-9);
+  // The normal force is the force along the normal; the rest is tangential.
+  EXPECT_NEAR(c.normal_force, c.force.dot(c.normal), 1e-12);
+  EXPECT_LT((c.force - c.normal_force * c.normal - c.tangential_force).norm(), 1e-12);
+  EXPECT_LT((sim.totalContactForce() - c.force).norm(), 1e-12);
+}
+
+TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
+  const auto model = inhand::shadowHand<double>();
+  const auto config = sphereOnFirstFinger(1e-3);
+  inhand_sim::HandSimulation sim(model, config);
+  sim.setJointAngles(model.neutralConfiguration());
+  sim.freezeObject();
+  EXPECT_TRUE(sim.objectFrozen());
+  const auto before = sim.objectPose();
+  sim.advanceTo(0.2);
+  EXPECT_GT(sim.contacts()[0].normal_force, 0.0) << "the finger pushes";
+  EXPECT_EQ(sim.objectPose().translation, before.translation);
+  EXPECT_EQ(sim.objectPose().rotation, before.rotation);
+  sim.unfreezeObject();
+  EXPECT_FALSE(sim.objectFrozen());
+  sim.advanceTo(0.3);
+  EXPECT_LT(sim.objectPose().translation.y(), before.translation.y() - 1e-4) << "pushed away along -y";
+  // Re-freeze holds it where it is now.
+  sim.freezeObject();
+  const auto later = sim.objectPose();
+  sim.advanceTo(0.4);
+  EXPECT_EQ(sim.objectPose().translation, later.translation);
+}
+
+}  // namespace
