@@ -26,7 +26,7 @@ target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
 
 # Simbody harness: kinematics cross-check and contact sensing (label sim).
 if(TARGET inhand_sim)
-  inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp)
+  inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp sim/test_sensors.cpp)
   target_link_libraries(test_sim PRIVATE inhand_sim)
 endif()
 
