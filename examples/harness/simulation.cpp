@@ -296,6 +296,10 @@ Eigen::Vector3d HandSimulation::totalContactForce() const {
   return sum;
 }
 
+int HandSimulation::numJoints(int finger) const {
+  return int(impl_->finger_joint[std::size_t(finger)].size());
+}
+
 inhand::Pose<double> HandSimulation::linkPose(int finger, int joint) const {
   const MobilizedBody& b =
       impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)][std::size_t(joint)])];

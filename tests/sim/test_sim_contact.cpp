@@ -2,6 +2,7 @@
 // first finger's pad.
 #include <gtest/gtest.h>
 
+#include "inhand_sim/control_loop.hpp"
 #include "inhand_sim/simulation.hpp"
 #include "test_support.hpp"
 
@@ -72,6 +73,54 @@ TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
   const auto later = sim.objectPose();
   sim.advanceTo(0.4);
   EXPECT_EQ(sim.objectPose().translation, later.translation);
+}
+
+}  // namespace
+
+namespace {
+
+// The control-loop driver: fixed period, the controller's targets applied, one
+// CSV row per cycle with the documented columns.
+TEST(ControlLoop, RunsWholePeriodsAppliesTargetsAndLogs) {
+  const auto model = inhand::shadowHand<double>();
+  auto config = sphereOnFirstFinger(0.5e-3);
+  inhand_sim::HandSimulation sim(model, config);
+  sim.setJointAngles(model.neutralConfiguration());
+  sim.freezeObject();
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::ControlLoop loop(sim, sensors, 1e-3);
+  const std::string path = ::testing::TempDir() + "/inhand_loop.csv";
+  int calls = 0;
+  {
+    inhand_sim::CsvLog log(path, 5, model.nq());
+    ASSERT_TRUE(log.ok());
+    const int cycles = loop.runUntil(0.1, [&](inhand_sim::Cycle& c) {
+      ++calls;
+      EXPECT_EQ(c.q.size(), model.nq());
+      c.q_target = model.neutralConfiguration();
+      c.q_target[model.jointIndex("MFJ3")] = 0.5;  // bend the middle finger
+    }, 1, &log);
+    EXPECT_EQ(cycles, 100);
+    EXPECT_EQ(log.rows(), 100);
+  }
+  EXPECT_EQ(calls, 100);
+  EXPECT_NEAR(sim.time(), 0.1, 1e-9);
+  EXPECT_GT(sim.jointAngles()[model.jointIndex("MFJ3")], 0.3) << "the servo follows the target";
+  EXPECT_TRUE(loop.last().measured[0].valid);
+  EXPECT_GT(loop.simulatedSeconds() / loop.wallSeconds(), 0.0);
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char header[8192];
+  ASSERT_NE(std::fgets(header, sizeof header, f), nullptr);
+  std::string h(header);
+  EXPECT_EQ(h.rfind("time,phase,obj_x", 0), 0u);
+  int commas = 0;
+  for (char ch : h) commas += ch == ',';
+  EXPECT_EQ(commas + 1, 8 + 5 * 16 + 2 * model.nq());
+  int lines = 0;
+  while (std::fgets(header, sizeof header, f)) ++lines;
+  std::fclose(f);
+  EXPECT_EQ(lines, 100);
 }
 
 }  // namespace

@@ -115,6 +115,8 @@ class HandSimulation {
   /// Summed force of all fingertips on the object [N], palm frame.
   Eigen::Vector3d totalContactForce() const;
 
+  /// Number of joints of finger @p finger.
+  int numJoints(int finger) const;
   /// Pose of the child link of joint @p joint of finger @p finger (Simbody's body transform).
   inhand::Pose<double> linkPose(int finger, int joint) const;
   /// Simbody's station Jacobian (3 x nq, hand joints only) of a point fixed on the

@@ -1,0 +1,81 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+#include "inhand_sim/control_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace inhand_sim {
+
+CsvLog::CsvLog(const std::string& path, int fingers, int joints)
+    : file_(std::fopen(path.c_str(), "w")), fingers_(fingers), joints_(joints) {
+  if (!file_) return;
+  std::fprintf(file_, "time,phase,obj_x,obj_y,obj_z,obj_rx,obj_ry,obj_rz");
+  for (int f = 0; f < fingers; ++f) {
+    std::fprintf(file_, ",f%d_valid,f%d_px,f%d_py,f%d_pz,f%d_nx,f%d_ny,f%d_nz,f%d_force", f, f, f, f, f, f, f, f);
+    std::fprintf(file_, ",f%d_true_contact,f%d_true_px,f%d_true_py,f%d_true_pz,f%d_true_nx,f%d_true_ny,f%d_true_nz,"
+                        "f%d_true_force", f, f, f, f, f, f, f, f);
+  }
+  for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q%d", j);
+  for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q_target%d", j);
+  std::fprintf(file_, "\n");
+}
+
+CsvLog::~CsvLog() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvLog::write(const Cycle& c) {
+  if (!file_) return;
+  const Eigen::Vector3d r = inhand::logSO3<double>(c.object_pose.rotation);
+  const Eigen::Vector3d& p = c.object_pose.translation;
+  std::fprintf(file_, "%.6f,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", c.time, c.phase, p.x(), p.y(), p.z(), r.x(), r.y(),
+               r.z());
+  for (int f = 0; f < fingers_; ++f) {
+    const Measurement& m = c.measured[std::size_t(f)];
+    const ContactReading& t = c.truth[std::size_t(f)];
+    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g", int(m.valid), m.point.x(), m.point.y(), m.point.z(),
+                 m.normal.x(), m.normal.y(), m.normal.z(), m.force);
+    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g", int(t.in_contact), t.point.x(), t.point.y(),
+                 t.point.z(), t.normal.x(), t.normal.y(), t.normal.z(), t.normal_force);
+  }
+  for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q[j]);
+  for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q_target.size() > j ? c.q_target[j] : 0.0);
+  std::fprintf(file_, "\n");
+  ++rows_;
+}
+
+ControlLoop::ControlLoop(HandSimulation& sim, SensorModel& sensors, double period)
+    : sim_(sim), sensors_(sensors), period_(period) {}
+
+void ControlLoop::sense() {
+  cycle_.time = sim_.time();
+  cycle_.q = sim_.jointAngles();
+  cycle_.object_pose = sim_.objectPose();
+  cycle_.object_twist = sim_.objectTwist();
+  cycle_.truth = sim_.contacts();
+  cycle_.distal.clear();
+  for (int f = 0; f < 5; ++f) cycle_.distal.push_back(sim_.linkPose(f, sim_.numJoints(f) - 1));
+  cycle_.measured = sensors_.measure(cycle_.truth, cycle_.distal);
+}
+
+int ControlLoop::runUntil(double t_end, const Controller& controller, int phase, CsvLog* log) {
+  const auto start = std::chrono::steady_clock::now();
+  int cycles = 0;
+  // Whole periods on a fixed grid: t_k = k * period.
+  while (sim_.time() < t_end - 1e-9) {
+    sense();
+    cycle_.phase = phase;
+    cycle_.q_target = cycle_.q;
+    controller(cycle_);
+    sim_.setJointTargets(cycle_.q_target);
+    if (log) log->write(cycle_);
+    const double next = (std::floor(sim_.time() / period_ + 1e-6) + 1) * period_;
+    sim_.advanceTo(next);
+    simulated_ += period_;
+    ++cycles;
+  }
+  wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return cycles;
+}
+
+}  // namespace inhand_sim
