@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include "spring_grasp.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -18,19 +19,9 @@ class HandIkTest : public ::testing::Test {
   using Model = inhand::ShadowHandModel<Scalar>;
   HandIkTest() : model(inhand::shadowHand<Scalar>()), data(model), params(model), result(model) {}
 
-  /// Grasp-like pose with contacts at the pads of FF, MF, RF and TH (LF free).
+  /// The tests' grasp-like pose with contacts at the pads of FF, MF, RF and TH (LF free).
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> setUpGrasp() {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
-    for (const char* f : {"FF", "MF", "RF", "LF"}) {
-      const std::string p = f;
-      q[model.jointIndex(p + "J3")] = 0.8;
-      q[model.jointIndex(p + "J2")] = 0.6;
-      q[model.jointIndex(p + "J1")] = 0.4;
-    }
-    q[model.jointIndex("THJ5")] = 0.6;
-    q[model.jointIndex("THJ4")] = 1.1;
-    q[model.jointIndex("THJ2")] = -0.3;
-    q[model.jointIndex("THJ1")] = 0.3;
+    const Eigen::VectorXd q = shadowGraspPose(inhand::shadowHand<double>());
     const auto qs = castVector<Scalar>(q);
     EXPECT_EQ(inhand::forwardKinematics(model, data, qs), Status::kOk);
     for (int f : {0, 1, 2, 4}) {
