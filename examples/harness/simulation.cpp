@@ -159,16 +159,16 @@ struct HandSimulation::Impl {
     integrator->setMaximumStepSize(config.max_step);
     integrator->initialize(state);
   }
-  /// The integrator's state, to be modified; call changed() after.
-  State& editState() {
-    state = integrator->getState();
-    return state;
-  }
-  /// Restarts the integrator from the edited state (continuous variables kept;
-  /// only the integrator's step history is lost).
+  /// The integrator's own state, to be modified; call changed() after.
+  State& editState() { return integrator->updAdvancedState(); }
+  /// Tells the integrator that the state was edited: it re-realizes and
+  /// restarts its step-size history from the current state (CPodes keeps its
+  /// memory otherwise). Only Instance-stage and later quantities change here
+  /// (servo zeros, locks, q and u), so no topology/model work is repeated.
   void changed() {
-    system.realize(state, Stage::Position);
-    resetIntegrator();
+    system.realize(integrator->updAdvancedState(), Stage::Velocity);
+    integrator->reinitialize(Stage::Instance, false);
+    state = integrator->getState();
   }
   const State& current() const { return integrator->getState(); }
 };
