@@ -92,8 +92,8 @@ void boxQp(const BoundedMatrix<Scalar, Max, Max>& h, const BoundedVector<Scalar,
   const Eigen::Index n = c.size();
   // state: 0 free, -1 at lower, +1 at upper
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
-  x = lo.cwiseMax(hi.cwiseMin(BoundedVector<Scalar, Max>::Zero(n)));
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(x[i], lo[i], hi[i]);
+  x.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(Scalar(0), lo[i], hi[i]);  // a feasible start
   for (int iter = 0; iter < 4 * int(n) + 4; ++iter) {
     // Solve for the free variables with the bound ones fixed.
     BoundedMatrix<Scalar, Max, Max> hr = h;
