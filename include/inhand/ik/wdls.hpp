@@ -143,11 +143,15 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
   // blocks with fewer joints than rows.
   using SvdMatrix = BoundedMatrix<Scalar, Rows, MaxCols>;
   Eigen::JacobiSVD<SvdMatrix> svd;
-  Eigen::Matrix<Scalar, Rows, Rows> gram;
-  if (options.method == WdlsMethod::kSvd) {
+  // The SVD of B, its (exact) singular values into the report.
+  const auto computeSvd = [&]() {
     svd.compute(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
     report.singular_values.setZero();
     report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
+  };
+  Eigen::Matrix<Scalar, Rows, Rows> gram;
+  if (options.method == WdlsMethod::kSvd) {
+    computeSvd();
   } else {
     gram.noalias() = b_mat * b_mat.transpose();
     report.singular_values = singularValuesFromGram<Scalar, Rows>(gram);
@@ -184,11 +188,7 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
     const Eigen::Matrix<Scalar, Rows, 1> y = llt.solve(b);
     qdot.noalias() = b_mat.transpose() * y;
   } else {
-    if (options.method != WdlsMethod::kSvd) {
-      svd.compute(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
-      report.singular_values.setZero();
-      report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
-    }
+    if (options.method != WdlsMethod::kSvd) computeSvd();
     const auto& sv = svd.singularValues();
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, Rows, 1> t = svd.matrixU().transpose() * b;
     for (Eigen::Index i = 0; i < sv.size(); ++i) {
