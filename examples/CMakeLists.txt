@@ -9,7 +9,7 @@ endif()
 
 # --- the Simbody harness (a library the example programs and end-to-end tests link)
 find_package(Simbody CONFIG REQUIRED)
-add_library(inhand_sim STATIC harness/simulation.cpp harness/sensors.cpp harness/control_loop.cpp)
+add_library(inhand_sim STATIC harness/simulation.cpp harness/sensors.cpp harness/control_loop.cpp harness/grasp.cpp)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})

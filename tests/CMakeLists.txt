@@ -4,13 +4,18 @@ include(GoogleTest)
 # Every unit-test program: warnings as errors, Eigen/inhand assertions on even
 # in Release (-UNDEBUG), matrices initialised with NaN so that a read of an
 # unwritten coefficient shows up.
+# inhand_add_test(name [LABEL label] sources...): label defaults to unit.
 function(inhand_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE inhand_dev_flags GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_options(${name} PRIVATE -UNDEBUG)
   target_compile_definitions(${name} PRIVATE EIGEN_INITIALIZE_MATRICES_BY_NAN)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
@@ -24,10 +29,13 @@ inhand_add_test(test_kdl_crosscheck ik/test_kdl_crosscheck.cpp)
 target_include_directories(test_kdl_crosscheck SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
 
-# Simbody harness: kinematics cross-check and contact sensing (label sim).
+# Simbody harness: kinematics cross-check and contact sensing (unit), and the
+# simulations of grasp and hold (label sim: seconds each, still run by CI).
 if(TARGET inhand_sim)
   inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp sim/test_sensors.cpp)
   target_link_libraries(test_sim PRIVATE inhand_sim)
+  inhand_add_test(test_sim_grasp LABEL sim sim/test_grasp.cpp)
+  target_link_libraries(test_sim_grasp PRIVATE inhand_sim)
 endif()
 
 # Separate program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions, so

@@ -58,7 +58,8 @@ void ControlLoop::sense() {
   cycle_.measured = sensors_.measure(cycle_.truth, cycle_.distal);
 }
 
-int ControlLoop::runUntil(double t_end, const Controller& controller, int phase, CsvLog* log) {
+int ControlLoop::runUntil(double t_end, const Controller& controller, int phase, CsvLog* log,
+                          const std::function<bool(const Cycle&)>& done) {
   const auto start = std::chrono::steady_clock::now();
   int cycles = 0;
   // Whole periods on a fixed grid: t_k = k * period.
@@ -73,6 +74,7 @@ int ControlLoop::runUntil(double t_end, const Controller& controller, int phase,
     sim_.advanceTo(next);
     simulated_ += period_;
     ++cycles;
+    if (done && done(cycle_)) break;
   }
   wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return cycles;

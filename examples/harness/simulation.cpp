@@ -44,7 +44,45 @@ inhand::Pose<double> toPose(const Transform& x) {
   return p;
 }
 
+/// Mean edge length of a mesh's faces [m].
+double meanEdge(const PolygonalMesh& mesh) {
+  double sum = 0;
+  int count = 0;
+  for (int f = 0; f < mesh.getNumFaces(); ++f) {
+    const int n = mesh.getNumVerticesForFace(f);
+    for (int k = 0; k < n; ++k) {
+      sum += (mesh.getVertexPosition(mesh.getFaceVertex(f, k)) -
+              mesh.getVertexPosition(mesh.getFaceVertex(f, (k + 1) % n))).norm();
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
+/// The coarsest mesh from @p make(resolution) whose mean edge is <= @p edge.
+template <typename Make>
+PolygonalMesh meshWithEdge(const Make& make, double edge) {
+  PolygonalMesh mesh;
+  for (int res = 0; res < 400; ++res) {
+    mesh = make(res);
+    if (meanEdge(mesh) <= edge) break;
+  }
+  return mesh;
+}
+
 }  // namespace
+
+double meshMeanEdge(const ObjectParams& object) {
+  const double r = object.effectiveRadius();
+  const double e = object.mesh_edge;
+  switch (object.shape) {
+    case ObjectShape::kCylinder:
+      return meanEdge(meshWithEdge([&](int res) { return PolygonalMesh::createCylinderMesh(ZAxis, r, object.height / 2, res); }, e));
+    case ObjectShape::kBox:
+      return meanEdge(meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(toVec3(object.box_size / 2), res); }, e));
+    default: return 0;
+  }
+}
 
 struct HandSimulation::Impl {
   const Model& model;
@@ -99,6 +137,15 @@ struct HandSimulation::Impl {
         parent = pin;
       }
     }
+    if (c.palm_collision) {
+      // The palm's front face as a half-space (ContactGeometry::HalfSpace fills
+      // x > 0 of its frame): the frame's x points to palm +y, its origin on the
+      // face. In the hand's clique, so only the object collides with it.
+      const Transform x_face(Rotation(UnitVec3(0, 1, 0), XAxis, UnitVec3(0, 0, 1), ZAxis),
+                             Vec3(0, c.palm_face_y, 0));
+      matter.Ground().updBody().addContactSurface(
+          x_face, ContactSurface(ContactGeometry::HalfSpace(), material).joinClique(hand_clique));
+    }
     if (c.with_object) addObject(material);
     state = system.realizeTopology();
     system.realizeModel(state);
@@ -130,9 +177,8 @@ struct HandSimulation::Impl {
       case ObjectShape::kCylinder: {
         const double half = o.height / 2;
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::cylinderAlongZ(r, half)));
-        // createCylinderMesh: resolution n gives ~edge length r / n around and along.
-        const int res = std::max(1, int(std::ceil(r / o.mesh_edge)));
-        const PolygonalMesh mesh = PolygonalMesh::createCylinderMesh(ZAxis, r, half, res);
+        const PolygonalMesh mesh = meshWithEdge(
+            [&](int res) { return PolygonalMesh::createCylinderMesh(ZAxis, r, half, res); }, o.mesh_edge);
         body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
                                                            config.contact.mesh_layer));
         break;
@@ -140,8 +186,8 @@ struct HandSimulation::Impl {
       case ObjectShape::kBox: {
         const Vec3 h = toVec3(o.box_size / 2);
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::brick(h)));
-        const int res = std::max(1, int(std::ceil(std::min(h[0], std::min(h[1], h[2])) / o.mesh_edge)));
-        const PolygonalMesh mesh = PolygonalMesh::createBrickMesh(h, res);
+        const PolygonalMesh mesh =
+            meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(h, res); }, o.mesh_edge);
         body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
                                                            config.contact.mesh_layer));
         break;
@@ -190,7 +236,10 @@ void HandSimulation::setJointAngles(const Eigen::VectorXd& q) {
 void HandSimulation::setJointTargets(const Eigen::VectorXd& q_target) {
   State& s = impl_->editState();
   for (std::size_t i = 0; i < impl_->spring.size(); ++i) impl_->spring[i].setQZero(s, q_target[Eigen::Index(i)]);
-  impl_->changed();
+  // A Dynamics-stage change (the spring zeros): CPodes carries on from its
+  // step history and its error control absorbs the step in the servo torques.
+  // Restarting it every cycle (changed()) cost ~8x in run time for the same
+  // trajectory.
 }
 
 void HandSimulation::freezeObject() {

@@ -56,9 +56,11 @@ class ControlLoop {
   using Controller = std::function<void(Cycle&)>;
 
   ControlLoop(HandSimulation& sim, SensorModel& sensors, double period = 1e-3);
-  /// Runs whole periods until time >= @p t_end [s] (at least one cycle if t_end > now).
+  /// Runs whole periods until time >= @p t_end [s] (at least one cycle if
+  /// t_end > now), or until @p done (if given) returns true after a cycle.
   /// @return the number of cycles run.
-  int runUntil(double t_end, const Controller& controller, int phase, CsvLog* log = nullptr);
+  int runUntil(double t_end, const Controller& controller, int phase, CsvLog* log = nullptr,
+               const std::function<bool(const Cycle&)>& done = {});
   /// The last cycle (inputs and the targets applied).
   const Cycle& last() const { return cycle_; }
   /// Control period [s].

@@ -31,7 +31,7 @@ struct ObjectParams {
   Eigen::Vector3d box_size{0.06, 0.04, 0.21};        ///< Box edge lengths [m].
   Eigen::Vector3d semi_axes{0.020, 0.025, 0.035};    ///< Ellipsoid semi-axes [m].
   double mass = 0.05;                       ///< [kg].
-  double mesh_edge = 0.002;                 ///< Target triangle edge of meshed shapes [m].
+  double mesh_edge = 0.002;                 ///< Largest mean face edge of meshed shapes (cylinder, box) [m].
   inhand::Pose<double> pose;                ///< Initial pose in the palm frame.
   /// Effective radius of the shape's default (for sphere/cylinder).
   double effectiveRadius() const;
@@ -65,7 +65,16 @@ struct SimConfig {
   double accuracy = 1e-2;                      ///< CPodes (BDF, Newton) accuracy.
   double max_step = 1e-3;                      ///< Largest integrator step [s].
   bool with_object = true;                     ///< Build the object (off: the hand alone).
+  /// Collision of the object with the palm's front face (a half-space at
+  /// y = palm_face_y, palm frame): a slipping object lands on the palm instead
+  /// of passing through it. Fingertip spheres are the only other contact geometry.
+  bool palm_collision = true;
+  double palm_face_y = -0.011;                 ///< [m]: the knuckles' radius in front of the joint axes.
 };
+
+/// Mean face edge of the mesh the harness builds for @p object [m] (0 for
+/// the sphere and ellipsoid, which are exact surfaces).
+double meshMeanEdge(const ObjectParams& object);
 
 /// What the simulation knows about one fingertip's contact with the object.
 struct ContactReading {

@@ -1,0 +1,380 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+#include "inhand_sim/grasp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inhand_sim {
+
+namespace {
+
+using Model = inhand::ShadowHandModel<double>;
+using Data = inhand::HandData<double, 5, 5>;
+
+constexpr int kGraspFingers[] = {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF, inhand::kShadowTH};
+constexpr double kReject = -1e9;  // score of an infeasible candidate
+
+/// Signed distance in the object's own frame.
+double localSignedDistance(const ObjectParams& o, const Eigen::Vector3d& p, Eigen::Vector3d* n) {
+  Eigen::Vector3d grad = Eigen::Vector3d::UnitZ();
+  double d = 0;
+  switch (o.shape) {
+    case ObjectShape::kSphere: {
+      const double r = o.effectiveRadius();
+      const double len = p.norm();
+      if (len > 0) grad = p / len;
+      d = len - r;
+      break;
+    }
+    case ObjectShape::kEllipsoid: {
+      const Eigen::Vector3d a = o.semi_axes;
+      const Eigen::Vector3d s = p.cwiseQuotient(a);
+      const double k = s.norm();
+      const Eigen::Vector3d g = p.cwiseQuotient(a.cwiseProduct(a));
+      if (g.norm() > 0) grad = g.normalized();
+      // First order: (k - 1) / |grad k|, with grad k = g / k.
+      d = k > 0 ? (k - 1) * k / g.norm() : -a.minCoeff();
+      break;
+    }
+    case ObjectShape::kCylinder: {
+      const double r = o.effectiveRadius(), h = o.height / 2;
+      const double rho = std::hypot(p.x(), p.y());
+      const double dr = rho - r, dz = std::abs(p.z()) - h;
+      const Eigen::Vector3d radial = rho > 0 ? Eigen::Vector3d(p.x() / rho, p.y() / rho, 0) : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d axial(0, 0, p.z() >= 0 ? 1.0 : -1.0);
+      if (dr > 0 && dz > 0) {
+        d = std::hypot(dr, dz);
+        grad = (dr * radial + dz * axial) / d;
+      } else if (dr > dz) {
+        d = dr;
+        grad = radial;
+      } else {
+        d = dz;
+        grad = axial;
+      }
+      break;
+    }
+    case ObjectShape::kBox: {
+      const Eigen::Vector3d h = o.box_size / 2;
+      const Eigen::Vector3d q = p.cwiseAbs() - h;
+      const Eigen::Vector3d sign(p.x() >= 0 ? 1 : -1, p.y() >= 0 ? 1 : -1, p.z() >= 0 ? 1 : -1);
+      const Eigen::Vector3d outside = q.cwiseMax(0.0);
+      if (outside.norm() > 0) {
+        d = outside.norm();
+        grad = outside.cwiseProduct(sign) / d;
+      } else {
+        Eigen::Index i = 0;
+        d = q.maxCoeff(&i);
+        grad = Eigen::Vector3d::Zero();
+        grad[i] = sign[i];
+      }
+      break;
+    }
+  }
+  if (n) *n = grad;
+  return d;
+}
+
+/// The object's half extent along palm y (for the palm clearance).
+double extentAlongY(const ObjectParams& o, const Eigen::Matrix3d& rotation) {
+  const Eigen::Vector3d ey = rotation.transpose().col(1);  // palm y in object coordinates
+  switch (o.shape) {
+    case ObjectShape::kSphere: return o.effectiveRadius();
+    case ObjectShape::kEllipsoid: return ey.cwiseProduct(o.semi_axes).norm();
+    case ObjectShape::kCylinder: {
+      const double c = std::abs(ey.z());
+      return c * o.height / 2 + o.effectiveRadius() * std::sqrt(std::max(0.0, 1 - c * c));
+    }
+    case ObjectShape::kBox: return ey.cwiseAbs().dot(o.box_size / 2);
+  }
+  return 0;
+}
+
+/// Point where the ray start + t dir (start inside) leaves the surface.
+bool surfacePoint(const ObjectParams& o, const Eigen::Vector3d& start, const Eigen::Vector3d& dir,
+                  Eigen::Vector3d* point, Eigen::Vector3d* normal) {
+  if (objectSignedDistance(o, start) >= 0) return false;
+  double lo = 0, hi = 0.2;
+  if (objectSignedDistance(o, start + hi * dir) <= 0) return false;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (objectSignedDistance(o, start + mid * dir) < 0 ? lo : hi) = mid;
+  }
+  *point = start + hi * dir;
+  objectSignedDistance(o, *point, normal);
+  return true;
+}
+
+/// Newton-like iterations of inhand's hand IK driving the fingertip sphere
+/// centres to @p centre. Returns the largest remaining error [m].
+double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q) {
+  inhand::HandIkParameters<double, 5, 5> params(model);
+  params.options.velocity_limits = false;
+  for (int f = 0; f < model.numFingers(); ++f) params.enabled[std::size_t(f)] = false;
+  for (int f : kGraspFingers) params.enabled[std::size_t(f)] = true;
+  inhand::HandIkResult<double, 5, 5> result(model);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * model.numFingers());
+  double worst = 1;
+  for (int it = 0; it < 150; ++it) {
+    if (inhand::forwardKinematics(model, data, q) != inhand::Status::kOk) return 1;
+    worst = 0;
+    for (int f : kGraspFingers) {
+      const Eigen::Vector3d now = data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
+      (void)inhand::setContact(model, data, f, now);
+      Eigen::Vector3d e = centre[std::size_t(f)] - now;
+      worst = std::max(worst, e.norm());
+      if (e.norm() > 0.01) e *= 0.01 / e.norm();
+      u.segment<3>(3 * f) = e;
+    }
+    if (worst < 1e-5) break;
+    if (inhand::computeContactJacobians(model, data) != inhand::Status::kOk) return 1;
+    (void)inhand::solveHandIk(model, data, u, q, 1.0, params, result);
+    q = result.q_target;
+  }
+  return worst;
+}
+
+/// Smallest clearance of the hand's links (fingertip pads excepted) from the object.
+double linkClearance(const Model& model, const Data& data, const ObjectParams& o, double link_radius) {
+  double worst = 1;
+  for (int f = 0; f < model.numFingers(); ++f) {
+    const auto& fd = data.finger[std::size_t(f)];
+    const auto& chain = model.fingers[std::size_t(f)];
+    const int nj = chain.numJoints();
+    for (int j = 0; j < nj; ++j) {
+      const Eigen::Vector3d a = fd.link[std::size_t(j)].translation;
+      const bool distal = j + 1 == nj;
+      const Eigen::Vector3d b = distal ? fd.link[std::size_t(j)].act(chain.fingertip.center)
+                                       : fd.link[std::size_t(j + 1)].translation;
+      for (int k = 0; k <= 8; ++k) {
+        const Eigen::Vector3d p = a + (b - a) * (k / 8.0);
+        // The distal link's pad is the contact sphere: skip its neighbourhood.
+        if (distal && (p - b).norm() < chain.fingertip.radius + link_radius) continue;
+        worst = std::min(worst, objectSignedDistance(o, p) - link_radius);
+      }
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+Eigen::Matrix3d referenceRotation(double theta) {
+  return inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), theta);
+}
+
+double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point, Eigen::Vector3d* normal) {
+  const Eigen::Vector3d local = object.pose.rotation.transpose() * (point - object.pose.translation);
+  Eigen::Vector3d n;
+  const double d = localSignedDistance(object, local, &n);
+  if (normal) *normal = object.pose.rotation * n;
+  return d;
+}
+
+GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const GraspPlanOptions& options) {
+  ObjectParams object = object_in;
+  // The object's own axes in the reference frame: its z (the cylinder's axis,
+  // the box's 21 cm edge) along x_r, its y across the grasp (y_r).
+  const Eigen::Matrix3d r_object = object.shape == ObjectShape::kSphere
+                                       ? Eigen::Matrix3d::Identity()
+                                       : inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitY(), M_PI / 2);
+  const int nf = model.numFingers();
+  Data data(model);
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+
+  // A start posture: fingers half closed, thumb across the palm.
+  Eigen::VectorXd q0 = model.neutralConfiguration();
+  for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
+    q0.segment(model.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
+  q0.segment(model.fingerOffset(inhand::kShadowTH), 5) << 0.3, 1.0, 0.0, 0.3, 0.4;
+  std::vector<double> knuckle_x(std::size_t(nf), 0);
+  (void)inhand::forwardKinematics(model, data, q0);
+  for (int f = 0; f < nf; ++f) knuckle_x[std::size_t(f)] = data.finger[std::size_t(f)].link[0].translation.x();
+
+  // One candidate: object centre height cz, gap to the palm, grasp angle
+  // theta of the normals in the y-z plane, finger spread, thumb shift along x.
+  struct Params {
+    double cz, gap, theta, spread, thumb_dx;
+  };
+  const auto evaluate = [&](const Params& k, GraspPlan& plan) -> double {
+    plan = GraspPlan();
+    plan.reference = referenceRotation(k.theta);
+    plan.object_pose.rotation = plan.reference * r_object;
+    const double ext_y = extentAlongY(object, plan.object_pose.rotation);
+    plan.object_pose.translation =
+        Eigen::Vector3d(knuckle_x[inhand::kShadowMF], options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+    ObjectParams placed = object;
+    placed.pose = plan.object_pose;
+    const Eigen::Vector3d c = plan.object_pose.translation;
+    const Eigen::Vector3d d = plan.reference.col(1);  // from the object toward the fingers
+    plan.fingers.assign(std::begin(kGraspFingers), std::end(kGraspFingers));
+    plan.contact_point.assign(std::size_t(nf), Eigen::Vector3d::Zero());
+    plan.contact_normal.assign(std::size_t(nf), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
+    double mean_x = 0;
+    for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
+      mean_x += (c.x() + k.spread * (knuckle_x[std::size_t(f)] - c.x())) / 3;
+    for (int f : kGraspFingers) {
+      const bool thumb = f == inhand::kShadowTH;
+      const double x = thumb ? mean_x + k.thumb_dx : c.x() + k.spread * (knuckle_x[std::size_t(f)] - c.x());
+      Eigen::Vector3d p, n;
+      if (!surfacePoint(placed, Eigen::Vector3d(x, c.y(), c.z()), thumb ? Eigen::Vector3d(-d) : d, &p, &n)) return kReject;
+      const double rt = model.fingers[std::size_t(f)].fingertip.radius;
+      plan.contact_point[std::size_t(f)] = p;
+      plan.contact_normal[std::size_t(f)] = n;
+      tip[std::size_t(f)] = p + rt * n;
+      pre[std::size_t(f)] = p + (rt + options.approach) * n;
+    }
+    Eigen::VectorXd q = q0;
+    if (solveTips(model, data, tip, q) > 3e-4) return kReject;
+    (void)inhand::forwardKinematics(model, data, q);
+    for (int f : kGraspFingers) {  // the pads (-y of the distal link) face the object
+      const Eigen::Vector3d toward =
+          data.finger[std::size_t(f)].link.back().rotation.transpose() * (-plan.contact_normal[std::size_t(f)]);
+      if (toward.y() > -0.5) return kReject;
+    }
+    const double clearance = linkClearance(model, data, placed, options.link_radius);
+    if (clearance < options.min_clearance) return kReject;
+    double margin = 1;
+    for (int f : kGraspFingers) {
+      const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
+      margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
+    }
+    Eigen::VectorXd qp = q;
+    if (solveTips(model, data, pre, qp) > 3e-4) return kReject;
+    (void)inhand::forwardKinematics(model, data, qp);
+    if (linkClearance(model, data, placed, options.link_radius) < options.min_clearance) return kReject;
+    plan.ok = true;
+    plan.q_contact = q;
+    plan.q_pregrasp = qp;
+    plan.joint_margin = margin;
+    plan.clearance = clearance;
+    plan.approach = options.approach;
+    // Margin from the joint limits and clearance, normals near y.
+    double misalignment = 0;  // normals away from the grasp axis (sphere, ellipsoid)
+    for (int f : kGraspFingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
+    return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) - options.tilt_penalty * std::abs(k.theta) -
+           0.1 * misalignment - 3 * std::abs(k.thumb_dx);
+  };
+
+  GraspPlan best, plan;
+  Params best_k{};
+  double best_score = kReject;
+  const auto consider = [&](const Params& k) {
+    const double score = evaluate(k, plan);
+    if (score > best_score) {
+      best_score = score;
+      best = plan;
+      best_k = k;
+    }
+  };
+  // Coarse grid, then a finer one around the best.
+  for (double spread : {1.0, 0.6})
+    for (double thumb_dx : {0.0, 0.005, 0.01})
+      for (double cz = 0.06; cz <= 0.1501; cz += 0.015)
+        for (double gap = 0.002; gap <= 0.0301; gap += 0.007)
+          for (double theta = -0.8; theta <= 1.4001; theta += 0.2) consider({cz, gap, theta, spread, thumb_dx});
+  if (!best.ok) {
+    best = GraspPlan();
+    best.message = "no posture of the thumb and three fingers reaches the object with its links clear";
+    return best;
+  }
+  const Params c = best_k;
+  for (double dz = -0.0075; dz <= 0.00751; dz += 0.0025)
+    for (double dg = -0.0035; dg <= 0.00351; dg += 0.00175)
+      for (double dt = -0.1; dt <= 0.1001; dt += 0.05)
+        if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx});
+  return best;
+}
+
+GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,
+                     const GraspOptions& options, CsvLog* log) {
+  GraspResult result;
+  const int nf = model.numFingers();
+  result.force.assign(std::size_t(nf), 0.0);
+  result.force_target.assign(std::size_t(nf), 0.0);
+  if (!plan.ok) {
+    result.message = "no grasp plan: " + plan.message;
+    return result;
+  }
+  sim.setJointAngles(plan.q_pregrasp);
+  if (!sim.objectFrozen()) sim.freezeObject();
+
+  // Closing: each finger's targets move from the pre-grasp posture toward
+  // (and past) the contact posture until that finger senses contact.
+  std::vector<double> s(std::size_t(nf), 0.0);
+  std::vector<bool> touching(std::size_t(nf), false);
+  Eigen::VectorXd q_target = plan.q_pregrasp;
+  const double rate = options.close_speed / std::max(1e-3, plan.approach);  // fraction of the approach per second
+  const double t0 = sim.time();
+  bool all = false;
+  loop.runUntil(t0 + options.max_close_time, [&](Cycle& c) {
+    all = true;
+    for (int f : plan.fingers) {
+      const std::size_t i = std::size_t(f);
+      if (!touching[i] && c.truth[i].in_contact) touching[i] = true;
+      if (!touching[i]) s[i] = std::min(2.0, s[i] + rate * loop.period());
+      all = all && touching[i];
+      const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
+      q_target.segment(o, n) = plan.q_pregrasp.segment(o, n) + s[i] * (plan.q_contact - plan.q_pregrasp).segment(o, n);
+    }
+    c.q_target = q_target;
+    if (all && result.contact_time == 0) result.contact_time = c.time;
+  }, 0, log, [&](const Cycle&) { return all; });
+  for (int f : plan.fingers) {
+    if (!touching[std::size_t(f)]) {
+      result.message = std::string("finger ") + model.fingers[std::size_t(f)].name + " did not reach the object";
+      result.q_target = q_target;
+      return result;
+    }
+  }
+
+  // Squeezing: force shares from the planned normals. Force of finger f on
+  // the object: -F_f n_f. Fingers F_f = grip force, the thumb balances their
+  // sum along its normal (the thumb sits at the fingers' mean x: no moment).
+  const std::size_t th = inhand::kShadowTH;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int f : plan.fingers) {
+    if (std::size_t(f) == th) continue;
+    result.force_target[std::size_t(f)] = options.grip_force;
+    sum += options.grip_force * plan.contact_normal[std::size_t(f)];
+  }
+  result.force_target[th] = std::max(options.grip_force, -sum.dot(plan.contact_normal[th]));
+
+  Data data(model);
+  loop.runUntil(sim.time() + options.squeeze_time, [&](Cycle& c) {
+    (void)inhand::forwardKinematics(model, data, c.q);
+    for (int f : plan.fingers) {
+      const std::size_t i = std::size_t(f);
+      const Eigen::Vector3d point = c.truth[i].in_contact ? c.truth[i].point : plan.contact_point[i];
+      (void)inhand::setContact(model, data, f, point);
+    }
+    (void)inhand::computeContactJacobians(model, data);
+    for (int f : plan.fingers) {
+      const std::size_t i = std::size_t(f);
+      const Eigen::Vector3d n = c.truth[i].in_contact ? c.truth[i].normal : Eigen::Vector3d(-plan.contact_normal[i]);
+      const double measured = c.truth[i].in_contact ? c.truth[i].normal_force : 0.0;
+      const double error = (result.force_target[i] - measured) / result.force_target[i];
+      const int o = model.fingerOffset(f), nj = model.fingers[i].numJoints();
+      // A rigid contact turns a target change dq into a force change kp J^+T dq:
+      // step the targets along J^T n so the force moves toward its share.
+      const Eigen::VectorXd jn = data.finger[i].jacobian.transpose() * n;
+      const double scale = jn.squaredNorm() > 0 ? 1.0 / jn.squaredNorm() : 0.0;
+      q_target.segment(o, nj) += jn * (scale * options.force_gain * loop.period() * error);
+    }
+    c.q_target = q_target;
+  }, 0, log);
+  const auto contacts = sim.contacts();
+  bool all_ok = true;
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    result.force[i] = contacts[i].in_contact ? contacts[i].normal_force : 0.0;
+    all_ok = all_ok && contacts[i].in_contact && std::abs(result.force[i] - result.force_target[i]) < 0.2 * result.force_target[i];
+  }
+  result.q_target = q_target;
+  result.ok = all_ok;
+  if (!all_ok) result.message = "grip force not reached within the squeeze time";
+  return result;
+}
+
+}  // namespace inhand_sim

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The paper's phase 0: choose where the object hovers and a pre-grasp
+/// posture for its size, close the thumb and three fingers onto the frozen
+/// object until contact is sensed, then squeeze to the desired grip force.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "inhand_sim/control_loop.hpp"
+
+namespace inhand_sim {
+
+/// Signed distance from @p point (palm frame) to the surface of the object
+/// (negative inside) and, in @p normal, the outward unit normal of the nearest
+/// surface (for a box and a cylinder: of the nearest face). Exact for the
+/// sphere, cylinder and box; a first-order estimate for the ellipsoid.
+double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point, Eigen::Vector3d* normal = nullptr);
+
+/// The paper's reference frame in the palm frame for a grasp angle @p theta:
+/// x_r = palm x, y_r = (0, cos theta, sin theta) (the contact normals, from the
+/// thumb toward the fingers), z_r = x_r cross y_r.
+Eigen::Matrix3d referenceRotation(double theta);
+
+/// A grasp: where the object is, and the hand postures that reach it.
+///
+/// The paper grasps "with the thumb opposing three fingers" with "contact
+/// normals roughly aligned to the y-axis of the world frame", the object's axes
+/// parallel to that frame's. On the Shadow hand the thumb's workspace and the
+/// fingers' pads only oppose along directions tilted from the palm's y toward
+/// its z (theta ~ 1.1 rad, see docs/simulation.md), so the plan carries that
+/// reference frame: its y is the grasp axis, the object is aligned with it, the
+/// tasks (translate along y, rotate about x) are expressed in it, and gravity
+/// defaults to its -z (the hand held so the normals are horizontal).
+struct GraspPlan {
+  bool ok = false;
+  std::string message;                  ///< Why planning failed (ok = false).
+  Eigen::Matrix3d reference = Eigen::Matrix3d::Identity();  ///< Reference frame axes in the palm frame.
+  inhand::Pose<double> object_pose;     ///< Object pose during the grasp (palm frame).
+  std::vector<int> fingers;             ///< Fingers used (FF, MF, RF, TH); LF stays out of the way.
+  std::vector<Eigen::Vector3d> contact_point;   ///< Planned contact point per finger (palm frame; 0 unused).
+  std::vector<Eigen::Vector3d> contact_normal;  ///< Outward object normal there (unit; 0 unused).
+  Eigen::VectorXd q_pregrasp;           ///< Fingertips `approach` away from the surface, along the normals.
+  Eigen::VectorXd q_contact;            ///< Fingertip spheres touching the surface.
+  double joint_margin = 0;              ///< Smallest distance of q_contact to a joint limit [rad].
+  double clearance = 0;                 ///< Smallest distance of a non-fingertip link to the object [m].
+  double approach = 0;                  ///< Pre-grasp distance of the fingertips from the surface [m].
+};
+
+/// Options of planGrasp().
+struct GraspPlanOptions {
+  double approach = 0.015;    ///< Pre-grasp distance of the fingertips from the surface [m].
+  double link_radius = 0.009; ///< Radius of the links for the clearance check [m].
+  double min_clearance = 0.002;  ///< Links (other than the fingertip pads) stay this far from the object [m].
+  double palm_face_y = -0.011;   ///< Front face of the palm (palm frame y) the object keeps clear of [m].
+  double tilt_penalty = 0.6;     ///< Score cost per radian of the normals' tilt from y.
+};
+
+/// Chooses an object pose and the thumb-opposing-three-fingers postures for
+/// @p object (its pose is ignored): the contact normals lie in the palm's y-z
+/// plane (fingers on the palm side, the thumb opposite), roughly along y. A
+/// grid search over the object's position, the grasp angle and the finger
+/// spread keeps the posture whose inverse kinematics (inhand's WDLS) converges,
+/// whose links clear the object and the palm, and whose joints are farthest
+/// from their limits. Deterministic.
+GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectParams& object,
+                    const GraspPlanOptions& options = GraspPlanOptions());
+
+/// Options of runGrasp().
+struct GraspOptions {
+  double grip_force = 1.0;      ///< Desired normal force per finger [N] (the thumb balances the three).
+  double close_speed = 0.05;    ///< Fingertip approach speed [m/s].
+  double squeeze_time = 1.0;    ///< Time to build up and settle the grip force [s].
+  /// Squeeze loop: the contact point's target moves along the normal at
+  /// force_gain times the relative force error [m/s].
+  double force_gain = 0.05;
+  double max_close_time = 1.0;  ///< Give up closing after this [s].
+};
+
+/// Result of runGrasp().
+struct GraspResult {
+  bool ok = false;
+  std::string message;                ///< What went wrong (ok = false).
+  double contact_time = 0;            ///< When the last finger touched [s].
+  std::vector<double> force;          ///< Final normal force per finger [N] (0 unused).
+  std::vector<double> force_target;   ///< The squeeze loop's force per finger [N].
+  Eigen::VectorXd q_target;           ///< Joint targets that hold this grip.
+};
+
+/// Phase 0 on a frozen object: sets the hand to the pre-grasp posture, closes
+/// each finger along its approach line until it senses contact (it then
+/// stops), and squeezes: the joint targets move along J^T of the planned
+/// normals until every finger's measured normal force reaches its share —
+/// grip_force for the fingers, the force that balances them (in the sense of
+/// the planned normals) for the thumb. The object is frozen at the plan's pose
+/// and stays frozen; release it with HandSimulation::unfreezeObject(). Runs on
+/// @p loop (phase 0, logged to @p log if given).
+GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const inhand::ShadowHandModel<double>& model,
+                     const GraspPlan& plan, const GraspOptions& options = GraspOptions(), CsvLog* log = nullptr);
+
+}  // namespace inhand_sim

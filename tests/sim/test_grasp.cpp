@@ -1,0 +1,177 @@
+// Phase 0 in the Simbody harness: the grasp planner, closing and squeezing on
+// the frozen object, release, and the hold under constant joint targets; the
+// palm's collision face; the contact force's convergence in the mesh size.
+#include <gtest/gtest.h>
+
+#include "inhand_sim/grasp.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using inhand_sim::ObjectShape;
+
+inhand_sim::ObjectParams objectOf(ObjectShape shape) {
+  inhand_sim::ObjectParams o;
+  o.shape = shape;
+  return o;
+}
+
+class GraspEachObject : public ::testing::TestWithParam<ObjectShape> {};
+
+TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
+  const auto model = inhand::shadowHand<double>();
+  const auto object = objectOf(GetParam());
+  const auto plan = inhand_sim::planGrasp(model, object);
+  ASSERT_TRUE(plan.ok) << plan.message;
+  ASSERT_EQ(plan.fingers.size(), 4u);
+  EXPECT_GE(plan.clearance, 0.002);
+  EXPECT_GT(plan.joint_margin, 0.02);
+  EXPECT_TRUE(inhand::isRotation(plan.reference, 1e-12));
+  const Eigen::Vector3d y_r = plan.reference.col(1);
+  inhand_sim::ObjectParams placed = object;
+  placed.pose = plan.object_pose;
+  inhand::HandData<double, 5, 5> data(model);
+  ASSERT_EQ(inhand::forwardKinematics(model, data, plan.q_contact), inhand::Status::kOk);
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    // The planned point is on the surface, its normal along +-y_r (the
+    // fingers on the +y_r side, the thumb opposite) ...
+    EXPECT_NEAR(inhand_sim::objectSignedDistance(placed, plan.contact_point[i]), 0.0, 1e-9) << f;
+    const double along = plan.contact_normal[i].dot(y_r);
+    if (f == inhand::kShadowTH) {
+      EXPECT_LT(along, -0.75) << f;
+    } else {
+      EXPECT_GT(along, 0.75) << f;
+    }
+    // ... and the fingertip sphere touches it there.
+    const auto& tip = model.fingers[i].fingertip;
+    const Eigen::Vector3d centre = data.finger[i].link.back().act(tip.center);
+    EXPECT_LT((centre - (plan.contact_point[i] + tip.radius * plan.contact_normal[i])).norm(), 3e-4) << f;
+  }
+  // Inside the joint limits.
+  EXPECT_TRUE(((plan.q_contact - model.lowerLimits()).array() >= 0).all());
+  EXPECT_TRUE(((model.upperLimits() - plan.q_contact).array() >= 0).all());
+  // The pre-grasp posture is off the surface by the approach distance.
+  ASSERT_EQ(inhand::forwardKinematics(model, data, plan.q_pregrasp), inhand::Status::kOk);
+  for (int f : plan.fingers) {
+    const auto& tip = model.fingers[std::size_t(f)].fingertip;
+    const Eigen::Vector3d centre = data.finger[std::size_t(f)].link.back().act(tip.center);
+    EXPECT_NEAR(inhand_sim::objectSignedDistance(placed, centre) - tip.radius, plan.approach, 1e-3) << f;
+  }
+}
+
+// Phase 0 then release: each object stays within 2 mm of its release pose for
+// 2 s under constant joint targets (no inhand controller), gravity along the
+// reference frame's -z (across the contact normals: friction carries the weight).
+TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::SimConfig config;
+  config.object = objectOf(GetParam());
+  const auto plan = inhand_sim::planGrasp(model, config.object);
+  ASSERT_TRUE(plan.ok) << plan.message;
+  config.object.pose = plan.object_pose;
+  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  inhand_sim::HandSimulation sim(model, config);
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::ControlLoop loop(sim, sensors);
+  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  ASSERT_TRUE(grasp.ok) << grasp.message;
+  EXPECT_TRUE(sim.objectFrozen());
+  EXPECT_EQ((sim.objectPose().translation - plan.object_pose.translation).norm(), 0.0) << "frozen while grasping";
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    EXPECT_NEAR(grasp.force[i], grasp.force_target[i], 0.2 * grasp.force_target[i]) << f;
+    if (f != inhand::kShadowTH) {
+      EXPECT_NEAR(grasp.force_target[i], 1.0, 1e-12);
+    }
+  }
+  EXPECT_GT(grasp.force_target[inhand::kShadowTH], 2.0) << "the thumb balances three fingers";
+  EXPECT_GT(grasp.contact_time, 0.0);
+
+  sim.unfreezeObject();
+  const auto release = sim.objectPose();
+  const double t0 = sim.time();
+  double worst = 0;
+  loop.runUntil(t0 + 2.0, [&](inhand_sim::Cycle& c) {
+    c.q_target = grasp.q_target;
+    worst = std::max(worst, (c.object_pose.translation - release.translation).norm());
+  }, 1);
+  EXPECT_LT(worst, 2e-3) << "drift from the release pose [m]";
+  const auto contacts = sim.contacts();
+  for (int f : plan.fingers) EXPECT_TRUE(contacts[std::size_t(f)].in_contact) << f;
+  // The fingers carry the weight: the summed contact force balances gravity.
+  EXPECT_LT((sim.totalContactForce() + config.object.mass * config.gravity_vector).norm(), 0.05);
+  ::testing::Test::RecordProperty("drift_mm", std::to_string(worst * 1e3));
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, GraspEachObject,
+                         ::testing::Values(ObjectShape::kSphere, ObjectShape::kCylinder, ObjectShape::kBox,
+                                           ObjectShape::kEllipsoid),
+                         [](const auto& info) { return std::string(inhand_sim::toString(info.param)); });
+
+// The palm face stops an object that falls toward it; without it the object
+// passes through.
+TEST(SimbodyPalm, ObjectFallingOntoThePalmFaceStopsThere) {
+  const auto model = inhand::shadowHand<double>();
+  for (bool palm : {true, false}) {
+    inhand_sim::SimConfig config;
+    config.object.shape = ObjectShape::kSphere;
+    config.object.pose.translation = Eigen::Vector3d(0.0, -0.045, 0.05);  // below the fingers, in front of the palm
+    config.gravity_vector = Eigen::Vector3d(0, 9.81, 0);                  // toward the palm
+    config.palm_collision = palm;
+    inhand_sim::HandSimulation sim(model, config);
+    sim.setJointAngles(model.neutralConfiguration());
+    sim.advanceTo(0.3);
+    const double y = sim.objectPose().translation.y();
+    if (palm) {
+      EXPECT_NEAR(y, config.palm_face_y - 0.025, 1.5e-3) << "resting on the face";
+    } else {
+      EXPECT_GT(y, config.palm_face_y) << "passed through";
+    }
+  }
+}
+
+// The elastic-foundation force of a meshed object depends on its mesh: at
+// the default (2 mm mean edge) each finger's force on the frozen object under
+// the same joint targets is within 5 % of the converged value (1 mm mesh,
+// itself within 2 % of a 1.5 mm one).
+TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
+  const auto model = inhand::shadowHand<double>();
+  for (ObjectShape shape : {ObjectShape::kCylinder, ObjectShape::kBox}) {
+    inhand_sim::SimConfig config;
+    config.object = objectOf(shape);
+    config.gravity = false;
+    const auto plan = inhand_sim::planGrasp(model, config.object);
+    ASSERT_TRUE(plan.ok) << plan.message;
+    config.object.pose = plan.object_pose;
+    Eigen::VectorXd q_target;
+    {
+      inhand_sim::HandSimulation sim(model, config);
+      inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+      inhand_sim::ControlLoop loop(sim, sensors);
+      q_target = inhand_sim::runGrasp(sim, loop, model, plan).q_target;
+    }
+    const auto forces = [&](double edge) {
+      inhand_sim::SimConfig c = config;
+      c.object.mesh_edge = edge;
+      EXPECT_LE(inhand_sim::meshMeanEdge(c.object), edge);
+      EXPECT_GT(inhand_sim::meshMeanEdge(c.object), 0.6 * edge);
+      inhand_sim::HandSimulation sim(model, c);
+      sim.setJointAngles(plan.q_contact);
+      sim.freezeObject();
+      sim.setJointTargets(q_target);
+      sim.advanceTo(0.3);
+      std::vector<double> out;
+      for (int f : plan.fingers) out.push_back(sim.contacts()[std::size_t(f)].normal_force);
+      return out;
+    };
+    const auto fine = forces(0.001), finer_check = forces(0.0015), standard = forces(0.002);
+    for (std::size_t k = 0; k < fine.size(); ++k) {
+      ASSERT_GT(fine[k], 0.5) << inhand_sim::toString(shape) << " finger " << k;
+      EXPECT_NEAR(finer_check[k] / fine[k], 1.0, 0.02) << inhand_sim::toString(shape) << " finger " << k;
+      EXPECT_NEAR(standard[k] / fine[k], 1.0, 0.05) << inhand_sim::toString(shape) << " finger " << k;
+    }
+  }
+}
+
+}  // namespace
