@@ -13,3 +13,14 @@ add_library(inhand_sim STATIC harness/simulation.cpp harness/sensors.cpp harness
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
+
+add_executable(02_grasp_hold 02_grasp_hold.cpp)
+target_link_libraries(02_grasp_hold PRIVATE inhand_sim)
+if(INHAND_BUILD_TESTS)
+  add_test(NAME example.02_grasp_hold COMMAND 02_grasp_hold --object sphere --hold 0.5
+           --csv ${CMAKE_CURRENT_BINARY_DIR}/02_grasp_hold.csv)
+  set_tests_properties(example.02_grasp_hold PROPERTIES LABELS example
+    PASS_REGULAR_EXPRESSION "held \\(< 2 mm\\)")
+  add_test(NAME example.02_grasp_hold_bad_argument COMMAND 02_grasp_hold --object teapot)
+  set_tests_properties(example.02_grasp_hold_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+endif()

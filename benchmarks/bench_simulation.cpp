@@ -1,0 +1,62 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+//
+// Real-time factor of the Simbody harness: the full Shadow hand (22 joints)
+// holding each object with four contacts (thumb and three fingers) after the
+// grasp, gravity on, 1 ms control cycle, CPodes BDF at accuracy 1e-2.
+// Setup (grasp planning, phase 0) is not timed; each iteration simulates
+// 0.1 s of holding. Counter rtf = simulated seconds per wall second.
+//
+//   build/benchmarks/bench_simulation --benchmark_min_time=2
+#include <chrono>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "inhand_sim/grasp.hpp"
+
+namespace {
+
+void BM_HoldRealTimeFactor(benchmark::State& state) {
+  const auto shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::SimConfig config;
+  config.object.shape = shape;
+  const auto plan = inhand_sim::planGrasp(model, config.object);
+  if (!plan.ok) {
+    state.SkipWithError(plan.message.c_str());
+    return;
+  }
+  config.object.pose = plan.object_pose;
+  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  inhand_sim::HandSimulation sim(model, config);
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::ControlLoop loop(sim, sensors);
+  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  if (!grasp.ok) {
+    state.SkipWithError(grasp.message.c_str());
+    return;
+  }
+  sim.unfreezeObject();
+  const auto hold = [&](inhand_sim::Cycle& c) { c.q_target = grasp.q_target; };
+  double simulated = 0, wall = 0;
+  int contacts = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    loop.runUntil(sim.time() + 0.1, hold, 1);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += 0.1;
+  }
+  for (const auto& c : sim.contacts()) contacts += c.in_contact ? 1 : 0;
+  state.SetLabel(inhand_sim::toString(shape));
+  state.counters["rtf"] = simulated / wall;
+  state.counters["contacts"] = contacts;
+}
+BENCHMARK(BM_HoldRealTimeFactor)
+    ->ArgName("object")
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
