@@ -34,7 +34,7 @@ target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
 if(TARGET inhand_sim)
   inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp sim/test_sensors.cpp)
   target_link_libraries(test_sim PRIVATE inhand_sim)
-  inhand_add_test(test_sim_grasp LABEL sim sim/test_grasp.cpp)
+  inhand_add_test(test_sim_grasp LABEL sim sim/test_grasp.cpp sim/test_experiment.cpp)
   target_link_libraries(test_sim_grasp PRIVATE inhand_sim)
 endif()
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/SVD>
+
 namespace inhand_sim {
 
 namespace {
@@ -240,6 +242,26 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
       const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
       margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
     }
+    // Dexterity: the smallest singular value of each finger's contact Jacobian
+    // (the direction it moves worst), joints near a limit counted out.
+    double sigma = 1;
+    (void)inhand::forwardKinematics(model, data, q);
+    for (int f : kGraspFingers) {
+      const std::size_t i = std::size_t(f);
+      (void)inhand::setContact(model, data, f, plan.contact_point[i]);
+    }
+    (void)inhand::computeContactJacobians(model, data);
+    for (int f : kGraspFingers) {
+      const std::size_t i = std::size_t(f);
+      const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
+      Eigen::MatrixXd j = data.finger[i].jacobian;
+      for (int c = 0; c < n; ++c) {
+        const double room = std::min(q[o + c] - lower[o + c], upper[o + c] - q[o + c]);
+        j.col(c) *= std::min(1.0, room / options.dexterity_margin);
+      }
+      sigma = std::min(sigma, Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues().minCoeff());
+    }
+    plan.dexterity = sigma;
     Eigen::VectorXd qp = q;
     if (solveTips(model, data, pre, qp) > 3e-4) return kReject;
     (void)inhand::forwardKinematics(model, data, qp);
@@ -253,8 +275,9 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
     // Margin from the joint limits and clearance, normals near y.
     double misalignment = 0;  // normals away from the grasp axis (sphere, ellipsoid)
     for (int f : kGraspFingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
-    return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) - options.tilt_penalty * std::abs(k.theta) -
-           0.1 * misalignment - 3 * std::abs(k.thumb_dx);
+    return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
+           options.tilt_penalty * std::abs(k.theta) -
+           0.1 * misalignment - 10 * std::abs(k.thumb_dx);
   };
 
   GraspPlan best, plan;

@@ -187,6 +187,17 @@ TEST_F(ControllerBadInput, NonFiniteJointsHoldTheCommand) {
 TEST_F(ControllerBadInput, JointsPastTheirLimitsAreClamped) {
   EXPECT_EQ(stepWith([](auto& in) { in.q[0] = 5.0; }), Status::kJointOutOfLimits);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
+  // LF (no contact) resting on its limit overshoots by a hair: within the
+  // tolerance that is no fault; beyond it, it is.
+  const int lf = loop.model.fingerOffset(inhand::kShadowLF);
+  const double lower = loop.model.lowerLimits()[lf];
+  const double tol = loop.controller->config().joint_limit_tolerance;
+  EXPECT_FALSE(inhand::isFailure(stepWith([&](auto& in) { in.q[lf] = lower - 0.5 * tol; })));
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
+  EXPECT_GE(loop.out.q_target[lf], lower);
+  EXPECT_EQ(stepWith([&](auto& in) { in.q[lf] = lower - 2 * tol; }), Status::kJointOutOfLimits);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
+  EXPECT_GE(loop.out.q_target[lf], lower);
 }
 
 TEST_F(ControllerBadInput, BadTimeStepsHold) {

@@ -46,6 +46,9 @@ struct GraspPlan {
   double joint_margin = 0;              ///< Smallest distance of q_contact to a joint limit [rad].
   double clearance = 0;                 ///< Smallest distance of a non-fingertip link to the object [m].
   double approach = 0;                  ///< Pre-grasp distance of the fingertips from the surface [m].
+  /// Smallest singular value over the fingers' contact Jacobians at q_contact,
+  /// each joint's column scaled down within GraspPlanOptions::dexterity_margin of a limit [m/rad].
+  double dexterity = 0;
 };
 
 /// Options of planGrasp().
@@ -54,6 +57,7 @@ struct GraspPlanOptions {
   double link_radius = 0.009; ///< Radius of the links for the clearance check [m].
   double min_clearance = 0.002;  ///< Links (other than the fingertip pads) stay this far from the object [m].
   double palm_face_y = -0.011;   ///< Front face of the palm (palm frame y) the object keeps clear of [m].
+  double dexterity_margin = 0.25;  ///< Joints closer than this to a limit count as partly lost for dexterity [rad].
   double tilt_penalty = 0.6;     ///< Score cost per radian of the normals' tilt from y.
 };
 

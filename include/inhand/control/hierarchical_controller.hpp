@@ -63,6 +63,9 @@ struct ControllerConfig {
   HandIkParameters<Scalar, Fingers, MaxJoints> ik;  ///< WDLS options and weights.
   StateMonitorOptions<Scalar> monitor;     ///< Monitor thresholds.
   Scalar max_contact_force = Scalar(50);   ///< Measured forces above this are rejected as absurd [N].
+  /// Measured joint angles within this of a limit count as inside (kJointOutOfLimits
+  /// only beyond it; the angle is clamped into the limits either way) [rad].
+  Scalar joint_limit_tolerance = Scalar(1e-3);
   /// Joint commands are kept within this of the measured angles [rad]: bounds
   /// the force a blocked finger can build through its servo.
   Scalar max_command_lead = Scalar(0.35);
@@ -206,7 +209,10 @@ class HierarchicalController {
     q_ = in.q;
     for (int i = 0; i < nq; ++i) {
       const Scalar c = clamp(q_[i], lower_[i], upper_[i]);
-      if (c != q_[i]) out.flags |= kFlagJointsOutOfLimits;
+      // Servos resting on a limit overshoot it by a hair: only a violation
+      // beyond the tolerance is reported (the value is clamped either way).
+      if (q_[i] < lower_[i] - config_.joint_limit_tolerance || q_[i] > upper_[i] + config_.joint_limit_tolerance)
+        out.flags |= kFlagJointsOutOfLimits;
       q_[i] = c;
     }
     if (!initialized_) q_cmd_ = q_;

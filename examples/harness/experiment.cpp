@@ -1,0 +1,267 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+#include "inhand_sim/experiment.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace inhand_sim {
+
+namespace {
+
+using Model = inhand::ShadowHandModel<double>;
+using Controller = inhand::HierarchicalController<double, 5, 5>;
+using Trajectory = Controller::Trajectory;
+
+enum class Measure { kHold, kTranslate, kRotate };
+
+/// Accumulates one phase's errors.
+struct Accumulator {
+  PhaseMetrics m;
+  Measure measure = Measure::kHold;
+  Eigen::Vector3d x_r, y_r;
+  long n = 0, nf = 0;
+  double sum_task = 0, sum_pos = 0, sum_angle = 0;
+  std::vector<double> sum_force;
+  std::vector<long> n_force;
+
+  void add(const inhand::Pose<double>& measured, const inhand::Pose<double>& desired, const Cycle& c,
+           const Controller::Output& out) {
+    const Eigen::Vector3d ep = measured.translation - desired.translation;
+    const Eigen::Vector3d er = inhand::logSO3<double>(measured.rotation * desired.rotation.transpose());
+    double task = 0, off = ep.norm(), angle = er.norm();
+    if (measure == Measure::kTranslate) {
+      task = ep.dot(y_r);
+      off = (ep - task * y_r).norm();
+    } else if (measure == Measure::kRotate) {
+      task = er.dot(x_r);
+      angle = (er - task * x_r).norm();
+    }
+    ++n;
+    sum_task += task * task;
+    m.max_task = std::max(m.max_task, std::abs(task));
+    m.max_off_axis = std::max(m.max_off_axis, off);
+    sum_pos += ep.squaredNorm();
+    m.max_position = std::max(m.max_position, ep.norm());
+    sum_angle += angle * angle;
+    m.max_angle = std::max(m.max_angle, angle);
+    m.final_position = ep.norm();
+    m.final_angle = er.norm();
+    if (sum_force.empty()) {
+      sum_force.assign(c.truth.size(), 0.0);
+      n_force.assign(c.truth.size(), 0);
+    }
+    for (std::size_t f = 0; f < c.truth.size(); ++f) {
+      if (!out.finger[f].active || !c.truth[f].in_contact) continue;
+      const double e = c.truth[f].normal_force - out.finger[f].force_target;
+      sum_force[f] += e * e;
+      ++n_force[f];
+    }
+  }
+  PhaseMetrics finish(double end) {
+    m.end = end;
+    if (n > 0) {
+      m.rms_task = std::sqrt(sum_task / double(n));
+      m.rms_position = std::sqrt(sum_pos / double(n));
+      m.rms_angle = std::sqrt(sum_angle / double(n));
+    }
+    m.rms_force_error.assign(sum_force.size(), 0.0);
+    for (std::size_t f = 0; f < sum_force.size(); ++f)
+      m.rms_force_error[f] = n_force[f] ? std::sqrt(sum_force[f] / double(n_force[f])) : 0.0;
+    return m;
+  }
+};
+
+}  // namespace
+
+const char* toString(Task t) {
+  switch (t) {
+    case Task::kTranslate: return "translate";
+    case Task::kRotate: return "rotate";
+    case Task::kTranslateAndRotate: return "translate+rotate";
+    case Task::kHold: return "hold";
+    case Task::kWaypoints: return "waypoints";
+  }
+  return "unknown";
+}
+
+ExperimentResult runExperiment(const Model& model, const ExperimentConfig& config) {
+  ExperimentResult result;
+  result.plan = planGrasp(model, config.sim.object);
+  if (!result.plan.ok) {
+    result.message = "grasp planning failed: " + result.plan.message;
+    return result;
+  }
+  const GraspPlan& plan = result.plan;
+  SimConfig sim_config = config.sim;
+  sim_config.object.pose = plan.object_pose;
+  sim_config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  HandSimulation sim(model, sim_config);
+  SensorModel sensors(model, config.noise);
+  ControlLoop loop(sim, sensors, config.period);
+  std::unique_ptr<CsvLog> log;
+  if (!config.csv_path.empty()) {
+    log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq());
+    if (!log->ok()) {
+      result.message = "cannot write " + config.csv_path;
+      return result;
+    }
+  }
+
+  // Phase 0: grasp the frozen object.
+  result.grasp = runGrasp(sim, loop, model, plan, config.grasp, log.get());
+  if (result.grasp.contact_time == 0) {
+    result.message = "grasp failed: " + result.grasp.message;
+    return result;
+  }
+
+  // The inhand controller.
+  Controller::Config cc(model);
+  cc.period = config.period;
+  for (auto& g : cc.gains) {
+    g.kPp = config.kPp;
+    g.kPf = config.kPf;
+    g.kIf = config.kIf;
+  }
+  for (auto& f : cc.desired_force) f = config.grasp.grip_force;
+  cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
+  Controller controller(model, cc);
+  Controller::Input in(model);
+  Controller::Output out(model);
+  const inhand::Pose<double> p0 = sim.objectPose();
+  const Eigen::Vector3d x_r = plan.reference.col(0), y_r = plan.reference.col(1);
+  Trajectory trajectory = Trajectory::hold(p0);
+  controller.setTrajectory(trajectory);
+  Accumulator* acc = nullptr;
+  int worst = 0;
+  const auto step = [&](Cycle& c) {
+    in.q = c.q;
+    in.time = c.time;
+    in.object_pose = c.object_pose;
+    for (std::size_t f = 0; f < c.measured.size(); ++f) {
+      in.contact[f].valid = c.measured[f].valid;
+      in.contact[f].point = c.measured[f].point;
+      in.contact[f].normal = c.measured[f].normal;
+      in.contact[f].force = c.measured[f].force;
+    }
+    const inhand::Status s = controller.step(in, out);
+    c.q_target = out.q_target;
+    if (c.phase > 0 && std::abs(int(s)) > std::abs(worst) && s != inhand::Status::kDamped &&
+        s != inhand::Status::kVelocityLimited)
+      worst = int(s);
+    const inhand::Pose<double> desired = trajectory.evaluate(c.time).pose;
+    if (acc) acc->add(c.object_pose, desired, c, out);
+    int contacts = 0;
+    for (const auto& t : c.truth) contacts += t.in_contact ? 1 : 0;
+    if (!result.dropped && !sim.objectFrozen() &&
+        (contacts < 2 || (c.object_pose.translation - desired.translation).norm() > 0.02)) {
+      result.dropped = true;
+      result.drop_time = c.time;
+    }
+  };
+  // The controller takes over on the frozen object (its integrals settle), then release.
+  loop.runUntil(sim.time() + 0.1, step, 0, log.get());
+  sim.unfreezeObject();
+
+  const auto run_phase = [&](const std::string& name, const Trajectory& t, Measure measure, int phase) {
+    trajectory = t;
+    controller.setTrajectory(t);
+    Accumulator a;
+    a.m.name = name;
+    a.m.start = sim.time();
+    a.measure = measure;
+    a.x_r = x_r;
+    a.y_r = y_r;
+    acc = &a;
+    loop.runUntil(t.startTime() + std::max(t.duration(), 1e-3), step, phase, log.get(),
+                  [&](const Cycle&) { return result.dropped; });
+    acc = nullptr;
+    result.phases.push_back(a.finish(sim.time()));
+  };
+  Trajectory hold(p0, sim.time());
+  hold.holdFor(config.stabilise_time);
+  run_phase("stabilise", hold, Measure::kHold, 1);
+  const auto translate = [&] {
+    if (result.dropped) return;
+    run_phase("translate", inhand::reciprocatingTranslation<double>(p0, sim.time(), y_r, config.translation,
+                                                                    config.move_time, config.pause),
+              Measure::kTranslate, 2);
+  };
+  const auto rotate = [&] {
+    if (result.dropped) return;
+    run_phase("rotate", inhand::rotateAndReturn<double>(p0, sim.time(), x_r, p0.translation, config.rotation,
+                                                        config.move_time, config.pause),
+              Measure::kRotate, 2);
+  };
+  switch (config.task) {
+    case Task::kTranslate: translate(); break;
+    case Task::kRotate: rotate(); break;
+    case Task::kTranslateAndRotate:
+      translate();
+      rotate();
+      break;
+    case Task::kHold: {
+      Trajectory t(p0, sim.time());
+      t.holdFor(config.hold_time);
+      if (!result.dropped) run_phase("hold", t, Measure::kHold, 2);
+      break;
+    }
+    case Task::kWaypoints: {
+      Trajectory t(p0, sim.time());
+      const std::size_t n = std::min<std::size_t>(config.waypoints.size(), 15);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Waypoint& w = config.waypoints[k];
+        inhand::Pose<double> target;
+        target.rotation = inhand::expSO3<double>(plan.reference * w.rotation) * p0.rotation;
+        target.translation = p0.translation + plan.reference * w.translation;
+        t.moveTo(target, w.duration);
+      }
+      t.holdFor(config.pause);
+      if (!result.dropped) run_phase("waypoints", t, Measure::kHold, 2);
+      break;
+    }
+  }
+  result.worst_status = worst;
+  result.real_time_factor = loop.simulatedSeconds() / loop.wallSeconds();
+  result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.period));
+  result.ok = !result.dropped;
+  if (result.dropped) result.message = "object dropped";
+  return result;
+}
+
+std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\n  \"object\": \"" << toString(config.sim.object.shape) << "\",\n";
+  o << "  \"mass\": " << config.sim.object.mass << ",\n";
+  o << "  \"task\": \"" << toString(config.task) << "\",\n";
+  o << "  \"noise\": {\"position_sigma\": " << config.noise.position_sigma << ", \"force_sigma\": "
+    << config.noise.force_sigma << ", \"dropout_probability\": " << config.noise.dropout_probability
+    << ", \"tactile_array\": " << (config.noise.tactile_array ? "true" : "false") << ", \"seed\": " << config.noise.seed
+    << "},\n";
+  o << "  \"gains\": {\"kPp\": " << config.kPp << ", \"kPf\": " << config.kPf << ", \"kIf\": " << config.kIf
+    << "},\n";
+  o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
+  o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
+  o << "  \"message\": \"" << r.message << "\",\n";
+  o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";
+  o << "  \"drop_time\": " << r.drop_time << ",\n";
+  o << "  \"real_time_factor\": " << r.real_time_factor << ",\n";
+  o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
+  o << "  \"phases\": [";
+  for (std::size_t k = 0; k < r.phases.size(); ++k) {
+    const PhaseMetrics& p = r.phases[k];
+    o << (k ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"start\": " << p.start << ", \"end\": " << p.end
+      << ", \"rms_task\": " << p.rms_task << ", \"max_task\": " << p.max_task << ", \"max_off_axis\": "
+      << p.max_off_axis << ", \"rms_position\": " << p.rms_position << ", \"max_position\": " << p.max_position
+      << ", \"rms_angle\": " << p.rms_angle << ", \"max_angle\": " << p.max_angle << ", \"final_position\": "
+      << p.final_position << ", \"final_angle\": " << p.final_angle << ", \"rms_force_error\": [";
+    for (std::size_t f = 0; f < p.rms_force_error.size(); ++f) o << (f ? ", " : "") << p.rms_force_error[f];
+    o << "]}";
+  }
+  o << "\n  ]\n}\n";
+  return o.str();
+}
+
+}  // namespace inhand_sim

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The paper's experiment end to end: phase 0 grasp of the frozen object,
+/// phase 1 release and stabilise (hold the pose) with the inhand controller,
+/// phase 2 manipulate (translate along y, rotate about x of the grasp's
+/// reference frame, hold, or waypoints), with per-phase tracking metrics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "inhand_sim/grasp.hpp"
+
+namespace inhand_sim {
+
+/// Manipulation task of phase 2.
+enum class Task {
+  kTranslate,           ///< 0.5 cm along y_r and back (paper Fig. 5).
+  kRotate,              ///< About x_r through the object's centre, 0 -> -0.2 rad -> 0 (paper Fig. 6).
+  kTranslateAndRotate,  ///< Both, one after the other (the default demo).
+  kHold,                ///< Keep the release pose.
+  kWaypoints,           ///< A sequence of pose offsets in the reference frame.
+};
+
+/// Name of a task ("translate", "rotate", "translate+rotate", "hold", "waypoints").
+const char* toString(Task t);
+
+/// One waypoint: an offset from the release pose, in the reference frame.
+struct Waypoint {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< [m].
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     ///< Rotation vector about the object's centre [rad].
+  double duration = 1.0;                                  ///< Time to reach it [s].
+};
+
+/// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
+struct ExperimentConfig {
+  SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
+  NoiseParams noise;             ///< Sensor imperfections (default exact).
+  GraspOptions grasp;            ///< Phase 0.
+  Task task = Task::kTranslateAndRotate;
+  double translation = 0.005;    ///< Translation amplitude along y_r [m].
+  double rotation = -0.2;        ///< Rotation angle about x_r [rad].
+  double move_time = 1.0;        ///< Each move of the trajectory [s].
+  double pause = 0.5;            ///< Pause after each move [s].
+  double stabilise_time = 1.0;   ///< Phase 1 [s].
+  double hold_time = 2.0;        ///< Phase 2 of the hold task [s].
+  std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints.
+  // Controller.
+  double kPp = 0.3, kPf = 0.02, kIf = 0.2;  ///< Composite controller gains (see docs/results.md).
+  bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
+  double period = 1e-3;          ///< Control period [s].
+  std::string csv_path;          ///< Per-cycle CSV log (empty: none).
+};
+
+/// Tracking during one phase (or task segment).
+struct PhaseMetrics {
+  std::string name;
+  double start = 0, end = 0;             ///< [s].
+  double rms_task = 0, max_task = 0;     ///< Along the task: y_r position [m] or rotation about x_r [rad].
+  double max_off_axis = 0;               ///< Position error perpendicular to y_r (translate) or all of it (others) [m].
+  double rms_position = 0, max_position = 0;  ///< Object position error [m].
+  double rms_angle = 0, max_angle = 0;   ///< Orientation error (other angles for rotate) [rad].
+  std::vector<double> rms_force_error;   ///< Per finger, true force vs the planner's target [N] (0: not in contact).
+  double final_position = 0, final_angle = 0;  ///< Error at the end [m, rad].
+};
+
+/// Outcome of runExperiment().
+struct ExperimentResult {
+  bool ok = false;                 ///< Grasped and never dropped.
+  std::string message;             ///< What went wrong.
+  GraspPlan plan;
+  GraspResult grasp;
+  std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
+  bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.
+  double drop_time = -1;           ///< When [s].
+  double real_time_factor = 0;     ///< Simulated seconds per wall second, whole run.
+  long cycles = 0;                 ///< Control cycles run.
+  int worst_status = 0;            ///< Most severe controller status seen after phase 0 (inhand::Status as int).
+};
+
+/// Runs the experiment (deterministic for a given config and seed).
+ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentConfig& config);
+
+/// The result (and the config's main settings) as a JSON document.
+std::string toJson(const ExperimentConfig& config, const ExperimentResult& result);
+
+}  // namespace inhand_sim

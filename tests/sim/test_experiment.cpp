@@ -1,0 +1,42 @@
+// The paper's experiment end to end (phase 0 grasp, phase 1 stabilise, phase 2
+// translate and rotate) with the inhand controller in the Simbody harness.
+// Regression bounds on what this version measures (docs/results.md); the
+// experiments issue's accuracy targets are tracked in the docs, not here, until met.
+#include <gtest/gtest.h>
+
+#include "inhand_sim/experiment.hpp"
+
+namespace {
+
+TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = inhand_sim::ObjectShape::kBox;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_EQ(r.phases[0].name, "stabilise");
+  EXPECT_EQ(r.phases[1].name, "translate");
+  EXPECT_EQ(r.phases[2].name, "rotate");
+  // Settles after release, then tracks the 5 mm translation and the 0.2 rad rotation.
+  EXPECT_LT(r.phases[0].final_position, 1.5e-3);
+  EXPECT_LT(r.phases[1].rms_task, 0.5e-3);
+  EXPECT_LT(r.phases[1].max_off_axis, 1.5e-3);
+  EXPECT_LT(r.phases[2].max_task, 0.08) << "rotation lag [rad]";
+  EXPECT_LT(r.phases[2].max_position, 1.5e-3);
+  for (std::size_t f : {0u, 1u, 2u, 4u}) EXPECT_LT(r.phases[1].rms_force_error[f], 0.3) << f;
+  EXPECT_GE(r.worst_status, 0) << "no failure status after the grasp";
+}
+
+TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
+  const auto model = inhand::shadowHand<double>();
+  const inhand_sim::ExperimentConfig config;  // the paper's default
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_LT(r.phases[1].rms_task, 1.0e-3);
+  EXPECT_LT(r.phases[1].max_position, 3e-3);
+  EXPECT_LT(r.phases[2].max_position, 1e-3);
+}
+
+}  // namespace
