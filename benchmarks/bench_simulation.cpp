@@ -12,7 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "inhand_sim/grasp.hpp"
+#include "inhand_sim/experiment.hpp"
 
 namespace {
 
@@ -55,6 +55,34 @@ BENCHMARK(BM_HoldRealTimeFactor)
     ->ArgName("object")
     ->DenseRange(0, 3)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same hold with the inhand controller in the loop (targets change every
+// cycle, so the integrator works harder): one whole experiment (plan, grasp,
+// stabilise 1 s, hold 2 s) per iteration; rtf is its simulated / wall seconds
+// inside the control loop.
+void BM_ControlledHoldRealTimeFactor(benchmark::State& state) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
+  config.task = inhand_sim::Task::kHold;
+  double rtf = 0;
+  for (auto _ : state) {
+    const auto r = inhand_sim::runExperiment(model, config);
+    if (!r.ok) {
+      state.SkipWithError(r.message.c_str());
+      return;
+    }
+    rtf = r.real_time_factor;
+  }
+  state.SetLabel(inhand_sim::toString(config.sim.object.shape));
+  state.counters["rtf"] = rtf;
+}
+BENCHMARK(BM_ControlledHoldRealTimeFactor)
+    ->ArgName("object")
+    ->DenseRange(0, 3)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 }  // namespace

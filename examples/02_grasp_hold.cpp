@@ -128,6 +128,8 @@ int main(int argc, char** argv) {
               inhand_sim::toString(config.object.shape), config.object.mass, 1e3 * plan.object_pose.translation.x(),
               1e3 * plan.object_pose.translation.y(), 1e3 * plan.object_pose.translation.z(), plan.reference(0, 1),
               plan.reference(1, 1), plan.reference(2, 1));
+  std::printf("plan: joint margin %.3f rad, link clearance %.1f mm, dexterity %.4f m/rad\n", plan.joint_margin,
+              1e3 * plan.clearance, plan.dexterity);
   const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan, grasp_options, log.get());
   std::printf("phase 0 (frozen): all fingers touching at %.3f s, squeeze %s\n", grasp.contact_time,
               grasp.ok ? "reached the grip force" : grasp.message.c_str());

@@ -35,6 +35,7 @@ void usage(std::FILE* out) {
       "  --semi-axes A,B,C    ellipsoid semi-axes [m] (default 0.020,0.025,0.035)\n"
       "  --mass M             [kg] (default 0.05)\n"
       "  --friction MS,MD     static, dynamic friction (default 1.0,0.8)\n"
+      "  --mesh-edge E        mean face edge of meshed objects (cylinder, box) [m] (default 0.002)\n"
       "task:\n"
       "  --task NAME          translate | rotate | translate+rotate | hold | waypoints (default translate+rotate)\n"
       "  --amplitude A        translation along y [m] (default 0.005)\n"
@@ -123,6 +124,8 @@ int main(int argc, char** argv) {
       if (!positive(&config.sim.object.radius)) return fail("--radius needs a positive number");
     } else if (arg == "--height") {
       if (!positive(&config.sim.object.height)) return fail("--height needs a positive number");
+    } else if (arg == "--mesh-edge") {
+      if (!positive(&config.sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
     } else if (arg == "--mass") {
       if (!positive(&config.sim.object.mass)) return fail("--mass needs a positive number");
     } else if (arg == "--box" || arg == "--semi-axes") {

@@ -29,5 +29,9 @@ add_executable(03_paper_experiment 03_paper_experiment.cpp)
 target_link_libraries(03_paper_experiment PRIVATE inhand_sim)
 if(INHAND_BUILD_TESTS)
   add_test(NAME example.03_paper_experiment_bad_argument COMMAND 03_paper_experiment --task juggle)
+  # A short hold of the sphere, then the plots of scripts/plot_results.py from its log.
+  add_test(NAME example.03_paper_experiment_hold_and_plots
+           COMMAND bash -c "$<TARGET_FILE:03_paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
+  set_tests_properties(example.03_paper_experiment_hold_and_plots PROPERTIES LABELS example)
   set_tests_properties(example.03_paper_experiment_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
 endif()

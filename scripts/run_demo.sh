@@ -2,8 +2,15 @@
 # README command 1: set up the machine, build, and run the main demo: the
 # paper's default experiment (the cylinder grasped while frozen, released and
 # stabilised, translated along y and rotated about x by the inhand controller
-# in the Simbody harness). Writes results/log.csv and results/summary.json.
+# in the Simbody harness). Writes results/log.csv, results/summary.json and the
+# plots of the paper's Figs. 5-8 (results/fig*.png and .svg).
 # Extra arguments go to the demo (see --help), e.g. --object box --noise paper.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-"$INHAND_BUILD_DIR/examples/03_paper_experiment" --out "${INHAND_RESULTS_DIR:-results}" "$@"
+out=${INHAND_RESULTS_DIR:-$INHAND_ROOT/results}
+status=0
+"$INHAND_BUILD_DIR/examples/03_paper_experiment" --out "$out" "$@" || status=$?
+if [ "$status" -le 1 ] && [ -f "$out/summary.json" ]; then
+  /usr/bin/python3 "$INHAND_ROOT/scripts/plot_results.py" "$out"
+fi
+exit "$status"

@@ -18,6 +18,7 @@ packages=(
   libbenchmark-dev       # benchmarks
   libsimbody-dev         # simulation harness (examples, end-to-end tests)
   liborocos-kdl-dev      # cross-checks and benchmarks against KDL
+  python3-matplotlib     # the demo's plots (scripts/plot_results.py, run by Debian's /usr/bin/python3)
 )
 
 missing=()

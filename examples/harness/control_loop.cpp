@@ -6,8 +6,8 @@
 
 namespace inhand_sim {
 
-CsvLog::CsvLog(const std::string& path, int fingers, int joints)
-    : file_(std::fopen(path.c_str(), "w")), fingers_(fingers), joints_(joints) {
+CsvLog::CsvLog(const std::string& path, int fingers, int joints, const std::vector<std::string>& extra_columns)
+    : file_(std::fopen(path.c_str(), "w")), fingers_(fingers), joints_(joints), extra_(int(extra_columns.size())) {
   if (!file_) return;
   std::fprintf(file_, "time,phase,obj_x,obj_y,obj_z,obj_rx,obj_ry,obj_rz");
   for (int f = 0; f < fingers; ++f) {
@@ -17,6 +17,7 @@ CsvLog::CsvLog(const std::string& path, int fingers, int joints)
   }
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q%d", j);
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q_target%d", j);
+  for (const auto& name : extra_columns) std::fprintf(file_, ",%s", name.c_str());
   std::fprintf(file_, "\n");
 }
 
@@ -40,6 +41,7 @@ void CsvLog::write(const Cycle& c) {
   }
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q[j]);
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q_target.size() > j ? c.q_target[j] : 0.0);
+  for (int k = 0; k < extra_; ++k) std::fprintf(file_, ",%.9g", std::size_t(k) < c.extra.size() ? c.extra[std::size_t(k)] : 0.0);
   std::fprintf(file_, "\n");
   ++rows_;
 }

@@ -102,7 +102,12 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   ControlLoop loop(sim, sensors, config.period);
   std::unique_ptr<CsvLog> log;
   if (!config.csv_path.empty()) {
-    log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq());
+    std::vector<std::string> extra;
+    for (int f = 0; f < model.numFingers(); ++f) extra.push_back("f" + std::to_string(f) + "_force_target");
+    for (const char* part : {"pos", "force", "total"})
+      for (const char* axis : {"x", "y", "z"}) extra.push_back(std::string("th_u_") + part + "_" + axis);
+    for (const char* c : {"des_x", "des_y", "des_z", "des_rx", "des_ry", "des_rz", "status"}) extra.push_back(c);
+    log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq(), extra);
     if (!log->ok()) {
       result.message = "cannot write " + config.csv_path;
       return result;
@@ -152,6 +157,17 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
       worst = int(s);
     const inhand::Pose<double> desired = trajectory.evaluate(c.time).pose;
     if (acc) acc->add(c.object_pose, desired, c, out);
+    if (log) {  // the controller's side of the log row
+      c.extra.clear();
+      for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].force_target);
+      const auto& v = out.finger[inhand::kShadowTH].velocity;
+      for (const Eigen::Vector3d& part : {v.position_part, v.force_part, v.total})
+        for (int k = 0; k < 3; ++k) c.extra.push_back(part[k]);
+      const Eigen::Vector3d r = inhand::logSO3<double>(desired.rotation);
+      for (int k = 0; k < 3; ++k) c.extra.push_back(desired.translation[k]);
+      for (int k = 0; k < 3; ++k) c.extra.push_back(r[k]);
+      c.extra.push_back(double(int(s)));
+    }
     int contacts = 0;
     for (const auto& t : c.truth) contacts += t.in_contact ? 1 : 0;
     if (!result.dropped && !sim.objectFrozen() &&
@@ -248,6 +264,10 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";
   o << "  \"drop_time\": " << r.drop_time << ",\n";
   o << "  \"real_time_factor\": " << r.real_time_factor << ",\n";
+  o << "  \"reference\": [";
+  for (int i = 0; i < 3; ++i)
+    o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", " << r.plan.reference(i, 2) << "]";
+  o << "],\n";
   o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
   o << "  \"phases\": [";
   for (std::size_t k = 0; k < r.phases.size(); ++k) {

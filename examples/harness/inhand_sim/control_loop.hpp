@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "inhand_sim/sensors.hpp"
 
@@ -25,15 +26,17 @@ struct Cycle {
   std::vector<Measurement> measured;     ///< Sensed contacts per finger.
   std::vector<inhand::Pose<double>> distal;  ///< Distal link poses (palm frame).
   Eigen::VectorXd q_target;              ///< Targets the controller chose [rad].
+  std::vector<double> extra;             ///< The controller's own columns for the log (CsvLog's extra_columns).
 };
 
 /// Writes one CSV row per cycle (header first). Columns: time, phase, object
 /// pose (x y z, rotation vector rx ry rz), per finger f: measured valid, point,
-/// normal, force; true contact flag, point, normal, force; then q and q_target.
+/// normal, force; true contact flag, point, normal, force; then q and q_target;
+/// then the caller's extra columns (Cycle::extra, 0 where not set).
 class CsvLog {
  public:
   /// Opens @p path for writing; check ok().
-  CsvLog(const std::string& path, int fingers, int joints);
+  CsvLog(const std::string& path, int fingers, int joints, const std::vector<std::string>& extra_columns = {});
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
   CsvLog& operator=(const CsvLog&) = delete;
@@ -45,7 +48,7 @@ class CsvLog {
 
  private:
   std::FILE* file_ = nullptr;
-  int fingers_ = 0, joints_ = 0;
+  int fingers_ = 0, joints_ = 0, extra_ = 0;
   long rows_ = 0;
 };
 
