@@ -134,6 +134,9 @@ struct HandSimulation::Impl {
         joint_body.push_back(pin);
         spring.emplace_back(forces, pin, MobilizerQIndex(0), c.servo.kp, 0.0);
         Force::MobilityLinearDamper(forces, pin, MobilizerUIndex(0), c.servo.kd);
+        if (c.servo.stop_stiffness > 0)  // the joint's mechanical limits
+          Force::MobilityLinearStop(forces, pin, MobilizerQIndex(0), c.servo.stop_stiffness, c.servo.stop_dissipation,
+                                    jt.lower, jt.upper);
         parent = pin;
       }
     }

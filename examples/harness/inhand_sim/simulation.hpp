@@ -53,6 +53,11 @@ struct ContactParams {
 struct ServoParams {
   double kp = 2.0;   ///< [N m / rad].
   double kd = 0.03;  ///< [N m s / rad].
+  /// Joint limit stops (Force::MobilityLinearStop at the model's limits): a
+  /// linear spring past the limit, Hunt-Crossley-like dissipation. 0: no stops
+  /// (a servo can then be pushed past a limit, e.g. an idle finger by gravity).
+  double stop_stiffness = 50.0;    ///< [N m / rad].
+  double stop_dissipation = 1.0;   ///< [s / rad].
 };
 
 /// Everything the harness needs.
