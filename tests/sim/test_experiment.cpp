@@ -39,4 +39,55 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   EXPECT_LT(r.phases[2].max_position, 1e-3);
 }
 
+// The experiments issue's translate targets, where this version meets them
+// (docs/results.md): y RMS <= 0.5 mm, off-axis <= 1 mm, orientation <= 0.01 rad
+// exact; y RMS <= 1.5 mm with the paper's noise; no drop and RMS <= 1 mm with
+// the tactile array.
+struct TranslateCase {
+  inhand_sim::ObjectShape shape;
+  int sensing;  // 0 exact, 1 paper noise, 2 tactile array
+};
+
+class TranslateTargets : public ::testing::TestWithParam<TranslateCase> {};
+
+std::string translateCaseName(const ::testing::TestParamInfo<TranslateCase>& info) {
+  static const char* const sensing[] = {"exact", "paper_noise", "tactile"};
+  return std::string(inhand_sim::toString(info.param.shape)) + "_" + sensing[info.param.sensing];
+}
+
+TEST_P(TranslateTargets, MeetsTheIssueTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = GetParam().shape;
+  config.task = inhand_sim::Task::kTranslate;
+  if (GetParam().sensing == 1) {
+    const auto paper = inhand_sim::NoiseParams::paper();
+    config.noise.position_sigma = paper.position_sigma;
+    config.noise.force_sigma = paper.force_sigma;
+  }
+  config.noise.tactile_array = GetParam().sensing == 2;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.phases.size(), 2u);
+  const auto& t = r.phases[1];
+  ASSERT_EQ(t.name, "translate");
+  switch (GetParam().sensing) {
+    case 0:
+      EXPECT_LE(t.rms_task, 0.5e-3);
+      EXPECT_LE(t.max_off_axis, 1e-3);
+      EXPECT_LE(t.max_angle, 0.01);
+      break;
+    case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
+    default: EXPECT_LE(t.rms_task, 1e-3); break;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Objects, TranslateTargets,
+    ::testing::Values(TranslateCase{inhand_sim::ObjectShape::kSphere, 0}, TranslateCase{inhand_sim::ObjectShape::kBox, 0},
+                      TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 0},
+                      TranslateCase{inhand_sim::ObjectShape::kBox, 1},
+                      TranslateCase{inhand_sim::ObjectShape::kSphere, 2}),
+    translateCaseName);
+
 }  // namespace
