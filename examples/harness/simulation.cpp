@@ -100,7 +100,7 @@ struct HandSimulation::Impl {
   bool has_object = false;
   bool frozen = false;
   State state;
-  std::unique_ptr<CPodesIntegrator> integrator;
+  std::unique_ptr<Integrator> integrator;
 
   Impl(const Model& m, const SimConfig& c) : model(m), config(c) {
     if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
@@ -202,7 +202,17 @@ struct HandSimulation::Impl {
   }
 
   void resetIntegrator() {
-    integrator = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+    switch (config.integrator) {
+      case IntegratorKind::kCPodesBdf:
+        integrator = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+        break;
+      case IntegratorKind::kRungeKuttaMerson:
+        integrator = std::make_unique<RungeKuttaMersonIntegrator>(system);
+        break;
+      case IntegratorKind::kSemiExplicitEuler2:
+        integrator = std::make_unique<SemiExplicitEuler2Integrator>(system);
+        break;
+    }
     integrator->setAccuracy(config.accuracy);
     integrator->setAllowInterpolation(false);
     integrator->setMaximumStepSize(config.max_step);

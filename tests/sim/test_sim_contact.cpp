@@ -52,6 +52,27 @@ TEST(SimbodyContact, SensedPointNormalAndForceOfASpherePair) {
   EXPECT_LT((sim.totalContactForce() - c.force).norm(), 1e-12);
 }
 
+// The integrator is a parameter: the explicit ones reach the same static
+// contact force as the default CPodes BDF (here within 2 %).
+TEST(SimbodyContact, EveryIntegratorGivesTheSameStaticContactForce) {
+  const auto model = inhand::shadowHand<double>();
+  double reference = 0;
+  for (auto kind : {inhand_sim::IntegratorKind::kCPodesBdf, inhand_sim::IntegratorKind::kRungeKuttaMerson,
+                    inhand_sim::IntegratorKind::kSemiExplicitEuler2}) {
+    auto config = sphereOnFirstFinger(0.5e-3);
+    config.integrator = kind;
+    config.accuracy = 1e-3;
+    inhand_sim::HandSimulation sim(model, config);
+    sim.setJointAngles(model.neutralConfiguration());
+    sim.freezeObject();
+    sim.advanceTo(0.05);
+    const double f = sim.contacts()[0].normal_force;
+    ASSERT_GT(f, 0.0) << int(kind);
+    if (kind == inhand_sim::IntegratorKind::kCPodesBdf) reference = f;
+    EXPECT_NEAR(f / reference, 1.0, 0.02) << int(kind);
+  }
+}
+
 TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
   const auto model = inhand::shadowHand<double>();
   const auto config = sphereOnFirstFinger(1e-3);

@@ -60,6 +60,13 @@ struct ServoParams {
   double stop_dissipation = 1.0;   ///< [s / rad].
 };
 
+/// Simbody integrators the harness can use.
+enum class IntegratorKind {
+  kCPodesBdf,          ///< CPodesIntegrator(BDF, Newton), implicit, variable order (default).
+  kRungeKuttaMerson,   ///< RungeKuttaMersonIntegrator, explicit, error controlled.
+  kSemiExplicitEuler2, ///< SemiExplicitEuler2Integrator, explicit, error controlled.
+};
+
 /// Everything the harness needs.
 struct SimConfig {
   ObjectParams object;
@@ -67,7 +74,11 @@ struct SimConfig {
   ServoParams servo;
   bool gravity = true;                         ///< Gravity on/off.
   Eigen::Vector3d gravity_vector{0, 0, -9.81}; ///< In the palm frame [m/s^2] (fingers point +z).
-  double accuracy = 1e-2;                      ///< CPodes (BDF, Newton) accuracy.
+  /// Integrator. The default, CPodes BDF with Newton iterations, is the one
+  /// shared/reference/simbody_notes.md measured ~10x faster on these stiff
+  /// contacts than the explicit ones, which are offered for comparison.
+  IntegratorKind integrator = IntegratorKind::kCPodesBdf;
+  double accuracy = 1e-2;                      ///< Integrator accuracy (relative error tolerance).
   double max_step = 1e-3;                      ///< Largest integrator step [s].
   bool with_object = true;                     ///< Build the object (off: the hand alone).
   /// Collision of the object with the palm's front face (a half-space at
