@@ -26,8 +26,7 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
     state.SkipWithError(plan.message.c_str());
     return;
   }
-  config.object.pose = plan.object_pose;
-  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  inhand_sim::placeForGrasp(config, plan);
   inhand_sim::HandSimulation sim(model, config);
   inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
   inhand_sim::ControlLoop loop(sim, sensors);

@@ -113,8 +113,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "02_grasp_hold: cannot grasp this object: %s\n", plan.message.c_str());
     return 1;
   }
-  config.object.pose = plan.object_pose;
-  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  inhand_sim::placeForGrasp(config, plan);
   inhand_sim::HandSimulation sim(model, config);
   inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
   inhand_sim::ControlLoop loop(sim, sensors);

@@ -95,8 +95,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   }
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
-  sim_config.object.pose = plan.object_pose;
-  sim_config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  placeForGrasp(sim_config, plan);
   HandSimulation sim(model, sim_config);
   SensorModel sensors(model, config.noise);
   ControlLoop loop(sim, sensors, config.period);

@@ -161,6 +161,11 @@ double linkClearance(const Model& model, const Data& data, const ObjectParams& o
 
 }  // namespace
 
+void placeForGrasp(SimConfig& config, const GraspPlan& plan) {
+  config.object.pose = plan.object_pose;
+  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
+}
+
 Eigen::Matrix3d referenceRotation(double theta) {
   return inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), theta);
 }
@@ -244,8 +249,7 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
     }
     // Dexterity: the smallest singular value of each finger's contact Jacobian
     // (the direction it moves worst), joints near a limit counted out.
-    double sigma = 1;
-    (void)inhand::forwardKinematics(model, data, q);
+    double sigma = 1;  // (data holds the forward kinematics at q from above)
     for (int f : kGraspFingers) {
       const std::size_t i = std::size_t(f);
       (void)inhand::setContact(model, data, f, plan.contact_point[i]);

@@ -70,19 +70,27 @@ PolygonalMesh meshWithEdge(const Make& make, double edge) {
   return mesh;
 }
 
-}  // namespace
-
-double meshMeanEdge(const ObjectParams& object) {
-  const double r = object.effectiveRadius();
-  const double e = object.mesh_edge;
+/// The triangle mesh of a meshed object (cylinder along z, box): the
+/// coarsest resolution whose mean edge is <= object.mesh_edge. Empty for the
+/// exact shapes (sphere, ellipsoid).
+PolygonalMesh objectMesh(const ObjectParams& object) {
   switch (object.shape) {
     case ObjectShape::kCylinder:
-      return meanEdge(meshWithEdge([&](int res) { return PolygonalMesh::createCylinderMesh(ZAxis, r, object.height / 2, res); }, e));
+      return meshWithEdge(
+          [&](int res) {
+            return PolygonalMesh::createCylinderMesh(ZAxis, object.effectiveRadius(), object.height / 2, res);
+          },
+          object.mesh_edge);
     case ObjectShape::kBox:
-      return meanEdge(meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(toVec3(object.box_size / 2), res); }, e));
-    default: return 0;
+      return meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(toVec3(object.box_size / 2), res); },
+                          object.mesh_edge);
+    default: return PolygonalMesh();
   }
 }
+
+}  // namespace
+
+double meshMeanEdge(const ObjectParams& object) { return meanEdge(objectMesh(object)); }
 
 struct HandSimulation::Impl {
   const Model& model;
@@ -180,8 +188,7 @@ struct HandSimulation::Impl {
       case ObjectShape::kCylinder: {
         const double half = o.height / 2;
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::cylinderAlongZ(r, half)));
-        const PolygonalMesh mesh = meshWithEdge(
-            [&](int res) { return PolygonalMesh::createCylinderMesh(ZAxis, r, half, res); }, o.mesh_edge);
+        const PolygonalMesh mesh = objectMesh(o);
         body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
                                                            config.contact.mesh_layer));
         break;
@@ -189,8 +196,7 @@ struct HandSimulation::Impl {
       case ObjectShape::kBox: {
         const Vec3 h = toVec3(o.box_size / 2);
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::brick(h)));
-        const PolygonalMesh mesh =
-            meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(h, res); }, o.mesh_edge);
+        const PolygonalMesh mesh = objectMesh(o);
         body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
                                                            config.contact.mesh_layer));
         break;

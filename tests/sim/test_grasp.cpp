@@ -69,8 +69,7 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   config.object = objectOf(GetParam());
   const auto plan = inhand_sim::planGrasp(model, config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
-  config.object.pose = plan.object_pose;
-  config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -9.81);
+  inhand_sim::placeForGrasp(config, plan);
   inhand_sim::HandSimulation sim(model, config);
   inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
   inhand_sim::ControlLoop loop(sim, sensors);

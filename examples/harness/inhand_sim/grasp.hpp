@@ -71,6 +71,10 @@ struct GraspPlanOptions {
 GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectParams& object,
                     const GraspPlanOptions& options = GraspPlanOptions());
 
+/// Prepares @p config for @p plan: the object at the plan's pose, gravity
+/// (its magnitude kept) along the reference frame's -z.
+void placeForGrasp(SimConfig& config, const GraspPlan& plan);
+
 /// Options of runGrasp().
 struct GraspOptions {
   double grip_force = 1.0;      ///< Desired normal force per finger [N] (the thumb balances the three).
