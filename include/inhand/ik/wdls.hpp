@@ -14,7 +14,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
@@ -32,9 +31,9 @@ enum class DampingMode {
 
 /// How the damped system is solved.
 enum class WdlsMethod {
-  /// Cholesky (LLT) of the small Rows x Rows matrix A + lambda^2 I, A = B B^T
+  /// Cholesky (LDL^T) of the small Rows x Rows matrix A + lambda^2 I, A = B B^T
   /// with B = W_x^1/2 J W_q^-1/2; singular values from the closed-form
-  /// eigenvalues of A. Falls back to the SVD for an undamped singular block.
+  /// eigenvalues of A (psdEigenvalues3). Falls back to the SVD for an undamped singular block.
   kCholesky,
   /// Jacobi SVD of B (exact singular values; KDL's formula). Slower.
   kSvd,
@@ -103,93 +102,235 @@ Scalar jointLimitGradient(const Scalar& q, const Scalar& lo, const Scalar& hi, c
   return g < cap ? g : cap;
 }
 
+/// Eigenvalues (ascending) of a symmetric positive semi-definite 3x3 matrix
+/// without trigonometry: Newton's method on the characteristic polynomial
+/// p(x) = x^3 - c2 x^2 + c1 x - c0 from x = 0, which lies left of every root and
+/// so climbs monotonically to the smallest one (quadratically once it is
+/// separated from the others), then the other two from the deflated quadratic.
+/// Returns false when the answer would not be accurate — a spectrum of rank
+/// two or less to rounding, or nearly equal eigenvalues (Newton slow) — and the
+/// caller then uses Eigen's closed form. Accuracy otherwise: ~1e-14 of the
+/// largest eigenvalue in double (measured on Shadow fingertip Jacobians).
+template <typename Scalar>
+bool psdEigenvalues3(const Matrix3<Scalar>& a, Vector3<Scalar>& ev) {
+  using std::sqrt;
+  const Scalar c2 = a(0, 0) + a(1, 1) + a(2, 2);
+  const Scalar m01 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+  const Scalar m02 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2);
+  const Scalar m12 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
+  const Scalar c1 = m01 + m02 + m12;
+  const Scalar c0 = a(0, 0) * m12 - a(0, 1) * (a(0, 1) * a(2, 2) - a(0, 2) * a(1, 2)) +
+                    a(0, 2) * (a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1));
+  if (!(c2 > Scalar(0))) {  // the zero matrix (or not PSD)
+    ev.setZero();
+    return c2 == Scalar(0);
+  }
+  // Near rank 2 or lower the coefficients are dominated by rounding (c1 and c0
+  // carry absolute errors ~eps c2^2 and ~eps c2^3): leave those to the closed form.
+  const Scalar eps = Eigen::NumTraits<Scalar>::epsilon();
+  if (!(c1 > Scalar(1000) * eps * c2 * c2) || !(c0 > Scalar(1000) * eps * c2 * c2 * c2)) return false;
+  const Scalar tol = Scalar(4) * eps * c2, bound = c2 / Scalar(3);  // the smallest root is <= c2 / 3
+  Scalar x = Scalar(0);
+  bool converged = false;
+  for (int it = 0; it < 16 && !converged; ++it) {
+    const Scalar p = ((x - c2) * x + c1) * x - c0;
+    const Scalar dp = (Scalar(3) * x - Scalar(2) * c2) * x + c1;
+    if (!(p < Scalar(0))) {  // at the root to rounding
+      converged = true;
+      break;
+    }
+    if (!(dp > Scalar(0))) return false;
+    const Scalar dx = -p / dp;
+    x += dx;
+    if (!(x <= bound)) return false;
+    converged = dx <= tol;
+  }
+  if (!converged) return false;
+  const Scalar s = c2 - x;      // sum of the other two
+  const Scalar q = c1 - x * s;  // their product
+  const Scalar disc = s * s - Scalar(4) * q;
+  const Scalar hi = (s + (disc > Scalar(0) ? Scalar(sqrt(disc)) : Scalar(0))) / Scalar(2);
+  const Scalar mid = hi > Scalar(0) && q > Scalar(0) ? Scalar(q / hi) : Scalar(0);
+  ev = Vector3<Scalar>(x, mid < x ? x : mid, hi);
+  return true;
+}
+
 /// Singular values (descending, padded with zeros) of B from the eigenvalues
-/// of A = B B^T (closed form for 2x2 and 3x3).
+/// of A = B B^T (closed form for 2x2, psdEigenvalues3() for 3x3).
 template <typename Scalar, int Rows>
 Eigen::Matrix<Scalar, Rows, 1> singularValuesFromGram(const Eigen::Matrix<Scalar, Rows, Rows>& a) {
   using std::sqrt;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Scalar, Rows, Rows>> eig;
-  if constexpr (Rows == 2 || Rows == 3) {
-    eig.computeDirect(a, Eigen::EigenvaluesOnly);
-  } else {
-    eig.compute(a, Eigen::EigenvaluesOnly);
+  Eigen::Matrix<Scalar, Rows, 1> e;
+  bool done = false;
+  if constexpr (Rows == 3) done = psdEigenvalues3<Scalar>(a, e);
+  if (!done) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Scalar, Rows, Rows>> eig;
+    if constexpr (Rows == 2 || Rows == 3) {
+      eig.computeDirect(a, Eigen::EigenvaluesOnly);
+    } else {
+      eig.compute(a, Eigen::EigenvaluesOnly);
+    }
+    e = eig.eigenvalues();
   }
   Eigen::Matrix<Scalar, Rows, 1> s;
   for (int i = 0; i < Rows; ++i) {  // eigenvalues ascending -> singular values descending
-    const Scalar e = eig.eigenvalues()[Rows - 1 - i];
-    s[i] = e > Scalar(0) ? Scalar(sqrt(e)) : Scalar(0);
+    const Scalar v = e[Rows - 1 - i];
+    s[i] = v > Scalar(0) ? Scalar(sqrt(v)) : Scalar(0);
   }
   return s;
 }
 
+/// Solves m x = b for a small symmetric positive definite @p m by an unpivoted
+/// LDL^T factorisation (no square roots; the loops unroll for fixed sizes).
+/// Returns false, leaving @p x alone, when a pivot is not positive; @p det is
+/// the product of the pivots, det(m).
+template <typename Scalar, int N>
+bool ldltSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& b,
+               Eigen::Matrix<Scalar, N, 1>& x, Scalar& det) {
+  Eigen::Matrix<Scalar, N, N> l;  // strictly lower part used
+  Eigen::Matrix<Scalar, N, 1> d, inv_d;
+  det = Scalar(1);
+  for (int j = 0; j < N; ++j) {
+    Scalar dj = m(j, j);
+    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d[k];
+    if (!(dj > Scalar(0))) return false;
+    d[j] = dj;
+    inv_d[j] = Scalar(1) / dj;
+    det *= dj;
+    for (int i = j + 1; i < N; ++i) {
+      Scalar v = m(i, j);
+      for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k) * d[k];
+      l(i, j) = v * inv_d[j];
+    }
+  }
+  Eigen::Matrix<Scalar, N, 1> y;
+  for (int i = 0; i < N; ++i) {  // L y = b
+    Scalar v = b[i];
+    for (int k = 0; k < i; ++k) v -= l(i, k) * y[k];
+    y[i] = v;
+  }
+  for (int i = N - 1; i >= 0; --i) {  // D L^T x = y
+    Scalar v = y[i] * inv_d[i];
+    for (int k = i + 1; k < N; ++k) v -= l(k, i) * x[k];
+    x[i] = v;
+  }
+  return true;
+}
+
 /// One weighted damped solve (no joint-limit pass, no velocity scaling).
+/// With @p reuse_damping false it computes the singular values of B and the
+/// damping into @p report; with true (the joint-limit pass) it keeps those of
+/// the report, i.e. of the block with the base weights.
 template <typename Scalar, int Rows, int MaxCols>
 void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
               const BoundedVector<Scalar, MaxCols>& weight, const Eigen::Matrix<Scalar, Rows, 1>& task_weights,
               const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
-              WdlsReport<Scalar, Rows>& report) {
+              WdlsReport<Scalar, Rows>& report, bool reuse_damping) {
   using std::sqrt;
   const Eigen::Index n = jacobian.cols();
+  // B = W_x^1/2 J W_q^-1/2, b = W_x^1/2 u (unit weights, the common case, skip the roots).
   BoundedVector<Scalar, MaxCols> winv_sqrt(n);
-  for (Eigen::Index j = 0; j < n; ++j) winv_sqrt[j] = Scalar(1) / Scalar(sqrt(weight[j]));
+  for (Eigen::Index j = 0; j < n; ++j)
+    winv_sqrt[j] = weight[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(weight[j])));
   Eigen::Matrix<Scalar, Rows, 1> sx;
-  for (int i = 0; i < Rows; ++i) sx[i] = sqrt(task_weights[i]);
-  // B = W_x^1/2 J W_q^-1/2, b = W_x^1/2 u
-  const BoundedColsMatrix<Scalar, Rows, MaxCols> b_mat = sx.asDiagonal() * jacobian * winv_sqrt.asDiagonal();
+  for (int i = 0; i < Rows; ++i) sx[i] = task_weights[i] == Scalar(1) ? Scalar(1) : Scalar(sqrt(task_weights[i]));
+  BoundedColsMatrix<Scalar, Rows, MaxCols> b_mat(Rows, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (int r = 0; r < Rows; ++r) b_mat(r, j) = sx[r] * jacobian(r, j) * winv_sqrt[j];
   const Eigen::Matrix<Scalar, Rows, 1> b = sx.cwiseProduct(u);
+  // A = B B^T, symmetric: the upper triangle, column by column.
+  Eigen::Matrix<Scalar, Rows, Rows> gram = Eigen::Matrix<Scalar, Rows, Rows>::Zero();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (int r = 0; r < Rows; ++r)
+      for (int c = r; c < Rows; ++c) gram(r, c) += b_mat(r, j) * b_mat(c, j);
+  for (int r = 0; r < Rows; ++r)
+    for (int c = 0; c < r; ++c) gram(r, c) = gram(c, r);
 
   // Fully run-time-sized (bounded) matrix type for the SVD: with a fixed row
   // count Eigen sizes the singular-value vector by the rows, which breaks for
   // blocks with fewer joints than rows.
   using SvdMatrix = BoundedMatrix<Scalar, Rows, MaxCols>;
   Eigen::JacobiSVD<SvdMatrix> svd;
-  // The SVD of B, its (exact) singular values into the report.
+  bool have_svd = false;
   const auto computeSvd = [&]() {
     svd.compute(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
-    report.singular_values.setZero();
-    report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
+    have_svd = true;
   };
-  Eigen::Matrix<Scalar, Rows, Rows> gram;
-  if (options.method == WdlsMethod::kSvd) {
-    computeSvd();
-  } else {
-    gram.noalias() = b_mat * b_mat.transpose();
-    report.singular_values = singularValuesFromGram<Scalar, Rows>(gram);
-    // Only min(Rows, n) singular values exist; the rest are zero by construction.
-    for (Eigen::Index i = n; i < Rows; ++i) report.singular_values[i] = Scalar(0);
-  }
-  const Scalar s_max = report.singular_values[0];
-  const Scalar s_min = report.singular_values[Rows - 1];
-  Scalar manip = Scalar(1);
-  for (int i = 0; i < Rows; ++i) manip *= report.singular_values[i];
-  report.manipulability = manip;
 
   Scalar lambda2 = Scalar(0);
-  report.damped = false;
-  if (options.damping == DampingMode::kConstant) {
-    lambda2 = options.lambda * options.lambda;
-  } else if (s_min < options.singular_region) {
-    const Scalar r = s_min / options.singular_region;
-    lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - r * r);
-    report.damped = lambda2 > Scalar(0);
-  }
-  report.lambda = sqrt(lambda2);
-
-  // Cholesky only where A + lambda^2 I is well conditioned: singular values
-  // from the Gram matrix carry an absolute error of ~sqrt(eps) sigma_max, and an
-  // undamped near-singular block needs the SVD's exact values anyway.
-  const Scalar cutoff = options.pinv_tolerance * s_max;
+  bool use_cholesky = options.method == WdlsMethod::kCholesky;
   const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
-  const bool well_conditioned = lambda2 + s_min * s_min > kappa * s_max * s_max;
-  if (options.method == WdlsMethod::kCholesky && well_conditioned) {
+  if (!reuse_damping) {
+    if (options.method == WdlsMethod::kSvd) {
+      computeSvd();
+      report.singular_values.setZero();
+      report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
+    } else {
+      report.singular_values = singularValuesFromGram<Scalar, Rows>(gram);
+      // Only min(Rows, n) singular values exist; the rest are zero by construction.
+      for (Eigen::Index i = n; i < Rows; ++i) report.singular_values[i] = Scalar(0);
+    }
+    const Scalar s_max = report.singular_values[0];
+    const Scalar s_min = report.singular_values[Rows - 1];
+    Scalar manip = Scalar(1);
+    for (int i = 0; i < Rows; ++i) manip *= report.singular_values[i];
+    report.manipulability = manip;
+    report.damped = false;
+    if (options.damping == DampingMode::kConstant) {
+      lambda2 = options.lambda * options.lambda;
+    } else if (s_min < options.singular_region) {
+      const Scalar r = s_min / options.singular_region;
+      lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - r * r);
+      report.damped = lambda2 > Scalar(0);
+    }
+    report.lambda = sqrt(lambda2);
+    // Cholesky only where A + lambda^2 I is well conditioned: singular values
+    // from the Gram matrix carry an absolute error of ~sqrt(eps) sigma_max, and
+    // an undamped near-singular block needs the SVD's exact values anyway.
+    use_cholesky = use_cholesky && lambda2 + s_min * s_min > kappa * s_max * s_max;
+  } else {
+    lambda2 = report.lambda * report.lambda;
+  }
+
+  if (use_cholesky) {
     Eigen::Matrix<Scalar, Rows, Rows> m = gram;
     m.diagonal().array() += lambda2;
-    const Eigen::LLT<Eigen::Matrix<Scalar, Rows, Rows>> llt(m);
-    const Eigen::Matrix<Scalar, Rows, 1> y = llt.solve(b);
-    qdot.noalias() = b_mat.transpose() * y;
-  } else {
-    if (options.method != WdlsMethod::kSvd) computeSvd();
+    Eigen::Matrix<Scalar, Rows, 1> y;
+    Scalar det = Scalar(0);
+    const bool factored = ldltSolve<Scalar, Rows>(m, b, y, det);
+    if (reuse_damping) {
+      // The same conditioning test on this block, from lower bounds of its
+      // smallest eigenvalue: det(m) / c1(m) (c1 the sum of the principal 2x2
+      // minors; Newton's first step from 0 on the characteristic polynomial)
+      // for 3 rows, det(m) / trace(m)^(Rows-1) otherwise.
+      const Scalar tr = m.trace();
+      Scalar bound = det;
+      if constexpr (Rows == 3) {
+        const Scalar c1 = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1) + m(0, 0) * m(2, 2) - m(0, 2) * m(0, 2) +
+                          m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2);
+        bound = c1 > Scalar(0) ? Scalar(det / c1) : Scalar(0);
+      } else {
+        for (int i = 1; i < Rows; ++i) bound /= tr;
+      }
+      use_cholesky = factored && bound > kappa * tr;
+    } else {
+      use_cholesky = factored;
+    }
+    if (use_cholesky) qdot.noalias() = b_mat.transpose() * y;
+  }
+  if (!use_cholesky) {
+    if (!have_svd) {
+      computeSvd();
+      if (!reuse_damping) {  // the exact singular values into the report
+        report.singular_values.setZero();
+        report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
+        Scalar manip = Scalar(1);
+        for (int i = 0; i < Rows; ++i) manip *= report.singular_values[i];
+        report.manipulability = manip;
+      }
+    }
     const auto& sv = svd.singularValues();
+    const Scalar cutoff = sv.size() > 0 ? Scalar(options.pinv_tolerance * sv[0]) : Scalar(0);
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, Rows, 1> t = svd.matrixU().transpose() * b;
     for (Eigen::Index i = 0; i < sv.size(); ++i) {
       const Scalar den = sv[i] * sv[i] + lambda2;
@@ -250,7 +391,7 @@ Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const
     if (!isFinite(task_weights[i]) || !(task_weights[i] > Scalar(0))) return fail(Status::kInvalidParameter);
   if (options.joint_limit_weighting && !allFinite(joints.q)) return fail(Status::kNonFiniteInput);
 
-  detail::wdlsCore(jacobian, u, joints.weight, task_weights, options, qdot, report);
+  detail::wdlsCore(jacobian, u, joints.weight, task_weights, options, qdot, report, false);
 
   if (options.joint_limit_weighting) {
     // Second pass: penalise the joints that the first solution drives toward
@@ -266,18 +407,15 @@ Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const
         changed = true;
       }
     }
-    if (changed) detail::wdlsCore(jacobian, u, w, task_weights, options, qdot, report);
+    if (changed) detail::wdlsCore(jacobian, u, w, task_weights, options, qdot, report, true);
   }
 
   if (options.velocity_limits) {
-    Scalar ratio = Scalar(0);
+    Scalar ratio = Scalar(1);  // max_j |q_dot_j| / v_j where above 1 (divides only then)
     for (Eigen::Index j = 0; j < n; ++j) {
       const Scalar v = joints.velocity_limit[j];
       if (!(v > Scalar(0))) return fail(Status::kInvalidParameter);
-      if (isFinite(v)) {
-        const Scalar r = abs(qdot[j]) / v;
-        if (r > ratio) ratio = r;
-      }
+      if (isFinite(v) && abs(qdot[j]) > ratio * v) ratio = abs(qdot[j]) / v;
     }
     if (ratio > Scalar(1)) {
       report.velocity_scale = Scalar(1) / ratio;

@@ -10,14 +10,43 @@ namespace inhand {
 namespace detail {
 
 /// Pose of a joint's child link given its parent link pose and angle; also
-/// returns the joint axis in the reference frame.
+/// returns the joint axis in the reference frame. Fast paths (same result):
+/// an identity origin rotation skips a 3x3 product, and an axis along +-x, y
+/// or z turns Rot(axis, q) into a rotation of two columns.
 template <typename Scalar>
 void jointStep(const Pose<Scalar>& parent, const RevoluteJoint<Scalar>& joint, const Scalar& q,
                Pose<Scalar>& child, Vector3<Scalar>& axis_out) {
-  const Pose<Scalar> at_zero = parent * joint.origin;
-  child.translation = at_zero.translation;
-  child.rotation.noalias() = at_zero.rotation * rotationAboutAxis(joint.axis, q);
-  axis_out.noalias() = at_zero.rotation * joint.axis;
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const Matrix3<Scalar>& ro = joint.origin.rotation;
+  child.translation.noalias() = parent.rotation * joint.origin.translation;
+  child.translation += parent.translation;
+  Matrix3<Scalar> r0;  // child frame at q = 0
+  // A rotation with a unit diagonal is the identity (its columns are unit vectors).
+  if (ro(0, 0) == Scalar(1) && ro(1, 1) == Scalar(1) && ro(2, 2) == Scalar(1)) {
+    r0 = parent.rotation;
+  } else {
+    r0.noalias() = parent.rotation * ro;
+  }
+  const Vector3<Scalar>& a = joint.axis;
+  int k = -1;  // index of the coordinate axis the joint axis lies on, if any
+  if (a.y() == Scalar(0) && a.z() == Scalar(0)) k = 0;
+  else if (a.x() == Scalar(0) && a.z() == Scalar(0)) k = 1;
+  else if (a.x() == Scalar(0) && a.y() == Scalar(0)) k = 2;
+  if (k >= 0 && abs(a[k]) == Scalar(1)) {
+    // Rot(+-e_k, q): e_i -> c e_i + s e_j, e_j -> c e_j - s e_i, (k, i, j) cyclic.
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const Scalar c = cos(q);
+    const Scalar s = a[k] > Scalar(0) ? Scalar(sin(q)) : Scalar(-sin(q));
+    child.rotation.col(k) = r0.col(k);
+    child.rotation.col(i) = c * r0.col(i) + s * r0.col(j);
+    child.rotation.col(j) = c * r0.col(j) - s * r0.col(i);
+    axis_out = a[k] > Scalar(0) ? Vector3<Scalar>(r0.col(k)) : Vector3<Scalar>(-r0.col(k));
+  } else {
+    child.rotation.noalias() = r0 * rotationAboutAxis(a, q);
+    axis_out.noalias() = r0 * a;
+  }
 }
 
 }  // namespace detail
