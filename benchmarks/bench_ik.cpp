@@ -1,96 +1,130 @@
-// WDLS per finger block (each method) and the hand-level IK, double and float.
-#include <benchmark/benchmark.h>
-
+// Inverse kinematics families: the WDLS block solve (each method, with and
+// without joint-limit weights, 3-5 joints) and the hand-level solve on the
+// contact Jacobians of a grasp (Shadow 4 and 5 contacts, Allegro), double and
+// float, compile-time and run-time sized. Generated hands: bench_scaling.
+// Names: Family/case/scalar/sizing; counter allocs_per_iter.
 #include <random>
+#include <string>
+#include <type_traits>
 #include <vector>
 
-#include <inhand/inhand.hpp>
+#include "bench_support.hpp"
 
 namespace {
 
-template <typename Scalar>
-struct Block {
-  std::vector<inhand::BoundedColsMatrix<Scalar, 3, 5>> jacobians;
-  std::vector<Eigen::Matrix<Scalar, 3, 1>> velocities;
-  inhand::WdlsJoints<Scalar, 5> joints;
-};
+using inhand::Dynamic;
 
 template <typename Scalar>
-Block<Scalar> makeBlocks(int n) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> d(-0.1, 0.1);
-  Block<Scalar> b;
-  for (int k = 0; k < 64; ++k) {
-    inhand::BoundedColsMatrix<Scalar, 3, 5> j(3, n);
-    for (int c = 0; c < n; ++c)
-      for (int r = 0; r < 3; ++r) j(r, c) = Scalar(d(rng));
-    b.jacobians.push_back(j);
-    b.velocities.push_back(Eigen::Matrix<Scalar, 3, 1>(Scalar(d(rng)), Scalar(d(rng)), Scalar(d(rng))) * Scalar(0.1));
-  }
-  b.joints.q.setConstant(n, Scalar(0.3));
-  b.joints.lower.setConstant(n, Scalar(-0.5));
-  b.joints.upper.setConstant(n, Scalar(1.5));
-  b.joints.velocity_limit.setConstant(n, Scalar(2));
-  b.joints.weight.setOnes(n);
-  return b;
+const char* scalarName() {
+  return std::is_same<Scalar, float>::value ? "float" : "double";
 }
 
 template <typename Scalar>
-void BM_WdlsBlock(benchmark::State& state, inhand::WdlsMethod method, bool joint_limits) {
-  const auto b = makeBlocks<Scalar>(int(state.range(0)));
-  inhand::WdlsOptions<Scalar> opt;
-  opt.method = method;
-  opt.joint_limit_weighting = joint_limits;
-  const Eigen::Matrix<Scalar, 3, 1> wx = Eigen::Matrix<Scalar, 3, 1>::Ones();
-  inhand::BoundedVector<Scalar, 5> qdot;
-  inhand::WdlsReport<Scalar, 3> rep;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & 63;
-    benchmark::DoNotOptimize(inhand::solveWdls(b.jacobians[k], b.velocities[k], b.joints, wx, opt, qdot, rep));
-    benchmark::ClobberMemory();
-  }
+void registerWdls(inhand::WdlsMethod method, bool joint_limits, int n) {
+  const std::string name = std::string("WDLS/") + (method == inhand::WdlsMethod::kSvd ? "svd" : "cholesky") +
+                           (joint_limits ? "_jointlimits" : "") + "_" + std::to_string(n) + "joints/" +
+                           scalarName<Scalar>() + "/fixed";
+  benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> d(-0.1, 0.1);
+    std::vector<inhand::BoundedColsMatrix<Scalar, 3, 5>> jacobians;
+    std::vector<inhand::Vector3<Scalar>> velocities;
+    for (int k = 0; k < 64; ++k) {
+      inhand::BoundedColsMatrix<Scalar, 3, 5> j(3, n);
+      for (int c = 0; c < n; ++c)
+        for (int r = 0; r < 3; ++r) j(r, c) = Scalar(d(rng));
+      jacobians.push_back(j);
+      velocities.push_back(inhand::Vector3<Scalar>(Scalar(d(rng)), Scalar(d(rng)), Scalar(d(rng))) * Scalar(0.1));
+    }
+    inhand::WdlsJoints<Scalar, 5> joints;
+    joints.q.setConstant(n, Scalar(0.3));
+    joints.lower.setConstant(n, Scalar(-0.5));
+    joints.upper.setConstant(n, Scalar(1.5));
+    joints.velocity_limit.setConstant(n, Scalar(2));
+    joints.weight.setOnes(n);
+    inhand::WdlsOptions<Scalar> opt;
+    opt.method = method;
+    opt.joint_limit_weighting = joint_limits;
+    const inhand::Vector3<Scalar> wx = inhand::Vector3<Scalar>::Ones();
+    inhand::BoundedVector<Scalar, 5> qdot;
+    inhand::WdlsReport<Scalar, 3> rep;
+    std::size_t i = 0;
+    inhand_bench::AllocationScope allocs;
+    for (auto _ : state) {
+      const std::size_t k = i++ & 63;
+      benchmark::DoNotOptimize(inhand::solveWdls(jacobians[k], velocities[k], joints, wx, opt, qdot, rep));
+      benchmark::ClobberMemory();
+    }
+    allocs.report(state);
+  });
 }
 
-void BM_WdlsBlockDouble(benchmark::State& s, inhand::WdlsMethod m, bool jl) { BM_WdlsBlock<double>(s, m, jl); }
-void BM_WdlsBlockFloat(benchmark::State& s, inhand::WdlsMethod m, bool jl) { BM_WdlsBlock<float>(s, m, jl); }
-BENCHMARK_CAPTURE(BM_WdlsBlockDouble, cholesky, inhand::WdlsMethod::kCholesky, false)->Arg(4)->Arg(5);
-BENCHMARK_CAPTURE(BM_WdlsBlockDouble, svd, inhand::WdlsMethod::kSvd, false)->Arg(4)->Arg(5);
-BENCHMARK_CAPTURE(BM_WdlsBlockDouble, cholesky_jointlimits, inhand::WdlsMethod::kCholesky, true)->Arg(4);
-BENCHMARK_CAPTURE(BM_WdlsBlockFloat, cholesky, inhand::WdlsMethod::kCholesky, false)->Arg(4);
-BENCHMARK_CAPTURE(BM_WdlsBlockFloat, svd, inhand::WdlsMethod::kSvd, false)->Arg(4);
+/// solveHandIk on the Jacobians of grasp inputs (FK and contacts done in the setup).
+template <typename Model>
+void registerHandIk(const std::string& hand, const Model& model, const std::vector<int>& fingers,
+                    inhand::WdlsMethod method = inhand::WdlsMethod::kCholesky) {
+  using S = typename Model::Scalar;
+  using Controller = inhand::HierarchicalController<S, Model::kFingers, Model::kMaxJoints>;
+  const std::string name = "HandIK" + std::string(method == inhand::WdlsMethod::kSvd ? "_svd/" : "/") + hand +
+                           "_" + std::to_string(fingers.size()) + "/" + scalarName<S>() +
+                           (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
+  benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+    const auto inputs = inhand_bench::graspInputs<Controller>(model, fingers, 64);
+    std::vector<inhand::HandData<S, Model::kFingers, Model::kMaxJoints>> data;
+    for (const auto& in : inputs) {
+      data.emplace_back(model);
+      (void)inhand::forwardKinematics(model, data.back(), in.q);
+      for (int f : fingers)
+        (void)inhand::setContact(model, data.back(), f, in.contact[std::size_t(f)].point,
+                                 in.contact[std::size_t(f)].normal);
+      inhand::computeContactJacobians(model, data.back());
+    }
+    inhand::HandIkParameters<S, Model::kFingers, Model::kMaxJoints> params(model);
+    params.options.method = method;
+    inhand::HandIkResult<S, Model::kFingers, Model::kMaxJoints> result(model);
+    Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Model::kMaxContactRows, 1> u;
+    u.setZero(3 * model.numFingers());
+    for (int i = 0; i < u.size(); ++i) u[i] = S(0.004 * ((i * 7) % 5) - 0.008);  // ~1 cm/s per contact
+    std::size_t k = 0;
+    inhand_bench::AllocationScope allocs;
+    for (auto _ : state) {
+      const std::size_t j = k++ & 63;
+      benchmark::DoNotOptimize(inhand::solveHandIk(model, data[j], u, inputs[j].q, S(0.001), params, result));
+      benchmark::ClobberMemory();
+    }
+    allocs.report(state);
+  });
+}
 
 template <typename Scalar>
-void BM_HandIk(benchmark::State& state, inhand::WdlsMethod method) {
-  const auto model = inhand::shadowHand<Scalar>();
-  inhand::HandData<Scalar, 5, 5> data(model);
-  inhand::HandIkParameters<Scalar, 5, 5> params(model);
-  inhand::HandIkResult<Scalar, 5, 5> result(model);
-  params.options.method = method;
-  typename inhand::ShadowHandModel<Scalar>::JointVector q = model.neutralConfiguration();
-  for (int f = 0; f < 4; ++f) {
-    q[model.fingerOffset(f) + (f == 3 ? 2 : 1)] = Scalar(0.8);
-    q[model.fingerOffset(f) + (f == 3 ? 3 : 2)] = Scalar(0.6);
-  }
-  q[model.jointIndex("THJ4")] = Scalar(1.1);
-  (void)inhand::forwardKinematics(model, data, q);
-  for (int f = 0; f < 5; ++f)
-    (void)inhand::setContact(model, data, f,
-                             data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center));
-  inhand::computeContactJacobians(model, data);
-  Eigen::Matrix<Scalar, 15, 1> u;
-  for (int i = 0; i < 15; ++i) u[i] = Scalar(0.001 * (i % 4) - 0.0015);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(inhand::solveHandIk(model, data, u, q, Scalar(0.001), params, result));
-    benchmark::ClobberMemory();
-  }
+void registerHands() {
+  const auto shadow = inhand::shadowHand<Scalar>();
+  const auto allegro = inhand::allegroHand<Scalar>();
+  registerHandIk("shadow", shadow, inhand_bench::contactFingers(5, 5));
+  registerHandIk("shadow", shadow, inhand_bench::contactFingers(5, 4));
+  registerHandIk("shadow", shadow.template resized<Dynamic, Dynamic>(), inhand_bench::contactFingers(5, 5));
+  registerHandIk("allegro", allegro, inhand_bench::contactFingers(4, 4));
+  registerHandIk("allegro", allegro.template resized<Dynamic, Dynamic>(), inhand_bench::contactFingers(4, 4));
 }
-void BM_HandIkDouble(benchmark::State& s, inhand::WdlsMethod m) { BM_HandIk<double>(s, m); }
-void BM_HandIkFloat(benchmark::State& s, inhand::WdlsMethod m) { BM_HandIk<float>(s, m); }
-BENCHMARK_CAPTURE(BM_HandIkDouble, shadow_5_contacts_cholesky, inhand::WdlsMethod::kCholesky);
-BENCHMARK_CAPTURE(BM_HandIkDouble, shadow_5_contacts_svd, inhand::WdlsMethod::kSvd);
-BENCHMARK_CAPTURE(BM_HandIkFloat, shadow_5_contacts_cholesky, inhand::WdlsMethod::kCholesky);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (int n : {3, 4, 5}) {
+    registerWdls<double>(inhand::WdlsMethod::kCholesky, false, n);
+    registerWdls<double>(inhand::WdlsMethod::kSvd, false, n);
+  }
+  registerWdls<double>(inhand::WdlsMethod::kCholesky, true, 4);
+  registerWdls<double>(inhand::WdlsMethod::kSvd, true, 4);
+  registerWdls<float>(inhand::WdlsMethod::kCholesky, false, 4);
+  registerWdls<float>(inhand::WdlsMethod::kSvd, false, 4);
+  registerWdls<float>(inhand::WdlsMethod::kCholesky, true, 4);
+  registerHands<double>();
+  registerHands<float>();
+  registerHandIk("shadow", inhand::shadowHand<double>(), inhand_bench::contactFingers(5, 5), inhand::WdlsMethod::kSvd);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

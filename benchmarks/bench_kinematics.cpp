@@ -1,77 +1,107 @@
-// Forward kinematics and contact Jacobians of the built-in hands, compile-time
-// and run-time sized, double and float.
-#include <benchmark/benchmark.h>
-
-#include <random>
+// Kinematics families: forward kinematics, contact Jacobians, and the
+// kinematics part of a control cycle (FK + attaching the measured contacts +
+// Jacobians), for the Shadow and Allegro hands; double and float;
+// compile-time-sized models beside run-time-sized ones (HandModel<S, Dynamic,
+// Dynamic>). Generated hands of 2-5 fingers and 3-6 joints: bench_scaling.
+// Names: Family/hand/scalar/sizing. Counter allocs_per_iter: heap allocations
+// per iteration inside the measured loop.
+#include <string>
+#include <type_traits>
 #include <vector>
 
-#include <inhand/inhand.hpp>
+#include "bench_support.hpp"
 
 namespace {
 
+using inhand::Dynamic;
+
 template <typename Model>
-std::vector<typename Model::JointVector> randomConfigurations(const Model& model, int n) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto lo = model.lowerLimits(), hi = model.upperLimits();
-  std::vector<typename Model::JointVector> qs;
-  for (int k = 0; k < n; ++k) {
-    typename Model::JointVector q(model.nq());
-    for (int i = 0; i < model.nq(); ++i) q[i] = lo[i] + (hi[i] - lo[i]) * typename Model::Scalar(u(rng));
-    qs.push_back(q);
-  }
-  return qs;
+std::string suffix() {
+  const std::string scalar = std::is_same<typename Model::Scalar, float>::value ? "float" : "double";
+  return "/" + scalar + (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
 }
 
 template <typename Model>
-void attachPadContacts(const Model& model, inhand::HandData<typename Model::Scalar, Model::kFingers,
-                                                            Model::kMaxJoints>& data) {
+using Data = inhand::HandData<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
+template <typename Model>
+using Controller = inhand::HierarchicalController<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
+
+/// Inputs of the kinematics benchmarks: 256 changing grasp configurations.
+template <typename Model>
+std::vector<typename Controller<Model>::Input> inputs(const Model& model) {
+  std::vector<int> all;
+  for (int f = 0; f < model.numFingers(); ++f) all.push_back(f);
+  return inhand_bench::graspInputs<Controller<Model>>(model, all, 256);
+}
+
+template <typename Model>
+void attach(const Model& model, Data<Model>& data, const typename Controller<Model>::Input& in) {
   for (int f = 0; f < model.numFingers(); ++f) {
-    const auto& c = model.fingers[std::size_t(f)];
-    const auto p = data.finger[std::size_t(f)].link.back().act(c.fingertip.center);
-    benchmark::DoNotOptimize(inhand::setContact(model, data, f, p));
+    const auto& c = in.contact[std::size_t(f)];
+    benchmark::DoNotOptimize(inhand::setContact(model, data, f, c.point, c.normal));
   }
 }
 
 template <typename Model>
-void BM_ForwardKinematics(benchmark::State& state, Model model) {
-  inhand::HandData<typename Model::Scalar, Model::kFingers, Model::kMaxJoints> data(model);
-  const auto qs = randomConfigurations(model, 64);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(inhand::forwardKinematics(model, data, qs[i++ & 63]));
-    benchmark::ClobberMemory();
-  }
+void registerHand(const std::string& hand, const Model& model) {
+  const std::string sfx = suffix<Model>();
+  benchmark::RegisterBenchmark(("FK/" + hand + sfx).c_str(), [model](benchmark::State& state) {
+    Data<Model> data(model);
+    const auto in = inputs(model);
+    std::size_t i = 0;
+    inhand_bench::AllocationScope allocs;
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(inhand::forwardKinematics(model, data, in[i++ & 255].q));
+      benchmark::ClobberMemory();
+    }
+    allocs.report(state);
+  });
+  benchmark::RegisterBenchmark(("ContactJacobians/" + hand + sfx).c_str(), [model](benchmark::State& state) {
+    Data<Model> data(model);
+    const auto in = inputs(model);
+    (void)inhand::forwardKinematics(model, data, in[0].q);
+    attach(model, data, in[0]);
+    inhand_bench::AllocationScope allocs;
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(inhand::computeContactJacobians(model, data));
+      benchmark::ClobberMemory();
+    }
+    allocs.report(state);
+  });
+  benchmark::RegisterBenchmark(("KinematicsCycle/" + hand + sfx).c_str(), [model](benchmark::State& state) {
+    Data<Model> data(model);
+    const auto in = inputs(model);
+    std::size_t i = 0;
+    inhand_bench::AllocationScope allocs;
+    for (auto _ : state) {
+      const auto& x = in[i++ & 255];
+      benchmark::DoNotOptimize(inhand::forwardKinematics(model, data, x.q));
+      attach(model, data, x);
+      benchmark::DoNotOptimize(inhand::computeContactJacobians(model, data));
+      benchmark::ClobberMemory();
+    }
+    allocs.report(state);
+  });
 }
 
-template <typename Model>
-void BM_FkAndContactJacobians(benchmark::State& state, Model model) {
-  inhand::HandData<typename Model::Scalar, Model::kFingers, Model::kMaxJoints> data(model);
-  const auto qs = randomConfigurations(model, 64);
-  benchmark::DoNotOptimize(inhand::forwardKinematics(model, data, qs[0]));
-  attachPadContacts(model, data);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(inhand::forwardKinematics(model, data, qs[i++ & 63]));
-    inhand::computeContactJacobians(model, data);
-    benchmark::ClobberMemory();
-  }
+template <typename Scalar>
+void registerBuiltIn() {
+  const auto shadow = inhand::shadowHand<Scalar>();
+  const auto allegro = inhand::allegroHand<Scalar>();
+  registerHand("shadow", shadow);
+  registerHand("shadow", shadow.template resized<Dynamic, Dynamic>());
+  registerHand("allegro", allegro);
+  registerHand("allegro", allegro.template resized<Dynamic, Dynamic>());
 }
-
-const auto kShadow = inhand::shadowHand<double>();
-const auto kShadowF = inhand::shadowHand<float>();
-const auto kShadowDyn = inhand::shadowHand<double>().resized<inhand::Dynamic, inhand::Dynamic>();
-const auto kAllegro = inhand::allegroHand<double>();
-
-BENCHMARK_CAPTURE(BM_ForwardKinematics, shadow_double, kShadow);
-BENCHMARK_CAPTURE(BM_ForwardKinematics, shadow_float, kShadowF);
-BENCHMARK_CAPTURE(BM_ForwardKinematics, shadow_double_runtime_sized, kShadowDyn);
-BENCHMARK_CAPTURE(BM_ForwardKinematics, allegro_double, kAllegro);
-BENCHMARK_CAPTURE(BM_FkAndContactJacobians, shadow_double, kShadow);
-BENCHMARK_CAPTURE(BM_FkAndContactJacobians, shadow_float, kShadowF);
-BENCHMARK_CAPTURE(BM_FkAndContactJacobians, shadow_double_runtime_sized, kShadowDyn);
-BENCHMARK_CAPTURE(BM_FkAndContactJacobians, allegro_double, kAllegro);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  registerBuiltIn<double>();
+  registerBuiltIn<float>();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

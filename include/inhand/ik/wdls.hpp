@@ -217,6 +217,36 @@ bool ldltSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar,
   return true;
 }
 
+// The SVD path lives in its own function: a JacobiSVD object is not free to
+// construct, and the Cholesky path, the common one, should not pay for it.
+// It uses a fully run-time-sized (bounded) matrix type: with a fixed row count
+// Eigen sizes the singular-value vector by the rows, which breaks for blocks
+// with fewer joints than rows.
+
+/// q_dot = B^T (B B^T + lambda^2 I)^-1 b through the SVD of @p b_mat, with
+/// lambda^2 = damping(singular values); undamped directions below
+/// pinv_tolerance * sigma_max are dropped (minimum norm). Returns the singular
+/// values (descending, padded with zeros).
+template <typename Scalar, int Rows, int MaxCols, typename Damping>
+Eigen::Matrix<Scalar, Rows, 1> svdSolve(const BoundedColsMatrix<Scalar, Rows, MaxCols>& b_mat,
+                                        const Eigen::Matrix<Scalar, Rows, 1>& b, Damping&& damping,
+                                        const Scalar& pinv_tolerance, BoundedVector<Scalar, MaxCols>& qdot) {
+  using SvdMatrix = BoundedMatrix<Scalar, Rows, MaxCols>;
+  const Eigen::JacobiSVD<SvdMatrix> svd(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  Eigen::Matrix<Scalar, Rows, 1> out = Eigen::Matrix<Scalar, Rows, 1>::Zero();
+  out.head(sv.size()) = sv;
+  const Scalar lambda2 = damping(out);
+  const Scalar cutoff = sv.size() > 0 ? Scalar(pinv_tolerance * sv[0]) : Scalar(0);
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, Rows, 1> t = svd.matrixU().transpose() * b;
+  for (Eigen::Index i = 0; i < sv.size(); ++i) {
+    const Scalar den = sv[i] * sv[i] + lambda2;
+    t[i] = (den > cutoff * cutoff && sv[i] > cutoff) ? Scalar(t[i] * sv[i] / den) : Scalar(0);
+  }
+  qdot.noalias() = svd.matrixV() * t;
+  return out;
+}
+
 /// One weighted damped solve (no joint-limit pass, no velocity scaling).
 /// With @p reuse_damping false it computes the singular values of B and the
 /// damping into @p report; with true (the joint-limit pass) it keeps those of
@@ -229,9 +259,9 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
   using std::sqrt;
   const Eigen::Index n = jacobian.cols();
   // B = W_x^1/2 J W_q^-1/2, b = W_x^1/2 u (unit weights, the common case, skip the roots).
-  BoundedVector<Scalar, MaxCols> winv_sqrt(n);
+  BoundedVector<Scalar, MaxCols> winv_sqrt = BoundedVector<Scalar, MaxCols>::Ones(n);
   for (Eigen::Index j = 0; j < n; ++j)
-    winv_sqrt[j] = weight[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(weight[j])));
+    if (weight[j] != Scalar(1)) winv_sqrt[j] = Scalar(1) / Scalar(sqrt(weight[j]));
   Eigen::Matrix<Scalar, Rows, 1> sx;
   for (int i = 0; i < Rows; ++i) sx[i] = task_weights[i] == Scalar(1) ? Scalar(1) : Scalar(sqrt(task_weights[i]));
   BoundedColsMatrix<Scalar, Rows, MaxCols> b_mat(Rows, n);
@@ -246,48 +276,48 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
   for (int r = 0; r < Rows; ++r)
     for (int c = 0; c < r; ++c) gram(r, c) = gram(c, r);
 
-  // Fully run-time-sized (bounded) matrix type for the SVD: with a fixed row
-  // count Eigen sizes the singular-value vector by the rows, which breaks for
-  // blocks with fewer joints than rows.
-  using SvdMatrix = BoundedMatrix<Scalar, Rows, MaxCols>;
-  Eigen::JacobiSVD<SvdMatrix> svd;
-  bool have_svd = false;
-  const auto computeSvd = [&]() {
-    svd.compute(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
-    have_svd = true;
-  };
-
-  Scalar lambda2 = Scalar(0);
-  bool use_cholesky = options.method == WdlsMethod::kCholesky;
   const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
-  if (!reuse_damping) {
-    if (options.method == WdlsMethod::kSvd) {
-      computeSvd();
-      report.singular_values.setZero();
-      report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
-    } else {
-      report.singular_values = singularValuesFromGram<Scalar, Rows>(gram);
-      // Only min(Rows, n) singular values exist; the rest are zero by construction.
-      for (Eigen::Index i = n; i < Rows; ++i) report.singular_values[i] = Scalar(0);
-    }
-    const Scalar s_max = report.singular_values[0];
-    const Scalar s_min = report.singular_values[Rows - 1];
+  // The damping from singular values sv (descending) into the report.
+  const auto damping = [&](const Eigen::Matrix<Scalar, Rows, 1>& sv) {
+    report.singular_values = sv;
     Scalar manip = Scalar(1);
-    for (int i = 0; i < Rows; ++i) manip *= report.singular_values[i];
+    for (int i = 0; i < Rows; ++i) manip *= sv[i];
     report.manipulability = manip;
     report.damped = false;
+    Scalar l2 = Scalar(0);
+    const Scalar s_min = sv[Rows - 1];
     if (options.damping == DampingMode::kConstant) {
-      lambda2 = options.lambda * options.lambda;
+      l2 = options.lambda * options.lambda;
     } else if (s_min < options.singular_region) {
       const Scalar r = s_min / options.singular_region;
-      lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - r * r);
-      report.damped = lambda2 > Scalar(0);
+      l2 = options.lambda_max * options.lambda_max * (Scalar(1) - r * r);
+      report.damped = l2 > Scalar(0);
     }
-    report.lambda = sqrt(lambda2);
+    report.lambda = sqrt(l2);
+    return l2;
+  };
+  if (options.method == WdlsMethod::kSvd) {
+    const Scalar kept = report.lambda * report.lambda;
+    if (reuse_damping) {
+      svdSolve(b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
+    } else {
+      svdSolve(b_mat, b, damping, options.pinv_tolerance, qdot);
+    }
+    qdot = winv_sqrt.cwiseProduct(qdot);
+    return;
+  }
+
+  Scalar lambda2 = Scalar(0);
+  bool use_cholesky = true;
+  if (!reuse_damping) {
+    Eigen::Matrix<Scalar, Rows, 1> sv = singularValuesFromGram<Scalar, Rows>(gram);
+    // Only min(Rows, n) singular values exist; the rest are zero by construction.
+    for (Eigen::Index i = n; i < Rows; ++i) sv[i] = Scalar(0);
+    lambda2 = damping(sv);
     // Cholesky only where A + lambda^2 I is well conditioned: singular values
     // from the Gram matrix carry an absolute error of ~sqrt(eps) sigma_max, and
     // an undamped near-singular block needs the SVD's exact values anyway.
-    use_cholesky = use_cholesky && lambda2 + s_min * s_min > kappa * s_max * s_max;
+    use_cholesky = lambda2 + sv[Rows - 1] * sv[Rows - 1] > kappa * sv[0] * sv[0];
   } else {
     lambda2 = report.lambda * report.lambda;
   }
@@ -319,25 +349,17 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
     if (use_cholesky) qdot.noalias() = b_mat.transpose() * y;
   }
   if (!use_cholesky) {
-    if (!have_svd) {
-      computeSvd();
-      if (!reuse_damping) {  // the exact singular values into the report
-        report.singular_values.setZero();
-        report.singular_values.head(svd.singularValues().size()) = svd.singularValues();
-        Scalar manip = Scalar(1);
-        for (int i = 0; i < Rows; ++i) manip *= report.singular_values[i];
-        report.manipulability = manip;
-      }
+    // The SVD with the damping already chosen; its exact singular values go
+    // into the report on the first solve.
+    const Scalar kept = lambda2;
+    const Eigen::Matrix<Scalar, Rows, 1> sv =
+        svdSolve(b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
+    if (!reuse_damping) {
+      report.singular_values = sv;
+      Scalar manip = Scalar(1);
+      for (int i = 0; i < Rows; ++i) manip *= sv[i];
+      report.manipulability = manip;
     }
-    const auto& sv = svd.singularValues();
-    const Scalar cutoff = sv.size() > 0 ? Scalar(options.pinv_tolerance * sv[0]) : Scalar(0);
-    Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, Rows, 1> t = svd.matrixU().transpose() * b;
-    for (Eigen::Index i = 0; i < sv.size(); ++i) {
-      const Scalar den = sv[i] * sv[i] + lambda2;
-      // Undamped directions below the pseudo-inverse cutoff are dropped (minimum norm).
-      t[i] = (den > cutoff * cutoff && sv[i] > cutoff) ? Scalar(t[i] * sv[i] / den) : Scalar(0);
-    }
-    qdot.noalias() = svd.matrixV() * t;
   }
   qdot = winv_sqrt.cwiseProduct(qdot);
 }
