@@ -1,7 +1,7 @@
 // The paper's experiment end to end (phase 0 grasp, phase 1 stabilise, phase 2
 // translate and rotate) with the inhand controller in the Simbody harness.
-// Regression bounds on what this version measures (docs/results.md); the
-// experiments issue's accuracy targets are tracked in the docs, not here, until met.
+// Regression bounds on what this version measures (docs/results.md), and the
+// experiments issue's accuracy targets where they are met.
 #include <gtest/gtest.h>
 
 #include "inhand_sim/experiment.hpp"
@@ -22,7 +22,7 @@ TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
   EXPECT_LT(r.phases[0].final_position, 1.5e-3);
   EXPECT_LT(r.phases[1].rms_task, 0.5e-3);
   EXPECT_LT(r.phases[1].max_off_axis, 1.5e-3);
-  EXPECT_LT(r.phases[2].max_task, 0.08) << "rotation lag [rad]";
+  EXPECT_LT(r.phases[2].max_task, 0.05) << "rotation lag [rad]";
   EXPECT_LT(r.phases[2].max_position, 1.5e-3);
   for (std::size_t f : {0u, 1u, 2u, 4u}) EXPECT_LT(r.phases[1].rms_force_error[f], 0.3) << f;
   EXPECT_GE(r.worst_status, 0) << "no failure status after the grasp";
@@ -34,7 +34,7 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
-  EXPECT_LT(r.phases[1].rms_task, 1.0e-3);
+  EXPECT_LE(r.phases[1].rms_task, 0.5e-3) << "the issue's y RMS target";
   EXPECT_LT(r.phases[1].max_position, 3e-3);
   EXPECT_LT(r.phases[2].max_position, 1e-3);
 }
@@ -89,5 +89,33 @@ INSTANTIATE_TEST_SUITE_P(
                       TranslateCase{inhand_sim::ObjectShape::kBox, 1},
                       TranslateCase{inhand_sim::ObjectShape::kSphere, 2}),
     translateCaseName);
+
+// The experiments issue's rotate targets where this version meets them
+// (docs/results.md, `--task rotate`): angle RMS <= 0.01 rad, other angles
+// <= 0.01 rad, position drift <= 1 mm, exact sensing.
+class RotateTargets : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
+
+std::string rotateCaseName(const ::testing::TestParamInfo<inhand_sim::ObjectShape>& info) {
+  return inhand_sim::toString(info.param);
+}
+
+TEST_P(RotateTargets, MeetsTheIssueTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = GetParam();
+  config.task = inhand_sim::Task::kRotate;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.phases.size(), 2u);
+  const auto& t = r.phases[1];
+  ASSERT_EQ(t.name, "rotate");
+  EXPECT_LE(t.rms_task, 0.01);
+  EXPECT_LE(t.max_angle, 0.01);
+  EXPECT_LE(t.max_position, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
+                         ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kEllipsoid),
+                         rotateCaseName);
 
 }  // namespace
