@@ -25,12 +25,6 @@ namespace {
 using inhand::Dynamic;
 
 template <typename Model>
-std::string suffix() {
-  const std::string scalar = std::is_same<typename Model::Scalar, float>::value ? "float" : "double";
-  return "/" + scalar + (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
-}
-
-template <typename Model>
 using ControllerOf = inhand::HierarchicalController<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
 
 /// Times step() over a replayed input stream (time keeps increasing).
@@ -58,7 +52,7 @@ void runSteps(benchmark::State& state, const typename Controller::Model& model,
 
 template <typename Model>
 void registerStep(const std::string& hand, const Model& model, int contacts) {
-  const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + suffix<Model>();
+  const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + inhand_bench::suffix<Model>();
   benchmark::RegisterBenchmark(name.c_str(), [model, contacts](benchmark::State& state) {
     using Controller = ControllerOf<Model>;
     runSteps<Controller>(state, model,

@@ -15,15 +15,10 @@ namespace {
 using inhand::Dynamic;
 
 template <typename Scalar>
-const char* scalarName() {
-  return std::is_same<Scalar, float>::value ? "float" : "double";
-}
-
-template <typename Scalar>
 void registerWdls(inhand::WdlsMethod method, bool joint_limits, int n) {
   const std::string name = std::string("WDLS/") + (method == inhand::WdlsMethod::kSvd ? "svd" : "cholesky") +
                            (joint_limits ? "_jointlimits" : "") + "_" + std::to_string(n) + "joints/" +
-                           scalarName<Scalar>() + "/fixed";
+                           inhand_bench::scalarName<Scalar>() + "/fixed";
   benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> d(-0.1, 0.1);
@@ -66,7 +61,7 @@ void registerHandIk(const std::string& hand, const Model& model, const std::vect
   using S = typename Model::Scalar;
   using Controller = inhand::HierarchicalController<S, Model::kFingers, Model::kMaxJoints>;
   const std::string name = "HandIK" + std::string(method == inhand::WdlsMethod::kSvd ? "_svd/" : "/") + hand +
-                           "_" + std::to_string(fingers.size()) + "/" + scalarName<S>() +
+                           "_" + std::to_string(fingers.size()) + "/" + inhand_bench::scalarName<S>() +
                            (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
   benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
     const auto inputs = inhand_bench::graspInputs<Controller>(model, fingers, 64);

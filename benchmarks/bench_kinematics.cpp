@@ -16,12 +16,6 @@ namespace {
 using inhand::Dynamic;
 
 template <typename Model>
-std::string suffix() {
-  const std::string scalar = std::is_same<typename Model::Scalar, float>::value ? "float" : "double";
-  return "/" + scalar + (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
-}
-
-template <typename Model>
 using Data = inhand::HandData<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
 template <typename Model>
 using Controller = inhand::HierarchicalController<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
@@ -44,7 +38,7 @@ void attach(const Model& model, Data<Model>& data, const typename Controller<Mod
 
 template <typename Model>
 void registerHand(const std::string& hand, const Model& model) {
-  const std::string sfx = suffix<Model>();
+  const std::string sfx = inhand_bench::suffix<Model>();
   benchmark::RegisterBenchmark(("FK/" + hand + sfx).c_str(), [model](benchmark::State& state) {
     Data<Model> data(model);
     const auto in = inputs(model);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <inhand/inhand.hpp>
@@ -17,6 +18,19 @@
 namespace inhand_bench {
 
 inline constexpr double kPi = 3.14159265358979323846;
+
+/// "double" or "float".
+template <typename Scalar>
+const char* scalarName() {
+  return std::is_same<Scalar, float>::value ? "float" : "double";
+}
+
+/// The "/scalar/sizing" tail of a benchmark name for hands of type @p Model.
+template <typename Model>
+std::string suffix() {
+  return std::string("/") + scalarName<typename Model::Scalar>() +
+         (Model::kFingers == inhand::Dynamic ? "/runtime" : "/fixed");
+}
 
 /// A hand generated from the same templates for the scaling families: F
 /// fingers of J joints each (an abduction joint about y, then J - 1 flexion
