@@ -102,6 +102,14 @@ Scalar jointLimitGradient(const Scalar& q, const Scalar& lo, const Scalar& hi, c
   return g < cap ? g : cap;
 }
 
+/// Sum of the principal 2x2 minors of a symmetric 3x3 matrix: the coefficient
+/// c1 of its characteristic polynomial (the sum of the eigenvalue pair products).
+template <typename Scalar>
+Scalar principalMinorSum3(const Matrix3<Scalar>& a) {
+  return a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) + a(1, 1) * a(2, 2) -
+         a(1, 2) * a(1, 2);
+}
+
 /// Eigenvalues (ascending) of a symmetric positive semi-definite 3x3 matrix
 /// without trigonometry: Newton's method on the characteristic polynomial
 /// p(x) = x^3 - c2 x^2 + c1 x - c0 from x = 0, which lies left of every root and
@@ -115,10 +123,8 @@ template <typename Scalar>
 bool psdEigenvalues3(const Matrix3<Scalar>& a, Vector3<Scalar>& ev) {
   using std::sqrt;
   const Scalar c2 = a(0, 0) + a(1, 1) + a(2, 2);
-  const Scalar m01 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
-  const Scalar m02 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2);
   const Scalar m12 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
-  const Scalar c1 = m01 + m02 + m12;
+  const Scalar c1 = principalMinorSum3(a);
   const Scalar c0 = a(0, 0) * m12 - a(0, 1) * (a(0, 1) * a(2, 2) - a(0, 2) * a(1, 2)) +
                     a(0, 2) * (a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1));
   if (!(c2 > Scalar(0))) {  // the zero matrix (or not PSD)
@@ -277,12 +283,16 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
     for (int c = 0; c < r; ++c) gram(r, c) = gram(c, r);
 
   const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
-  // The damping from singular values sv (descending) into the report.
-  const auto damping = [&](const Eigen::Matrix<Scalar, Rows, 1>& sv) {
+  // Singular values sv (descending) and their product into the report.
+  const auto record = [&](const Eigen::Matrix<Scalar, Rows, 1>& sv) {
     report.singular_values = sv;
     Scalar manip = Scalar(1);
     for (int i = 0; i < Rows; ++i) manip *= sv[i];
     report.manipulability = manip;
+  };
+  // ... and the damping they call for.
+  const auto damping = [&](const Eigen::Matrix<Scalar, Rows, 1>& sv) {
+    record(sv);
     report.damped = false;
     Scalar l2 = Scalar(0);
     const Scalar s_min = sv[Rows - 1];
@@ -336,8 +346,7 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
       const Scalar tr = m.trace();
       Scalar bound = det;
       if constexpr (Rows == 3) {
-        const Scalar c1 = m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1) + m(0, 0) * m(2, 2) - m(0, 2) * m(0, 2) +
-                          m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2);
+        const Scalar c1 = principalMinorSum3<Scalar>(m);
         bound = c1 > Scalar(0) ? Scalar(det / c1) : Scalar(0);
       } else {
         for (int i = 1; i < Rows; ++i) bound /= tr;
@@ -354,12 +363,7 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
     const Scalar kept = lambda2;
     const Eigen::Matrix<Scalar, Rows, 1> sv =
         svdSolve(b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
-    if (!reuse_damping) {
-      report.singular_values = sv;
-      Scalar manip = Scalar(1);
-      for (int i = 0; i < Rows; ++i) manip *= sv[i];
-      report.manipulability = manip;
-    }
+    if (!reuse_damping) record(sv);
   }
   qdot = winv_sqrt.cwiseProduct(qdot);
 }
