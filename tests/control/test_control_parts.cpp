@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -170,6 +171,20 @@ TYPED_TEST(ControlParts, MicroManipulationTargetsAreARigidMotionOfTheContacts) {
   const auto step = inhand::objectStep(b, a, S(0.001), inhand::FingerMotionOptions<S>());
   EXPECT_TRUE(step.clipped);
   EXPECT_NEAR(double(step.translation.x()), 5e-5, 1e-9);
+  // Finite poses so far apart that |error|^2 overflows: still clipped, along the error.
+  const S big = std::numeric_limits<S>::max() / S(4);
+  b.translation = inhand::Vector3<S>(big, big, S(0));
+  const auto far = inhand::objectStep(b, a, S(0.001), inhand::FingerMotionOptions<S>());
+  EXPECT_TRUE(far.clipped);
+  EXPECT_NEAR(double(far.translation.norm()), 5e-5, 1e-9);
+  EXPECT_NEAR(double(far.translation.x()), double(far.translation.y()), 1e-9);
+  // Beyond overflow (an Inf error): no motion at all.
+  b.translation = inhand::Vector3<S>(std::numeric_limits<S>::max(), S(0), S(0));
+  a.translation = inhand::Vector3<S>(-std::numeric_limits<S>::max(), S(0), S(0));
+  const auto inf = inhand::objectStep(b, a, S(0.001), inhand::FingerMotionOptions<S>());
+  EXPECT_TRUE(inf.clipped);
+  EXPECT_TRUE(inf.translation.allFinite());
+  EXPECT_EQ(double(inf.translation.norm()), 0.0);
 }
 
 TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {

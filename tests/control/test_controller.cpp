@@ -2,6 +2,7 @@
 // (force targets and the paper's trajectories), and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -206,6 +207,11 @@ TEST_F(ControllerBadInput, BadTimeStepsHold) {
   EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid - 0.01; }), Status::kInvalidTimeStep);  // backwards
   EXPECT_EQ(loop.out.q_target, before);
   EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid; }), Status::kInvalidTimeStep);  // dt = 0
+  // dt far below min_period (found by the fuzzer: position corrections divide by
+  // dt, the IK residual overflowed); just above it the cycle runs.
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-300; }), Status::kInvalidTimeStep);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-7; }), Status::kInvalidTimeStep);
+  EXPECT_EQ(loop.out.q_target, before);
   EXPECT_EQ(stepWith([](auto& in) { in.time = kNaN; }), Status::kInvalidTimeStep);
   EXPECT_EQ(stepWith([&](auto& in) { in.time = loop.t + 10.0; }), Status::kInvalidTimeStep);  // huge
   loop.t += 10.0;  // the controller re-anchored at the huge time: the next regular cycle works
@@ -217,8 +223,43 @@ TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation(0, 0) = 3.0; }), Status::kInvalidObjectPose);
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation = -in.object_pose.rotation; }),
             Status::kInvalidObjectPose);  // det = -1
+  // Finite but absurd: metres away from the contacts (found by the fuzzer).
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() += 2.0; }), Status::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() = 1.7e308; }), Status::kInvalidObjectPose);
   EXPECT_TRUE(loop.out.finger[0].active) << "force control goes on";
   EXPECT_GT(loop.out.finger[4].force_target, 0.0);
+}
+
+TEST_F(ControllerBadInput, StaleMeasurementsHoldTheCommand) {
+  const double age = loop.controller->config().max_sensor_age;
+  // Fresh stamps (and unstamped input, the default) run as usual.
+  EXPECT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.sensor_time = loop.t - 0.5 * age; })));
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagStaleInput);
+  const Eigen::VectorXd fresh = loop.out.q_target;
+  EXPECT_EQ(stepWith([&](auto& in) { in.sensor_time = loop.t - 2 * age; }), Status::kStaleInput);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagStaleInput);
+  EXPECT_EQ(loop.out.q_target, fresh) << "holds the last command";
+  EXPECT_EQ(loop.out.qdot.cwiseAbs().maxCoeff(), 0.0);
+  // Back to fresh data: the clock was kept, the next cycle runs.
+  EXPECT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.sensor_time = loop.t; })));
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagStaleInput);
+}
+
+TEST_F(ControllerBadInput, InvalidTrajectoriesAreRefused) {
+  // A NaN amplitude or a negative duration would have made the desired pose NaN.
+  const auto& before = loop.controller->trajectory();
+  const int segments = before.numSegments();
+  inhand::Pose<double> start = loop.in.object_pose;
+  EXPECT_FALSE(loop.controller->setTrajectory(inhand::reciprocatingTranslation<double>(
+      start, loop.t, Eigen::Vector3d::UnitY(), kNaN, 1.0, 0.5)));
+  EXPECT_FALSE(loop.controller->setTrajectory(inhand::reciprocatingTranslation<double>(
+      start, loop.t, Eigen::Vector3d::UnitY(), 0.005, -1.0, 0.5)));
+  start.rotation(0, 0) = 2.0;
+  EXPECT_FALSE(loop.controller->holdPose(start));
+  EXPECT_EQ(loop.controller->trajectory().numSegments(), segments) << "the previous trajectory stays";
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_TRUE(loop.controller->setTrajectory(inhand::reciprocatingTranslation<double>(
+      loop.in.object_pose, loop.t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5)));
 }
 
 TEST_F(ControllerBadInput, ContactLossAndReappearance) {
@@ -238,6 +279,10 @@ TEST_F(ControllerBadInput, BadContactMeasurementsAreRejected) {
   EXPECT_FALSE(loop.out.finger[0].active);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].normal.setZero(); }), Status::kInvalidContact);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = kInf; }), Status::kInvalidContact);
+  // Finite but absurd (found by the fuzzer: the contact target overflowed).
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() += 0.5; }), Status::kInvalidContact);
+  EXPECT_FALSE(loop.out.finger[0].active);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() = 1e300; }), Status::kInvalidContact);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), Status::kInvalidContact);  // absurd
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));  // noise: used as 0
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNegativeForce);
@@ -289,13 +334,18 @@ TEST(ControllerFuzz, RandomInputsGiveFiniteInLimitOutputs) {
     return typical * (2 * u(rng) - 1);
   };
   const auto lo = model.lowerLimits(), hi = model.upperLimits();
+  inhand::HandData<double, 5, 5> fk(model);  // contact points near the tips (else most are rejected as absurd)
   double time = 0;
   int statuses[32] = {};
   for (int k = 0; k < 100000; ++k) {
     for (int i = 0; i < model.nq(); ++i) in.q[i] = u(rng) < 0.9 ? lo[i] + (hi[i] - lo[i]) * u(rng) : value(3.0);
-    for (auto& ct : in.contact) {
+    Eigen::VectorXd q_fk = in.q;
+    for (int i = 0; i < model.nq(); ++i) q_fk[i] = std::isfinite(q_fk[i]) ? std::clamp(q_fk[i], lo[i], hi[i]) : 0.0;
+    ASSERT_EQ(inhand::forwardKinematics(model, fk, q_fk), Status::kOk);
+    for (std::size_t f = 0; f < in.contact.size(); ++f) {
+      auto& ct = in.contact[f];
       ct.valid = u(rng) < 0.8;
-      ct.point = Eigen::Vector3d(value(0.1), value(0.1), value(0.2));
+      ct.point = fk.finger[f].tip.translation + Eigen::Vector3d(value(0.02), value(0.02), value(0.02));
       ct.normal = u(rng) < 0.1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(value(1), value(1), value(1));
       ct.force = value(3.0);
     }

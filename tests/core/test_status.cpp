@@ -25,7 +25,7 @@ TEST(Status, SignConventionAndNames) {
                    Status::kSizeMismatch, Status::kInvalidIndex, Status::kDamped, Status::kVelocityLimited,
                    Status::kInvalidParameter, Status::kNumericalFailure, Status::kInvalidObjectPose,
                    Status::kContactLost, Status::kNoGrasp, Status::kJointOutOfLimits, Status::kInvalidContact,
-                   Status::kInvalidTimeStep}) {
+                   Status::kStaleInput, Status::kInvalidTimeStep}) {
     const std::string name = inhand::toString(s);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown status");

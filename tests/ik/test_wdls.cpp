@@ -8,6 +8,7 @@
 #include <vector>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 #include <Eigen/LU>
 
@@ -230,6 +231,28 @@ TYPED_TEST(WdlsTest, VelocityLimitScalesUniformlyAndKeepsDirection) {
     EXPECT_NEAR(a.normalized().dot(b.normalized()), 1.0, 1e-5);
     EXPECT_NEAR((b.cwiseAbs().array() / toDouble(joints.velocity_limit).array()).maxCoeff(), 1.0, 1e-5);
   }
+}
+
+TYPED_TEST(WdlsTest, HugeFiniteTaskVelocityGivesFiniteReport) {
+  // Found by the fuzzer on step(): a finite u so large that |J qdot - u|
+  // overflowed to Inf in the report. The solve must stay finite and usable.
+  using S = TypeParam;
+  std::mt19937 rng(11);
+  const auto jac = this->randomJacobian(rng, 4);
+  const double huge = std::is_same<S, float>::value ? 1e30 : 1e300;
+  const Eigen::Matrix<S, 3, 1> u = (this->randomVelocity(rng).normalized() * S(huge)).eval();
+  auto joints = this->joints(4);
+  joints.velocity_limit.setConstant(4, S(2.0));
+  auto opt = this->constant(1e-3);
+  opt.velocity_limits = true;
+  typename TestFixture::V qdot;
+  inhand::WdlsReport<S, 3> rep;
+  EXPECT_EQ(inhand::solveWdls(jac, u, joints, Eigen::Matrix<S, 3, 1>::Ones().eval(), opt, qdot, rep),
+            Status::kVelocityLimited);
+  EXPECT_TRUE(toDouble(qdot).allFinite());
+  EXPECT_LE(toDouble(qdot).cwiseAbs().maxCoeff(), 2.0 * 1.0001);
+  EXPECT_TRUE(std::isfinite(double(rep.residual)));
+  EXPECT_GT(double(rep.residual), 0.5 * huge);  // the velocity limit leaves almost all of u unmet
 }
 
 TYPED_TEST(WdlsTest, JointLimitWeightsSlowJointsApproachingALimitOnly) {

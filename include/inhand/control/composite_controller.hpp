@@ -43,11 +43,14 @@ struct ContactVelocity {
 };
 
 /// One cycle of the composite controller for one contact.
+/// @param g              gains kPp, kPf, kIf and the anti-windup bound.
 /// @param contact        measured contact point c [m], in R.
 /// @param target         contact target c* from the finger motion solver [m], in R.
 /// @param normal         unit contact normal n, pointing from the fingertip into
 ///                       the object: a force deficit (e > 0) moves the contact along +n.
 /// @param target_force   f^t [N];  @param force  measured f [N];  @param dt  [s] > 0.
+/// @param state          the contact's force integral, updated in place.
+/// @return the contact velocity u and its parts [m/s].
 template <typename Scalar>
 ContactVelocity<Scalar> compositeControl(const CompositeGains<Scalar>& g, const Vector3<Scalar>& contact,
                                          const Vector3<Scalar>& target, const Vector3<Scalar>& normal,

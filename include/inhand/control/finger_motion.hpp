@@ -35,16 +35,22 @@ ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& m
                               const FingerMotionOptions<Scalar>& options) {
   const PoseError<Scalar> e = poseError(desired, measured);
   ObjectStep<Scalar> step;
+  if (!allFinite(e.translation) || !allFinite(e.rotation)) {  // poses metres apart beyond overflow
+    step.clipped = true;  // no motion: nothing sensible to clip to
+    return step;
+  }
   step.translation = e.translation;
   step.rotation = e.rotation;
   const Scalar max_p = options.max_linear_speed * dt, max_r = options.max_angular_speed * dt;
-  const Scalar np = step.translation.norm(), nr = step.rotation.norm();
+  Scalar np = step.translation.norm(), nr = step.rotation.norm();
+  if (!isFinite(np)) np = step.translation.stableNorm();  // finite parts, overflowing squares
+  if (!isFinite(nr)) nr = step.rotation.stableNorm();
   if (isFinite(max_p) && np > max_p) {
-    step.translation *= max_p / np;
+    step.translation = (step.translation / np) * max_p;  // (not * (max_p / np): underflows for huge np)
     step.clipped = true;
   }
   if (isFinite(max_r) && nr > max_r) {
-    step.rotation *= max_r / nr;
+    step.rotation = (step.rotation / nr) * max_r;
     step.clipped = true;
   }
   step.rotation_matrix = expSO3<Scalar>(step.rotation);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "inhand/control/composite_controller.hpp"
 #include "inhand/control/finger_motion.hpp"
@@ -29,7 +30,7 @@ enum ControllerFlag : std::uint32_t {
   kFlagInvalidObjectPose = 1u << 3,   ///< Object pose rejected: no pose feedback this cycle.
   kFlagContactLost = 1u << 4,         ///< A finger's contact disappeared (or was rejected).
   kFlagContactAcquired = 1u << 5,     ///< A finger's contact (re)appeared.
-  kFlagInvalidContact = 1u << 6,      ///< A contact measurement was rejected (NaN, zero normal, absurd force).
+  kFlagInvalidContact = 1u << 6,      ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
   kFlagNonUnitNormal = 1u << 7,       ///< A normal was not unit length (normalised).
   kFlagNegativeForce = 1u << 8,       ///< A measured force was negative (used as 0).
   kFlagNoGrasp = 1u << 9,             ///< Fewer than two contacts.
@@ -39,6 +40,7 @@ enum ControllerFlag : std::uint32_t {
   kFlagLimitNear = 1u << 13,          ///< The state monitor reports a configuration-space limit near.
   kFlagCommandLeadLimited = 1u << 14, ///< A joint command was held within max_command_lead of the measurement.
   kFlagForcePlanner = 1u << 15,       ///< The force planner rejected its input (desired forces used).
+  kFlagStaleInput = 1u << 16,         ///< The measurements are older than max_sensor_age: held the command.
 };
 
 /// One contact measurement (tactile sensor + estimation), all in R.
@@ -56,6 +58,12 @@ struct ControllerConfig {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
   Scalar period = Scalar(0.001);      ///< Nominal control period [s]: dt of the first cycle.
   Scalar max_period = Scalar(0.05);   ///< Larger dt is rejected (kInvalidTimeStep) [s].
+  /// Smaller dt is rejected (kInvalidTimeStep) [s]: position corrections divide
+  /// by dt, so two samples microseconds apart would ask for absurd speeds.
+  Scalar min_period = Scalar(1e-6);
+  /// Measurements stamped (ControllerInput::sensor_time) longer ago than this
+  /// are stale (kStaleInput): the hand holds its command [s].
+  Scalar max_sensor_age = Scalar(0.01);
   FixedOrDynamicArray<CompositeGains<Scalar>, Fingers> gains{};  ///< Per finger.
   FixedOrDynamicArray<Scalar, Fingers> desired_force{};          ///< Desired grip force per finger [N].
   ForcePlannerOptions<Scalar> planner;     ///< Force planner (opposing finger defaults to the last).
@@ -63,6 +71,12 @@ struct ControllerConfig {
   HandIkParameters<Scalar, Fingers, MaxJoints> ik;  ///< WDLS options and weights.
   StateMonitorOptions<Scalar> monitor;     ///< Monitor thresholds.
   Scalar max_contact_force = Scalar(50);   ///< Measured forces above this are rejected as absurd [N].
+  /// Contact points farther than this from their finger's tip frame are
+  /// rejected as absurd (kInvalidContact) [m].
+  Scalar max_contact_offset = Scalar(0.1);
+  /// Object positions farther than this from the centroid of the accepted
+  /// contact points are rejected as absurd (kInvalidObjectPose) [m].
+  Scalar max_object_distance = Scalar(1);
   /// Measured joint angles within this of a limit count as inside (kJointOutOfLimits
   /// only beyond it; the angle is clamped into the limits either way) [rad].
   Scalar joint_limit_tolerance = Scalar(1e-3);
@@ -90,6 +104,9 @@ struct ControllerInput {
   FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers> contact{};  ///< Per finger.
   Pose<Scalar> object_pose;                               ///< Measured object pose in R.
   Scalar time = Scalar(0);                                ///< [s], increasing.
+  /// When q, the contacts and the pose were measured [s], on the clock of
+  /// `time`. NaN (the default): not stamped, no staleness check.
+  Scalar sensor_time = std::numeric_limits<Scalar>::quiet_NaN();
 
   /// Sized for @p model (q = 0, no contacts).
   explicit ControllerInput(const Model& model) {
@@ -168,12 +185,16 @@ class HierarchicalController {
   }
 
   /// Follows @p trajectory from now on (absolute times, as step()'s input.time).
-  void setTrajectory(const Trajectory& trajectory) {
+  /// @return false (and the previous trajectory stays) when the trajectory is
+  ///         not valid() (a NaN, a non-rotation, a negative duration).
+  bool setTrajectory(const Trajectory& trajectory) {
+    if (!trajectory.valid()) return false;
     trajectory_ = trajectory;
     has_trajectory_ = true;
+    return true;
   }
-  /// Holds @p pose from now on.
-  void holdPose(const Pose<Scalar>& pose) { setTrajectory(Trajectory::hold(pose)); }
+  /// Holds @p pose from now on (false, nothing changed, for an invalid pose).
+  bool holdPose(const Pose<Scalar>& pose) { return setTrajectory(Trajectory::hold(pose)); }
   /// The current trajectory (valid after setTrajectory(), holdPose() or the first valid step()).
   const Trajectory& trajectory() const { return trajectory_; }
   /// Settings (may be changed between steps, e.g. gains).
@@ -185,7 +206,7 @@ class HierarchicalController {
   /// inside the joint limits, and the returned status (also out.status) names
   /// the most severe problem; out.flags lists all of them.
   /// @return kOk or kDamped/kVelocityLimited (IK), kJointOutOfLimits, kContactLost,
-  ///         kInvalidContact, kInvalidObjectPose, kNoGrasp (hold), or the
+  ///         kInvalidContact, kInvalidObjectPose, kNoGrasp or kStaleInput (hold), or the
   ///         failures kNonFiniteInput (q), kSizeMismatch, kInvalidTimeStep (hold).
   [[nodiscard]] Status step(const Input& in, Output& out) {
     out.flags = 0;
@@ -196,10 +217,16 @@ class HierarchicalController {
     // Time step.
     const bool time_ok = isFinite(in.time);
     const Scalar dt = initialized_ ? Scalar(in.time - last_time_) : config_.period;
-    if (!time_ok || !(dt > Scalar(0)) || dt > config_.max_period) {
+    if (!time_ok || !(dt >= config_.min_period) || dt > config_.max_period) {
       if (time_ok && initialized_ && dt > config_.max_period) last_time_ = in.time;  // re-anchor after a pause
       out.flags |= kFlagInvalidTimeStep;
       return hold(in, out, Status::kInvalidTimeStep, false);
+    }
+    // Staleness (only for stamped measurements): the clock is fine, the data old.
+    if (isFinite(in.sensor_time) && !(in.time - in.sensor_time <= config_.max_sensor_age)) {
+      if (initialized_) last_time_ = in.time;
+      out.flags |= kFlagStaleInput;
+      return hold(in, out, Status::kStaleInput, false);
     }
     // Joint angles.
     if (!allFinite(in.q)) {
@@ -221,8 +248,7 @@ class HierarchicalController {
 
     // Object pose.
     const Pose<Scalar>& pose = in.object_pose;
-    const bool pose_ok = allFinite(pose.translation) && isRotation<Scalar>(pose.rotation);
-    if (!pose_ok) out.flags |= kFlagInvalidObjectPose;
+    bool pose_ok = allFinite(pose.translation) && isRotation<Scalar>(pose.rotation);
 
     // Kinematics and contacts.
     (void)forwardKinematics(model_, data_, q_);  // q_ is finite and sized: always kOk
@@ -236,7 +262,8 @@ class HierarchicalController {
       if (ok) {
         const Scalar nn = normal.norm();
         if (!allFinite(m.point) || !allFinite(normal) || !isFinite(nn) || !(nn > minNormalNorm<Scalar>()) ||
-            !isFinite(force) || force > config_.max_contact_force) {
+            !isFinite(force) || force > config_.max_contact_force ||
+            !((m.point - data_.finger[fu].tip.translation).norm() <= config_.max_contact_offset)) {
           ok = false;
           out.flags |= kFlagInvalidContact;
         } else {
@@ -263,6 +290,13 @@ class HierarchicalController {
       active += ok ? 1 : 0;
     }
     out.active_contacts = active;
+    Vector3<Scalar> centroid = Vector3<Scalar>::Zero();
+    for (int f = 0; f < nf; ++f)
+      if (out.finger[std::size_t(f)].active) centroid += data_.finger[std::size_t(f)].contact_point;
+    if (active > 0) centroid /= Scalar(active);
+    if (pose_ok && active > 0 && !((pose.translation - centroid).norm() <= config_.max_object_distance))
+      pose_ok = false;
+    if (!pose_ok) out.flags |= kFlagInvalidObjectPose;
     if (active < 2) {
       out.flags |= kFlagNoGrasp;
       for (auto& s : state_) s.reset();
@@ -282,16 +316,14 @@ class HierarchicalController {
     }
 
     // Force planner.
-    Vector3<Scalar> centroid = Vector3<Scalar>::Zero();
     for (int f = 0; f < nf; ++f) {
       const auto fu = std::size_t(f);
       plan_.active[fu] = out.finger[fu].active;
       plan_.normal[fu] = data_.finger[fu].contact_normal;
       plan_.point[fu] = data_.finger[fu].contact_point;
       plan_.desired[fu] = config_.desired_force[fu];
-      if (out.finger[fu].active) centroid += data_.finger[fu].contact_point;
     }
-    plan_.reference_point = pose_ok ? Vector3<Scalar>(pose.translation) : Vector3<Scalar>(centroid / Scalar(active));
+    plan_.reference_point = pose_ok ? Vector3<Scalar>(pose.translation) : centroid;
     if (isFailure(planContactForces(config_.planner, plan_))) out.flags |= kFlagForcePlanner;
     out.residual_force = plan_.residual_force;
 

@@ -126,6 +126,20 @@ class ObjectTrajectory {
   /// Number of segments.
   int numSegments() const { return static_cast<int>(segments_.size()); }
 
+  /// True when every number is usable: finite start time, poses with finite
+  /// positions and rotation matrices, finite pivots, finite durations >= 0.
+  bool valid() const {
+    const auto pose_ok = [](const Pose<Scalar>& p) {
+      return allFinite(p.translation) && isRotation<Scalar>(p.rotation);
+    };
+    if (!isFinite(t0_) || !pose_ok(start_pose_)) return false;
+    for (const auto& seg : segments_) {
+      if (!pose_ok(seg.start) || !pose_ok(seg.end) || !allFinite(seg.pivot)) return false;
+      if (!isFinite(seg.duration) || seg.duration < Scalar(0)) return false;
+    }
+    return true;
+  }
+
  private:
   Pose<Scalar> start_pose_;
   Scalar t0_ = Scalar(0);

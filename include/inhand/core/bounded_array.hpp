@@ -21,9 +21,9 @@ class BoundedArray {
   static_assert(Capacity >= 0, "BoundedArray: Capacity must be >= 0 or inhand::Dynamic");
 
  public:
-  using value_type = T;
-  using iterator = T*;
-  using const_iterator = const T*;
+  using value_type = T;            ///< Element type.
+  using iterator = T*;             ///< Mutable iterator (a pointer).
+  using const_iterator = const T*; ///< Constant iterator (a pointer).
 
   BoundedArray() = default;
   /// Creates @p n default-constructed elements.
@@ -52,13 +52,21 @@ class BoundedArray {
   /// Removes all elements.
   void clear() { size_ = 0; }
 
+  /// Element @p i (unchecked; i < size()).
   T& operator[](std::size_t i) { return data_[i]; }
+  /// Element @p i (unchecked; i < size()).
   const T& operator[](std::size_t i) const { return data_[i]; }
+  /// The last element (unchecked; not empty()).
   T& back() { return data_[size_ - 1]; }
+  /// The last element (unchecked; not empty()).
   const T& back() const { return data_[size_ - 1]; }
+  /// Start of the elements.
   T* begin() { return data_.data(); }
+  /// One past the last element.
   T* end() { return data_.data() + size_; }
+  /// Start of the elements.
   const T* begin() const { return data_.data(); }
+  /// One past the last element.
   const T* end() const { return data_.data() + size_; }
 
  private:
@@ -76,11 +84,12 @@ class BoundedArray<T, Dynamic> : public std::vector<T> {
 /// Exactly @p N elements (std::array) or, for inhand::Dynamic, a std::vector.
 template <typename T, int N>
 struct FixedOrDynamicArrayImpl {
-  using type = std::array<T, static_cast<std::size_t>(N)>;
+  using type = std::array<T, static_cast<std::size_t>(N)>;  ///< The fixed-size array.
 };
+/// Run-time size: a std::vector.
 template <typename T>
 struct FixedOrDynamicArrayImpl<T, Dynamic> {
-  using type = std::vector<T>;
+  using type = std::vector<T>;  ///< The run-time-sized array.
 };
 /// std::array<T, N> when N is a compile-time number, std::vector<T> otherwise.
 template <typename T, int N>

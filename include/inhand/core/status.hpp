@@ -19,7 +19,8 @@ enum class Status : int {
   kContactLost = 6,       ///< A finger lost (or had rejected) its contact; it holds its command.
   kNoGrasp = 7,           ///< Fewer than two contacts: no grasp to control; the hand holds its command.
   kJointOutOfLimits = 8,  ///< Measured joint angles past their limits were clamped before use.
-  kInvalidContact = 9,    ///< A contact measurement was rejected (NaN, zero normal, absurd force).
+  kInvalidContact = 9,    ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
+  kStaleInput = 10,       ///< The measurements are older than allowed: the hand holds its command.
   kNonFiniteInput = -1,   ///< NaN or Inf in an input; output left safe (see function).
   kSizeMismatch = -2,     ///< A vector or matrix argument has the wrong size.
   kInvalidIndex = -3,     ///< A finger or joint index is out of range.
@@ -51,6 +52,7 @@ constexpr const char* toString(Status s) {
     case Status::kNoGrasp: return "no grasp";
     case Status::kJointOutOfLimits: return "joint out of limits";
     case Status::kInvalidContact: return "invalid contact";
+    case Status::kStaleInput: return "stale input";
     case Status::kInvalidTimeStep: return "invalid time step";
   }
   return "unknown status";

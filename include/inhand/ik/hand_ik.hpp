@@ -54,9 +54,13 @@ struct HandIkResult {
 /// mount joints, if any, hold too (q_dot = 0). Then q_target = q + q_dot dt,
 /// clamped into the joint limits (report.joint_limited marks a clamp).
 ///
+/// @param model   the hand.
+/// @param data    kinematics workspace with contacts set and contact Jacobians computed.
 /// @param u   desired contact-point velocities [m/s], 3 per finger (3F), in R.
 /// @param q   current joint angles [rad], q order.
 /// @param dt  control period [s], > 0.
+/// @param params  WDLS options, joint and task weights, the enabled fingers.
+/// @param result  output: q_dot, q_target and the per-finger reports.
 /// @return kOk, kInactive (no finger active) or the first failure: kSizeMismatch,
 ///         kInvalidParameter (dt, weights), kNonFiniteInput (q). Per-finger
 ///         failures (NaN in u_f or J_f ...) zero that finger only and show in

@@ -73,7 +73,7 @@ struct WdlsReport {
   /// Manipulability of the weighted block: the product of its singular values
   /// (sqrt(det(B B^T))); 0 at a singularity.
   Scalar manipulability = Scalar(0);
-  Scalar residual = Scalar(0);  ///< |J q_dot - u| after the solve [m/s].
+  Scalar residual = Scalar(0);  ///< |J q_dot - u| after the solve [m/s] (saturates at the largest finite value).
 };
 
 /// Per-joint inputs of one block (all of the block's n joints).
@@ -386,6 +386,7 @@ bool validWdlsOptions(const WdlsOptions<Scalar>& o) {
 /// @param u             desired velocity [m/s].
 /// @param joints        per-joint q, limits, velocity limits and base weights W_q.
 /// @param task_weights  diagonal of W_x, > 0.
+/// @param options       method, damping, joint-limit weighting, velocity limits.
 /// @param qdot          output q_dot [rad/s], resized to n.
 /// @param report        output: status, damping, singular values, residual.
 /// @return report.status: kOk, kDamped, kVelocityLimited, kInactive (n = 0),
@@ -451,7 +452,11 @@ Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const
   }
 
   if (!allFinite(qdot)) return fail(Status::kNumericalFailure);
-  report.residual = (jacobian * qdot - u).norm();
+  // The residual saturates instead of overflowing (huge but finite u).
+  const auto diff = (jacobian * qdot - u).eval();
+  report.residual = diff.norm();
+  if (!isFinite(report.residual)) report.residual = diff.stableNorm();
+  if (!isFinite(report.residual)) report.residual = Eigen::NumTraits<Scalar>::highest();
   report.status = report.velocity_limited ? Status::kVelocityLimited
                                           : (report.damped ? Status::kDamped : Status::kOk);
   return report.status;
