@@ -94,6 +94,11 @@ TEST(HandModel, CastAndResizeRoundTrip) {
   // LF and TH have 5 joints: a 4-joint bound cannot hold them; 4 fingers cannot hold 5.
   EXPECT_THROW((m.resized<5, 4>()), std::length_error);
   EXPECT_THROW((dyn.resized<4, 5>()), std::length_error);
+  // The check behind it names what does not fit.
+  EXPECT_TRUE((dyn.fits<5, 5>()));
+  EXPECT_EQ((dyn.sizeMismatch<5, 5>()), "");
+  EXPECT_NE((dyn.sizeMismatch<5, 4>().find("finger 'LF' has 5 joints")), std::string::npos);
+  EXPECT_NE((dyn.sizeMismatch<4, 5>().find("5 fingers")), std::string::npos);
 }
 
 TEST(HandModel, ShadowWristMountAddsSharedColumns) {

@@ -198,23 +198,53 @@ class HandModel {
     return convert<NewScalar, Fingers, MaxJoints>();
   }
 
+  /// Why this model does not fit the size parameters @p NewFingers and
+  /// @p NewMaxJoints: an empty string when it fits (resized() then succeeds),
+  /// otherwise a message naming the finger count or the first finger (or the
+  /// mount) with more joints than @p NewMaxJoints. Dynamic always fits.
+  template <int NewFingers, int NewMaxJoints>
+  std::string sizeMismatch() const {
+    const auto target = [] {
+      const auto str = [](int v) { return v == Dynamic ? std::string("Dynamic") : std::to_string(v); };
+      return "HandModel<Scalar, " + str(NewFingers) + ", " + str(NewMaxJoints) + ">";
+    };
+    if (NewFingers != Dynamic && numFingers() != NewFingers)
+      return "the model has " + std::to_string(numFingers()) + " fingers, " + target() + " holds exactly " +
+             std::to_string(NewFingers);
+    if (NewMaxJoints == Dynamic) return {};
+    if (numMountJoints() > NewMaxJoints)
+      return "the mount has " + std::to_string(numMountJoints()) + " joints, " + target() +
+             " holds at most " + std::to_string(NewMaxJoints);
+    for (const auto& c : fingers)
+      if (c.numJoints() > NewMaxJoints)
+        return "finger '" + c.name + "' has " + std::to_string(c.numJoints()) + " joints, " + target() +
+               " holds at most " + std::to_string(NewMaxJoints) + " per chain";
+    return {};
+  }
+  /// True when the model fits the size parameters (see sizeMismatch()).
+  template <int NewFingers, int NewMaxJoints>
+  bool fits() const {
+    return sizeMismatch<NewFingers, NewMaxJoints>().empty();
+  }
+
   /// The same model with other size parameters (e.g. Dynamic, Dynamic for a
-  /// run-time-sized model, or back to compile-time sizes). Throws
-  /// std::length_error when the hand does not fit the new bounds.
+  /// run-time-sized model, or a run-time-sized model, such as one loaded from
+  /// URDF, to compile-time sizes). Throws std::length_error with
+  /// sizeMismatch()'s message when the hand does not fit the new bounds.
   template <int NewFingers, int NewMaxJoints>
   HandModel<Scalar, NewFingers, NewMaxJoints> resized() const {
     return convert<Scalar, NewFingers, NewMaxJoints>();
   }
 
-  /// Scalar and size conversion in one (what cast() and resized() call).
+  /// Scalar and size conversion in one (what cast() and resized() call);
+  /// throws std::length_error as resized() does.
   template <typename NewScalar, int NewFingers, int NewMaxJoints>
   HandModel<NewScalar, NewFingers, NewMaxJoints> convert() const {
+    const std::string mismatch = sizeMismatch<NewFingers, NewMaxJoints>();
+    if (!mismatch.empty())
+      throw std::length_error("inhand::HandModel '" + name + "' does not fit: " + mismatch);
     HandModel<NewScalar, NewFingers, NewMaxJoints> out;
-    if constexpr (NewFingers == Dynamic) {
-      out.fingers.resize(fingers.size());
-    } else if (static_cast<int>(fingers.size()) != NewFingers) {
-      throw std::length_error("inhand::HandModel::convert: finger count does not match the target type");
-    }
+    if constexpr (NewFingers == Dynamic) out.fingers.resize(fingers.size());
     out.name = name;
     out.root_name = root_name;
     out.palm_name = palm_name;
