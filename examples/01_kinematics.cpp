@@ -1,3 +1,5 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+//
 // 01_kinematics: forward kinematics and contact Jacobians of the Shadow hand.
 //
 // What it teaches:
@@ -9,18 +11,19 @@
 //    (point and normal in the palm frame), and computeContactJacobians() gives
 //    the 3 x n_i Jacobian of that point, the matrix the controller inverts.
 //
-// Run: ./01_kinematics            (prints the zero pose and a grasp-like pose)
+// Run: build/examples/01_kinematics   (prints the zero pose and a grasp-like pose;
+//      exit 1 if the model rejects a joint vector or a contact)
 #include <cstdio>
 
 #include <inhand/inhand.hpp>
 
 namespace {
 
-void printPose(const char* title, const inhand::ShadowHandModel<double>& model,
+bool printPose(const char* title, const inhand::ShadowHandModel<double>& model,
                inhand::HandData<double, 5, 5>& data, const Eigen::VectorXd& q) {
   if (inhand::forwardKinematics(model, data, q) != inhand::Status::kOk) {
     std::printf("forward kinematics rejected the joint vector\n");
-    return;
+    return false;
   }
   std::printf("\n== %s ==\n", title);
   std::printf("fingertip (tip frame) positions in the palm frame [mm]:\n");
@@ -38,7 +41,10 @@ void printPose(const char* title, const inhand::ShadowHandModel<double>& model,
     const Eigen::Vector3d pad_local = chain.fingertip.center - chain.fingertip.radius * Eigen::Vector3d::UnitY();
     const inhand::Status s =
         inhand::setContact(model, data, f, distal.act(pad_local), (-distal.rotation.col(1)).eval());
-    if (s != inhand::Status::kOk) std::printf("setContact(%d): %s\n", f, inhand::toString(s));
+    if (s != inhand::Status::kOk) {
+      std::printf("setContact(%d): %s\n", f, inhand::toString(s));
+      return false;
+    }
   }
   inhand::computeContactJacobians(model, data);
   std::printf("contact Jacobians dc/dq [m/rad] (rows x, y, z; columns from the palm outward):\n");
@@ -54,6 +60,7 @@ void printPose(const char* title, const inhand::ShadowHandModel<double>& model,
       std::printf("\n");
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -63,7 +70,7 @@ int main() {
   inhand::HandData<double, 5, 5> data(model);
   std::printf("model %s: %d fingers, %d joints\n", model.name.c_str(), model.numFingers(), model.nq());
 
-  printPose("zero pose (fingers stretched)", model, data, model.neutralConfiguration());
+  if (!printPose("zero pose (fingers stretched)", model, data, model.neutralConfiguration())) return 1;
 
   // A grasp-like pose: fingers flexed, thumb rotated to oppose them.
   Eigen::VectorXd q = model.neutralConfiguration();
@@ -77,6 +84,5 @@ int main() {
   q[model.jointIndex("THJ4")] = 1.1;
   q[model.jointIndex("THJ2")] = -0.3;
   q[model.jointIndex("THJ1")] = 0.3;
-  printPose("grasp-like pose", model, data, q);
-  return 0;
+  return printPose("grasp-like pose", model, data, q) ? 0 : 1;
 }

@@ -1,14 +1,14 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 //
-// 02_grasp_hold: the Simbody harness on its own (no inhand controller yet).
+// 06_grasp_hold: the Simbody harness on its own (no inhand controller yet).
 //
 // Teaches: how to plan a thumb-opposing-three-fingers grasp for an object,
 // run the paper's phase 0 on the frozen object (close until contact, squeeze
 // to 1 N per finger), release it and hold it with constant joint targets,
 // logging every 1 ms control cycle to CSV.
 //
-//   02_grasp_hold --object box --hold 2 --csv grasp.csv
-//   02_grasp_hold --help
+//   06_grasp_hold --object box --hold 2 --csv grasp.csv
+//   06_grasp_hold --help
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +21,7 @@ namespace {
 
 void usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: 02_grasp_hold [options]\n"
+               "usage: 06_grasp_hold [options]\n"
                "  --object NAME       sphere | cylinder | box | ellipsoid (default cylinder)\n"
                "  --radius R          sphere/cylinder radius [m] (default 0.025 / 0.014)\n"
                "  --height H          cylinder height [m] (default 0.09)\n"
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   double hold = 2.0;
   std::string csv;
   const auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "02_grasp_hold: %s (see --help)\n", message.c_str());
+    std::fprintf(stderr, "06_grasp_hold: %s (see --help)\n", message.c_str());
     return 2;
   };
   for (int i = 1; i < argc; ++i) {
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   const auto model = inhand::shadowHand<double>();
   const auto plan = inhand_sim::planGrasp(model, config.object);
   if (!plan.ok) {
-    std::fprintf(stderr, "02_grasp_hold: cannot grasp this object: %s\n", plan.message.c_str());
+    std::fprintf(stderr, "06_grasp_hold: cannot grasp this object: %s\n", plan.message.c_str());
     return 1;
   }
   inhand_sim::placeForGrasp(config, plan);

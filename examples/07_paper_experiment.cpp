@@ -1,6 +1,6 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 //
-// 03_paper_experiment: the paper's experiment with the inhand controller in
+// 07_paper_experiment: the paper's experiment with the inhand controller in
 // the Simbody harness.
 //
 // Teaches: the three phases — 0) grasp the frozen object, 1) release it and
@@ -9,9 +9,9 @@
 // HierarchicalController::step() per 1 ms cycle from sensed contacts and the
 // object pose; and how to read the per-phase tracking metrics.
 //
-//   03_paper_experiment                       # the paper's default: cylinder, translate then rotate
-//   03_paper_experiment --object box --task rotate --noise paper --out results/box
-//   03_paper_experiment --help
+//   07_paper_experiment                       # the paper's default: cylinder, translate then rotate
+//   07_paper_experiment --object box --task rotate --noise paper --out results/box
+//   07_paper_experiment --help
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +26,7 @@ namespace {
 
 void usage(std::FILE* out) {
   std::fprintf(out,
-      "usage: 03_paper_experiment [options]\n"
+      "usage: 07_paper_experiment [options]\n"
       "object:\n"
       "  --object NAME        sphere | cylinder | box | ellipsoid (default cylinder)\n"
       "  --radius R           sphere/cylinder radius [m] (default 0.025 / 0.014)\n"
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   inhand_sim::ExperimentConfig config;
   std::string out_dir = "results";
   const auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "03_paper_experiment: %s (see --help)\n", message.c_str());
+    std::fprintf(stderr, "07_paper_experiment: %s (see --help)\n", message.c_str());
     return 2;
   };
   for (int i = 1; i < argc; ++i) {
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (arg == "--visualize") {
-      std::fprintf(stderr, "03_paper_experiment: --visualize is not available in this version; running without it\n");
+      std::fprintf(stderr, "07_paper_experiment: --visualize is not available in this version; running without it\n");
       continue;
     }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);
@@ -254,6 +254,6 @@ int main(int argc, char** argv) {
     if (!json) return fail("cannot write " + out_dir + "/summary.json");
   }
   std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
-  if (!r.ok) std::fprintf(stderr, "03_paper_experiment: %s\n", r.message.c_str());
+  if (!r.ok) std::fprintf(stderr, "07_paper_experiment: %s\n", r.message.c_str());
   return r.ok ? 0 : 1;
 }

@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 scripts/results_table.py DIR...
 
-Each DIR holds a summary.json written by examples/03_paper_experiment (the
+Each DIR holds a summary.json written by examples/07_paper_experiment (the
 default translate+rotate task). Prints one Markdown row per DIR: translate y
 RMS / max [mm], off-axis [mm], orientation [rad]; rotate RMS / max [rad], other
 angles [rad], position [mm]; force RMS over the fingers in contact during the
