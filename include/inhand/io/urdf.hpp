@@ -246,6 +246,24 @@ inline urdf::ModelInterfaceSharedPtr parse(const std::string& xml) {
   return model;
 }
 
+/// Owns a parsed model; on destruction it empties the links' child lists. urdfdom
+/// links own their children through shared_ptr, so a URDF whose links form a
+/// cycle of parents would otherwise never be freed.
+struct ParsedModel {
+  urdf::ModelInterfaceSharedPtr model;  ///< The parsed model (never null).
+  ParsedModel(const ParsedModel&) = delete;
+  ParsedModel& operator=(const ParsedModel&) = delete;
+  explicit ParsedModel(urdf::ModelInterfaceSharedPtr m) : model(std::move(m)) {}
+  ~ParsedModel() {
+    if (!model) return;
+    for (auto& entry : model->links_) {
+      if (!entry.second) continue;
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+  }
+};
+
 inline Pose<double> toPose(const urdf::Pose& p) {
   return poseFromQuaternion<double>(Vector3<double>(p.position.x, p.position.y, p.position.z), p.rotation.w,
                                     p.rotation.x, p.rotation.y, p.rotation.z);
@@ -567,8 +585,8 @@ template <typename Scalar = double>
 HandModel<Scalar, Dynamic, Dynamic> handModelFromUrdf(const std::string& urdf_xml,
                                                       const std::vector<std::string>& fingertip_links,
                                                       const UrdfOptions& options = {}) {
-  const urdf::ModelInterfaceSharedPtr parsed = detail::urdf_io::parse(urdf_xml);
-  return detail::urdf_io::build(*parsed, fingertip_links, options).template cast<Scalar>();
+  const detail::urdf_io::ParsedModel parsed(detail::urdf_io::parse(urdf_xml));
+  return detail::urdf_io::build(*parsed.model, fingertip_links, options).template cast<Scalar>();
 }
 
 /// handModelFromUrdf() on the contents of the file @p path.
