@@ -196,7 +196,8 @@ int main() {
     const auto& fo = out.finger[std::size_t(f)];
     const Eigen::Vector3d c = controller.data().finger[std::size_t(f)].contact_point;
     // limit_near: a joint within 0.05 rad of a limit (or, in contact, sigma_min < 5 mm);
-    // LF rests with LFJ5 on its lower limit (0 rad), hence the LimitNear flag every cycle.
+    // LF rests with LFJ5 on its lower limit (0 rad): reported here, but no LimitNear flag,
+    // which is raised for fingers in contact only.
     const int closest = fo.monitor.closest_joint;
     const std::string near =
         fo.monitor.limit_near && closest >= 0

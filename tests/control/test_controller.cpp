@@ -245,6 +245,25 @@ TEST_F(ControllerBadInput, StaleMeasurementsHoldTheCommand) {
   EXPECT_FALSE(loop.out.flags & inhand::kFlagStaleInput);
 }
 
+TEST_F(ControllerBadInput, LimitNearIsFlaggedForFingersInContactOnly) {
+  const int lf = loop.model.fingerOffset(inhand::kShadowLF);
+  const double lower = loop.model.lowerLimits()[lf];
+  // LF has no contact in the spring grasp: at its limit it is reported, not flagged.
+  ASSERT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.q[lf] = lower; })));
+  ASSERT_FALSE(loop.out.finger[inhand::kShadowLF].active);
+  EXPECT_TRUE(loop.out.finger[inhand::kShadowLF].monitor.limit_near);
+  bool active_near = false;
+  for (const auto& f : loop.out.finger) active_near = active_near || (f.active && f.monitor.limit_near);
+  ASSERT_FALSE(active_near) << "precondition: no finger in contact is near a limit in the spring grasp";
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagLimitNear);
+  // A finger in contact pushed onto its limit raises the flag.
+  const int ff = loop.model.fingerOffset(inhand::kShadowFF);
+  const double ff_lower = loop.model.lowerLimits()[ff];
+  ASSERT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.q[ff] = ff_lower; })));
+  ASSERT_TRUE(loop.out.finger[inhand::kShadowFF].active);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagLimitNear);
+}
+
 TEST_F(ControllerBadInput, InvalidTrajectoriesAreRefused) {
   // A NaN amplitude or a negative duration would have made the desired pose NaN.
   const auto& before = loop.controller->trajectory();

@@ -37,7 +37,7 @@ enum ControllerFlag : std::uint32_t {
   kFlagIkDegraded = 1u << 10,         ///< Some finger's IK was damped or velocity limited.
   kFlagIkFailure = 1u << 11,          ///< Some finger's IK rejected its input (that finger held).
   kFlagMotionClipped = 1u << 12,      ///< The object correction was clipped to the speed limits.
-  kFlagLimitNear = 1u << 13,          ///< The state monitor reports a configuration-space limit near.
+  kFlagLimitNear = 1u << 13,          ///< The state monitor reports a limit near for a finger in contact.
   kFlagCommandLeadLimited = 1u << 14, ///< A joint command was held within max_command_lead of the measurement.
   kFlagForcePlanner = 1u << 15,       ///< The force planner rejected its input (desired forces used).
   kFlagStaleInput = 1u << 16,         ///< The measurements are older than max_sensor_age: held the command.
@@ -377,7 +377,9 @@ class HierarchicalController {
       degraded_ik = degraded_ik || fo.ik.status == Status::kDamped || fo.ik.status == Status::kVelocityLimited;
       monitorFinger(model_.fingers[fu], q_.segment(model_.fingerOffset(f), model_.fingers[fu].numJoints()),
                     fo.active, fo.ik, config_.monitor, fo.monitor);
-      if (fo.monitor.limit_near) out.flags |= kFlagLimitNear;
+      // Only fingers in contact matter for the manipulation (a free finger
+      // resting on its limit is no reason to regrasp); fo.monitor reports all.
+      if (fo.active && fo.monitor.limit_near) out.flags |= kFlagLimitNear;
     }
     if (degraded_ik) out.flags |= kFlagIkDegraded;
 
