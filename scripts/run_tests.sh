@@ -1,6 +1,19 @@
 #!/usr/bin/env bash
 # README command 2: set up the machine, build, and run the whole test suite
-# (unit tests, header self-containment, packaging, example and benchmark smoke tests).
+# (unit tests, header self-containment, URDF loading, packaging, the Doxygen
+# reference, the fuzz corpus replay, example and benchmark smoke tests, the
+# end-to-end simulations), then the unit tests and the fuzz corpus again under
+# AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json "sanitize",
+# build-sanitize/). Extra arguments go to the first ctest run;
+# INHAND_SANITIZE_TESTS=0 skips the sanitizer pass (quicker local iterations).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 ctest --test-dir "$INHAND_BUILD_DIR" --output-on-failure -j"$INHAND_JOBS" "$@"
+
+if [ "${INHAND_SANITIZE_TESTS:-1}" != 0 ]; then
+  echo "inhand tests: the unit tests and the fuzz corpus under ASan + UBSan (build-sanitize/)"
+  cd "$INHAND_ROOT"
+  cmake --preset sanitize
+  cmake --build --preset sanitize -j"$INHAND_JOBS"
+  ctest --preset sanitize -j"$INHAND_JOBS"
+fi
