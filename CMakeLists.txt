@@ -1,7 +1,18 @@
 cmake_minimum_required(VERSION 3.16)
 
+# The version is written once, in include/inhand/version.hpp.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/inhand/version.hpp _inhand_version_lines
+  REGEX "^#define INHAND_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+$")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "INHAND_VERSION_${_part} +([0-9]+)" _match "${_inhand_version_lines}")
+  if(NOT _match)
+    message(FATAL_ERROR "include/inhand/version.hpp: INHAND_VERSION_${_part} not found")
+  endif()
+  set(_inhand_version_${_part} ${CMAKE_MATCH_1})
+endforeach()
+
 project(inhand
-  VERSION 0.1.0
+  VERSION ${_inhand_version_MAJOR}.${_inhand_version_MINOR}.${_inhand_version_PATCH}
   DESCRIPTION "Header-only C++17 in-hand manipulation control of unknown objects"
   LANGUAGES CXX)
 
@@ -30,6 +41,24 @@ target_include_directories(inhand INTERFACE
 target_compile_features(inhand INTERFACE cxx_std_17)
 target_link_libraries(inhand INTERFACE Eigen3::Eigen)
 
+# --- optional: URDF loading, include/inhand/io/ (needs urdfdom) -------------------
+# inhand::urdf = inhand::inhand + urdfdom; INHAND_URDF_DIR names the folder of the
+# shipped URDFs (the source tree here, share/inhand/urdf when installed).
+find_package(urdfdom CONFIG QUIET)
+option(INHAND_WITH_URDF "Build the inhand::urdf target (URDF loading, needs urdfdom)" ${urdfdom_FOUND})
+if(INHAND_WITH_URDF)
+  if(NOT urdfdom_FOUND)
+    find_package(urdfdom CONFIG REQUIRED)
+  endif()
+  add_library(inhand_urdf INTERFACE)
+  add_library(inhand::urdf ALIAS inhand_urdf)
+  set_target_properties(inhand_urdf PROPERTIES EXPORT_NAME urdf)
+  target_link_libraries(inhand_urdf INTERFACE inhand::inhand urdfdom::urdfdom_model)
+  target_compile_definitions(inhand_urdf INTERFACE
+    "$<BUILD_INTERFACE:INHAND_URDF_DIR=\"${PROJECT_SOURCE_DIR}/models/urdf\">"
+    "$<INSTALL_INTERFACE:INHAND_URDF_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/inhand/urdf\">")
+endif()
+
 # --- build settings for inhand's own programs (not exported) -------------------
 if(INHAND_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -39,6 +68,19 @@ target_compile_options(inhand_dev_flags INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
   $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${INHAND_WARNINGS_AS_ERRORS}>>:-Werror>)
 target_link_libraries(inhand_dev_flags INTERFACE inhand::inhand)
+
+# Sanitizer builds of inhand's own programs (the CMakePresets.json preset
+# "sanitize" sets this): AddressSanitizer + UndefinedBehaviorSanitizer, any
+# report aborts the program so that a test fails.
+option(INHAND_SANITIZE "Build inhand's tests and examples with ASan + UBSan (GCC/Clang)" OFF)
+if(INHAND_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "INHAND_SANITIZE needs GCC or Clang (compiler: ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  set(_inhand_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(inhand_dev_flags INTERFACE ${_inhand_sanitize_flags})
+  target_link_options(inhand_dev_flags INTERFACE ${_inhand_sanitize_flags})
+endif()
 
 if(INHAND_BUILD_TESTS)
   enable_testing()
@@ -54,6 +96,9 @@ if(INHAND_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+# --- API reference: Doxygen (target inhand_docs, docs/README.md as main page) ---
+include(${PROJECT_SOURCE_DIR}/cmake/inhandDocs.cmake)
+
 # --- install + export: find_package(inhand CONFIG) ------------------------------
 if(INHAND_INSTALL)
   include(CMakePackageConfigHelpers)
@@ -61,13 +106,36 @@ if(INHAND_INSTALL)
   install(DIRECTORY include/inhand DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS inhand EXPORT inhandTargets)
   install(EXPORT inhandTargets NAMESPACE inhand:: DESTINATION ${INHAND_CMAKE_DIR})
+  install(FILES models/urdf/shadow_hand.urdf models/urdf/allegro_hand.urdf
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/inhand/urdf)
+  set(INHAND_URDF_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/inhand/urdf)
+  if(INHAND_WITH_URDF)  # own export set: the config loads it only when urdfdom is found
+    install(TARGETS inhand_urdf EXPORT inhandUrdfTargets)
+    install(EXPORT inhandUrdfTargets NAMESPACE inhand:: DESTINATION ${INHAND_CMAKE_DIR})
+  endif()
   configure_package_config_file(cmake/inhandConfig.cmake.in
     ${PROJECT_BINARY_DIR}/inhandConfig.cmake
-    INSTALL_DESTINATION ${INHAND_CMAKE_DIR})
+    INSTALL_DESTINATION ${INHAND_CMAKE_DIR}
+    PATH_VARS INHAND_URDF_INSTALL_DIR)
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/inhandConfigVersion.cmake
     VERSION ${PROJECT_VERSION}
     COMPATIBILITY SameMajorVersion
     ARCH_INDEPENDENT)
   install(FILES ${PROJECT_BINARY_DIR}/inhandConfig.cmake ${PROJECT_BINARY_DIR}/inhandConfigVersion.cmake
     DESTINATION ${INHAND_CMAKE_DIR})
+  # pkg-config: inhand.pc in share/pkgconfig, beside share/cmake/inhand; its prefix
+  # is relative to the file's own place, so `cmake --install --prefix` anywhere works.
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+    set(INHAND_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  else()
+    file(RELATIVE_PATH _inhand_pc_up /inhand_pc/${CMAKE_INSTALL_DATADIR}/pkgconfig /inhand_pc)
+    set(INHAND_PC_PREFIX "\${pcfiledir}/${_inhand_pc_up}")
+  endif()
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+    set(INHAND_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+  else()
+    set(INHAND_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+  endif()
+  configure_file(cmake/inhand.pc.in ${PROJECT_BINARY_DIR}/inhand.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/inhand.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 endif()

@@ -46,6 +46,10 @@ target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 # --- every public header compiles on its own -----------------------------------
 file(GLOB_RECURSE INHAND_PUBLIC_HEADERS CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/inhand/*.hpp)
+# include/inhand/io/ needs urdfdom: checked on its own below, not with Eigen alone.
+set(INHAND_IO_HEADERS ${INHAND_PUBLIC_HEADERS})
+list(FILTER INHAND_PUBLIC_HEADERS EXCLUDE REGEX "^inhand/io/")
+list(FILTER INHAND_IO_HEADERS INCLUDE REGEX "^inhand/io/")
 set(_header_tus)
 foreach(header IN LISTS INHAND_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER ${header} tu_name)
@@ -58,11 +62,32 @@ target_link_libraries(inhand_header_check PRIVATE inhand_dev_flags)
 # Build the header check whenever the tests are built.
 add_dependencies(test_core inhand_header_check)
 
-# --- packaging: install + find_package, and add_subdirectory ----------------------
-add_test(NAME packaging.find_package_and_add_subdirectory
+# --- URDF loading (optional, needs urdfdom): tests and the io header check -------
+if(TARGET inhand_urdf)
+  inhand_add_test(test_urdf LABEL unit io/test_urdf.cpp)
+  target_link_libraries(test_urdf PRIVATE inhand::urdf)
+  set(_io_header_tus)
+  foreach(header IN LISTS INHAND_IO_HEADERS)
+    string(MAKE_C_IDENTIFIER ${header} tu_name)
+    set(tu ${CMAKE_CURRENT_BINARY_DIR}/io_header_check/${tu_name}.cpp)
+    file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${header}>\n// ${header} compiles on its own.\n")
+    list(APPEND _io_header_tus ${tu})
+  endforeach()
+  add_library(inhand_io_header_check OBJECT ${_io_header_tus})
+  target_link_libraries(inhand_io_header_check PRIVATE inhand_dev_flags inhand::urdf)
+  add_dependencies(test_urdf inhand_io_header_check)
+endif()
+
+# --- packaging: install + find_package, pkg-config, add_subdirectory, FetchContent --
+find_program(INHAND_PKG_CONFIG NAMES pkg-config pkgconf)
+add_test(NAME packaging.consumers
   COMMAND ${CMAKE_COMMAND}
     -DINHAND_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DPKG_CONFIG_EXECUTABLE=${INHAND_PKG_CONFIG}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
-set_tests_properties(packaging.find_package_and_add_subdirectory PROPERTIES LABELS packaging TIMEOUT 600)
+set_tests_properties(packaging.consumers PROPERTIES LABELS packaging TIMEOUT 900)
+
+# --- the fuzz target on step(): corpus replay (and the libFuzzer build) ---------
+add_subdirectory(fuzz)

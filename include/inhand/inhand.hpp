@@ -26,3 +26,4 @@
 #include "inhand/models/allegro_hand.hpp"
 #include "inhand/models/model_builder.hpp"
 #include "inhand/models/shadow_hand.hpp"
+#include "inhand/version.hpp"
