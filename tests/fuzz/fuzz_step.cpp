@@ -53,17 +53,27 @@ class ByteReader {
   double value(double lo, double hi) {
     const std::uint8_t sel = byte();
     switch (sel) {
-      case 0xF0: return std::numeric_limits<double>::quiet_NaN();
-      case 0xF1: return std::numeric_limits<double>::infinity();
-      case 0xF2: return -std::numeric_limits<double>::infinity();
-      case 0xF3: return 0.0;
-      case 0xF4: return std::numeric_limits<double>::denorm_min();
-      case 0xF5: return 1e30;
-      case 0xF6: return -1e30;
-      case 0xF7: return std::numeric_limits<double>::epsilon();
+      case 0xF0:
+        return std::numeric_limits<double>::quiet_NaN();
+      case 0xF1:
+        return std::numeric_limits<double>::infinity();
+      case 0xF2:
+        return -std::numeric_limits<double>::infinity();
+      case 0xF3:
+        return 0.0;
+      case 0xF4:
+        return std::numeric_limits<double>::denorm_min();
+      case 0xF5:
+        return 1e30;
+      case 0xF6:
+        return -1e30;
+      case 0xF7:
+        return std::numeric_limits<double>::epsilon();
       case 0xF8:
-      case 0xF9: return raw();
-      default: break;
+      case 0xF9:
+        return raw();
+      default:
+        break;
     }
     // Mostly inside [lo, hi], sometimes a bit beyond (selector's top bits).
     const double span = hi - lo;
@@ -80,16 +90,6 @@ class ByteReader {
 [[noreturn]] void fail(const char* what, int index) {
   std::fprintf(stderr, "fuzz_step: property violated: %s (index %d)\n", what, index);
   std::abort();
-}
-
-bool finite(double x) { return std::isfinite(x); }
-bool finite(float x) { return std::isfinite(x); }
-
-template <typename Derived>
-bool finite(const Eigen::MatrixBase<Derived>& m) {
-  for (Eigen::Index i = 0; i < m.size(); ++i)
-    if (!std::isfinite(static_cast<double>(m.derived().coeff(i)))) return false;
-  return true;
 }
 
 /// One fuzz run on a controller of the given scalar and sizes.
@@ -118,15 +118,16 @@ void run(ByteReader& in, bool general_planner) {
     const Scalar amp = Scalar(in.value(-0.02, 0.02));
     const Scalar move = Scalar(in.value(0.01, 2.0));
     const Scalar hold = Scalar(in.value(0.0, 1.0));
-    const bool accepted =
-        traj == 1 ? controller.setTrajectory(inhand::reciprocatingTranslation<Scalar>(
-                        start, Scalar(0), inhand::Vector3<Scalar>::UnitY(), amp, move, hold))
-                  : controller.setTrajectory(inhand::rotateAndReturn<Scalar>(
-                        start, Scalar(0), inhand::Vector3<Scalar>::UnitX(), start.translation, Scalar(10) * amp, move,
-                        hold));
+    const bool accepted = traj == 1
+                              ? controller.setTrajectory(inhand::reciprocatingTranslation<Scalar>(
+                                    start, Scalar(0), inhand::Vector3<Scalar>::UnitY(), amp, move, hold))
+                              : controller.setTrajectory(inhand::rotateAndReturn<Scalar>(
+                                    start, Scalar(0), inhand::Vector3<Scalar>::UnitX(), start.translation,
+                                    Scalar(10) * amp, move, hold));
     // A trajectory with a NaN/Inf or a negative duration is refused, any other taken.
-    const bool usable = finite(amp) && finite(Scalar(10) * amp) && finite(move) && finite(hold) && move >= Scalar(0) &&
-                        hold >= Scalar(0) && finite(Scalar(start.translation.y() + amp));
+    const bool usable = inhand::isFinite(amp) && inhand::isFinite(Scalar(10) * amp) &&
+                        inhand::isFinite(move) && inhand::isFinite(hold) && move >= Scalar(0) &&
+                        hold >= Scalar(0) && inhand::isFinite(Scalar(start.translation.y() + amp));
     if (accepted != usable) fail("setTrajectory accepted a bad trajectory or refused a good one", int(traj));
   }
 
@@ -137,11 +138,12 @@ void run(ByteReader& in, bool general_planner) {
     for (int i = 0; i < nq; ++i) {
       const double lo = double(lower[i]), hi = double(upper[i]);
       input.q[i] = Scalar(in.value(lo, hi));
-      q_finite = q_finite && finite(input.q[i]);
+      q_finite = q_finite && inhand::isFinite(input.q[i]);
     }
     // Contacts near the fingertips of a plausible configuration.
     typename Model::JointVector q_fk = input.q;
-    for (int i = 0; i < nq; ++i) q_fk[i] = finite(q_fk[i]) ? inhand::clamp(q_fk[i], lower[i], upper[i]) : Scalar(0);
+    for (int i = 0; i < nq; ++i)
+      q_fk[i] = inhand::isFinite(q_fk[i]) ? inhand::clamp(q_fk[i], lower[i], upper[i]) : Scalar(0);
     (void)inhand::forwardKinematics(model, fk, q_fk);
     bool contact_bad = false;
     for (int f = 0; f < nf; ++f) {
@@ -151,13 +153,16 @@ void run(ByteReader& in, bool general_planner) {
       const auto tip = fk.finger[std::size_t(f)].tip.translation;
       for (int k = 0; k < 3; ++k) c.point[k] = Scalar(double(tip[k]) + in.value(-0.01, 0.01));
       for (int k = 0; k < 3; ++k) c.normal[k] = Scalar(in.value(-1.0, 1.0));
-      if ((mode & 4) && (mode & 8)) c.normal.setZero();
-      else if (mode & 4) c.normal *= Scalar(1e-9);
+      if ((mode & 4) && (mode & 8))
+        c.normal.setZero();
+      else if (mode & 4)
+        c.normal *= Scalar(1e-9);
       c.force = Scalar(in.value(-1.0, 8.0));
       if (c.valid) {
         const Scalar nn = c.normal.norm();
-        contact_bad = contact_bad || !finite(c.point) || !finite(c.normal) || !finite(nn) ||
-                      !(nn > inhand::minNormalNorm<Scalar>()) || !finite(c.force) || c.force > config.max_contact_force ||
+        contact_bad = contact_bad || !inhand::allFinite(c.point) || !inhand::allFinite(c.normal) ||
+                      !inhand::isFinite(nn) || !(nn > inhand::minNormalNorm<Scalar>()) ||
+                      !inhand::isFinite(c.force) || c.force > config.max_contact_force ||
                       !((c.point - tip).norm() <= config.max_contact_offset);
       }
     }
@@ -180,7 +185,8 @@ void run(ByteReader& in, bool general_planner) {
     const std::uint8_t stamp_mode = in.byte();
     input.sensor_time = stamp_mode < 0x80 ? std::numeric_limits<Scalar>::quiet_NaN()
                                           : Scalar(time - in.value(0.0, 2.0 * double(config.max_sensor_age)));
-    const bool stale = finite(input.sensor_time) && !(input.time - input.sensor_time <= config.max_sensor_age);
+    const bool stale =
+        inhand::isFinite(input.sensor_time) && !(input.time - input.sensor_time <= config.max_sensor_age);
 
     const inhand::Status status = controller.step(input, output);
 
@@ -188,22 +194,25 @@ void run(ByteReader& in, bool general_planner) {
     if (status != output.status) fail("returned status differs from out.status", 0);
     if (output.q_target.size() != nq || output.qdot.size() != nq) fail("output resized", 0);
     for (int i = 0; i < nq; ++i) {
-      if (!finite(output.q_target[i])) fail("q_target not finite", i);
-      if (output.q_target[i] < lower[i] || output.q_target[i] > upper[i]) fail("q_target outside the joint limits", i);
-      if (!finite(output.qdot[i])) fail("qdot not finite", i);
+      if (!inhand::isFinite(output.q_target[i])) fail("q_target not finite", i);
+      if (output.q_target[i] < lower[i] || output.q_target[i] > upper[i])
+        fail("q_target outside the joint limits", i);
+      if (!inhand::isFinite(output.qdot[i])) fail("qdot not finite", i);
     }
     for (int f = 0; f < nf; ++f) {
       const auto& fo = output.finger[std::size_t(f)];
-      if (!finite(fo.force_measured) || !finite(fo.force_target) || !finite(fo.force_integral))
+      if (!inhand::isFinite(fo.force_measured) || !inhand::isFinite(fo.force_target) ||
+          !inhand::isFinite(fo.force_integral))
         fail("finger force not finite", f);
-      if (!finite(fo.contact_target)) fail("finger contact target not finite", f);
-      if (!finite(fo.velocity.total) || !finite(fo.velocity.force_part) || !finite(fo.velocity.position_part) ||
-          !finite(fo.velocity.force_error))
+      if (!inhand::allFinite(fo.contact_target)) fail("finger contact target not finite", f);
+      if (!inhand::allFinite(fo.velocity.total) || !inhand::allFinite(fo.velocity.force_part) ||
+          !inhand::allFinite(fo.velocity.position_part) || !inhand::isFinite(fo.velocity.force_error))
         fail("finger velocity not finite", f);
-      if (!finite(fo.ik.singular_values) || !finite(fo.ik.lambda) || !finite(fo.ik.residual))
+      if (!inhand::allFinite(fo.ik.singular_values) || !inhand::isFinite(fo.ik.lambda) ||
+          !inhand::isFinite(fo.ik.residual))
         fail("finger IK report not finite", f);
     }
-    if (!finite(output.residual_force)) fail("residual force not finite", 0);
+    if (!inhand::allFinite(output.residual_force)) fail("residual force not finite", 0);
     // The status names what was wrong with the input (most severe first).
     if (status == inhand::Status::kOk) {
       if (!q_finite) fail("kOk with non-finite joint angles", 0);
@@ -214,7 +223,8 @@ void run(ByteReader& in, bool general_planner) {
       fail("stale measurements not reported, or reported when fresh", 0);
     if (status == inhand::Status::kStaleInput && output.qdot.cwiseAbs().maxCoeff() != Scalar(0))
       fail("stale measurements moved the hand", 0);
-    if (!q_finite && !stale && status != inhand::Status::kNonFiniteInput && status != inhand::Status::kInvalidTimeStep)
+    if (!q_finite && !stale && status != inhand::Status::kNonFiniteInput &&
+        status != inhand::Status::kInvalidTimeStep)
       fail("non-finite joint angles not reported", 0);
     if (q_finite && !stale && contact_bad && status != inhand::Status::kInvalidTimeStep &&
         !(output.flags & inhand::kFlagInvalidContact))
@@ -229,9 +239,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t variant = in.byte();
   const bool general = (variant & 1) != 0;
   switch ((variant >> 1) % 3) {
-    case 0: run<double, 5, 5>(in, general); break;
-    case 1: run<double, inhand::Dynamic, inhand::Dynamic>(in, general); break;
-    default: run<float, 5, 5>(in, general); break;
+    case 0:
+      run<double, 5, 5>(in, general);
+      break;
+    case 1:
+      run<double, inhand::Dynamic, inhand::Dynamic>(in, general);
+      break;
+    default:
+      run<float, 5, 5>(in, general);
+      break;
   }
   return 0;
 }
