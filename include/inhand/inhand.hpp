@@ -18,6 +18,7 @@
 #include "inhand/core/types.hpp"
 #include "inhand/ik/hand_ik.hpp"
 #include "inhand/ik/wdls.hpp"
+#include "inhand/kinematics/actuation.hpp"
 #include "inhand/kinematics/contact_jacobian.hpp"
 #include "inhand/kinematics/forward_kinematics.hpp"
 #include "inhand/kinematics/hand_data.hpp"

@@ -96,6 +96,65 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   EXPECT_LT(loop.forceError(), 0.02);
 }
 
+// The coupled Shadow hand (one actuator per J1 + J2, rigid split J1 = J2):
+// the IK in actuated coordinates tracks the paper's translation and rotation on
+// the spring grasp as well as the uncoupled hand, and commands the coupled
+// joints in their ratio; actuator_target holds the 18 actuated coordinates.
+TEST(ControllerClosedLoop, CoupledHandTracksThePapersTrajectories) {
+  for (const bool rotate : {false, true}) {
+    inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
+    const inhand::Actuation<double, 5, 5> act(model);
+    inhand::Actuation<double, 5, 5>::JointVector q0 = shadowGraspPose(model);
+    ASSERT_TRUE(act.project(q0));
+    SpringGrasp grasp{model, q0, {0, 1, 2, 4}, 0.5};
+    Controller::Config config{model};
+    config.planner.type = inhand::ForcePlannerType::kGeneral;
+    config.ik.use_couplings = true;
+    Controller controller(model, config);
+    Controller::Input in{model};
+    Controller::Output out{model};
+    double t = 0;
+    const auto cycle = [&] {
+      grasp.measure(in, t);
+      const Status s = controller.step(in, out);
+      grasp.apply(out.q_target);
+      t += 0.001;
+      return s;
+    };
+    for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(cycle()));
+    const inhand::Pose<double> start = grasp.object;
+    const auto traj = rotate ? inhand::rotateAndReturn<double>(start, t, Eigen::Vector3d::UnitX(), start.translation,
+                                                               -0.2, 1.0, 0.5)
+                             : inhand::reciprocatingTranslation<double>(start, t, Eigen::Vector3d::UnitY(), 0.005,
+                                                                        1.0, 0.5);
+    ASSERT_TRUE(controller.setTrajectory(traj));
+    double worst_p = 0, worst_r = 0, worst_ratio = 0, worst_a = 0;
+    while (t < traj.startTime() + traj.duration() + 0.5) {
+      ASSERT_TRUE(inhand::isUsable(cycle()));
+      const auto want = traj.evaluate(t);
+      worst_p = std::max(worst_p, (grasp.object.translation - want.pose.translation).norm());
+      worst_r = std::max(worst_r,
+                         inhand::logSO3<double>(grasp.object.rotation * want.pose.rotation.transpose()).norm());
+      for (const char* f : {"FF", "MF", "RF", "LF"}) {
+        const int j1 = model.jointIndex(std::string(f) + "J1"), j2 = model.jointIndex(std::string(f) + "J2");
+        worst_ratio = std::max(worst_ratio, std::abs(out.q_target[j1] - out.q_target[j2]));
+        const int a = act.actuatorOf(j1);
+        worst_a = std::max(worst_a, std::abs(out.actuator_target[a] - out.q_target[j1] - out.q_target[j2]));
+      }
+    }
+    ASSERT_EQ(out.actuator_target.size(), model.nq() - 4);
+    EXPECT_LT(worst_p, 0.2e-3) << (rotate ? "rotate" : "translate");
+    EXPECT_LT(worst_r, 0.005) << (rotate ? "rotate" : "translate");
+    EXPECT_LT(worst_ratio, 1e-12);
+    EXPECT_LT(worst_a, 1e-15);
+    for (int f : grasp.fingers) {
+      const auto& fo = out.finger[std::size_t(f)];
+      EXPECT_LT(std::abs(fo.force_measured - fo.force_target), 0.02 * fo.force_target) << f;
+    }
+    RecordProperty(rotate ? "coupled_rotate_worst_m" : "coupled_translate_worst_m", std::to_string(worst_p));
+  }
+}
+
 // The same controller template in float and run-time sized, on the same grasp.
 template <typename Scalar, int F, int M>
 void closedLoopHold(double* force_error, double* position_error) {

@@ -151,4 +151,86 @@ TYPED_TEST(HandIkTest, DisabledFingersAndBadInputs) {
   EXPECT_EQ(this->result.finger[0].status, Status::kInvalidParameter);
 }
 
+// Actuated coordinates (the Shadow J0 = J1 + J2): the solve equals the inverse
+// of the actuated Jacobian J S taken by finite differences of the forward
+// kinematics along the split, the coupled joints keep their ratio, the
+// uncoupled thumb is solved as before.
+TEST(HandIkCoupled, SolvesInActuatedCoordinates) {
+  const auto model = inhand::shadowHand<double>();
+  inhand::HandData<double, 5, 5> data(model);
+  inhand::HandIkParameters<double, 5, 5> params(model);
+  params.options.joint_limit_weighting = false;
+  params.options.velocity_limits = false;
+  params.options.lambda_max = 0;  // undamped: the exact inverse
+  inhand::HandIkResult<double, 5, 5> coupled(model), plain(model);
+  Eigen::VectorXd q = shadowGraspPose(model);
+  const auto pad = [&](int f, const Eigen::VectorXd& qq) {
+    inhand::HandData<double, 5, 5> d(model);
+    EXPECT_EQ(inhand::forwardKinematics(model, d, qq), Status::kOk);
+    const auto& c = model.fingers[std::size_t(f)];
+    return Eigen::Vector3d(d.finger[std::size_t(f)].link.back().act(c.fingertip.center -
+                                                                      c.fingertip.radius * Eigen::Vector3d::UnitY()));
+  };
+  ASSERT_EQ(inhand::forwardKinematics(model, data, q), Status::kOk);
+  for (int f : {0, 1, 2, 4}) ASSERT_EQ(inhand::setContact(model, data, f, pad(f, q)), Status::kOk);
+  ASSERT_EQ(inhand::computeContactJacobians(model, data), Status::kOk);
+  std::mt19937 rng(5);
+  Eigen::VectorXd u(15);
+  for (int f = 0; f < 5; ++f) u.segment<3>(3 * f) = randomUnitVector(rng) * 0.003;
+  params.use_couplings = true;
+  ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, q, 0.001, params, coupled)));
+  params.use_couplings = false;
+  ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, q, 0.001, params, plain)));
+
+  const auto& act = params.actuation;
+  for (int f : {0, 1, 2}) {
+    const int off = model.fingerOffset(f);
+    // FF/MF/RF: actuators J4, J3, J0 -> a square 3 x 3 actuated Jacobian.
+    Eigen::Matrix3d jact;
+    const int a0 = act.actuatorOf(off);
+    for (int c = 0; c < 3; ++c) {
+      Eigen::VectorXd dir = Eigen::VectorXd::Zero(model.nq());
+      for (int j = off; j < off + 4; ++j)
+        if (act.actuatorOf(j) == a0 + c) dir[j] = act.split(j);
+      const double h = 1e-6;
+      jact.col(c) = (pad(f, q + h * dir) - pad(f, q - h * dir)) / (2 * h);
+    }
+    const Eigen::Vector3d adot = jact.fullPivLu().solve(Eigen::Vector3d(u.segment<3>(3 * f)));
+    const Eigen::Vector4d want(adot[0], adot[1], 0.5 * adot[2], 0.5 * adot[2]);
+    EXPECT_LT((coupled.qdot.segment<4>(off) - want).cwiseAbs().maxCoeff(), 1e-6 * want.cwiseAbs().maxCoeff())
+        << model.fingers[std::size_t(f)].name;
+    EXPECT_EQ(coupled.qdot[off + 2], coupled.qdot[off + 3]);
+    EXPECT_LT(coupled.finger[std::size_t(f)].residual, 1e-9);
+    // The uncoupled solve moves J1 and J2 differently.
+    EXPECT_GT(std::abs(plain.qdot[off + 2] - plain.qdot[off + 3]), 1e-4);
+  }
+  const int th = model.fingerOffset(4);
+  EXPECT_LT((coupled.qdot.segment<5>(th) - plain.qdot.segment<5>(th)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(coupled.qdot.segment<5>(model.fingerOffset(3)).cwiseAbs().maxCoeff(), 0.0);  // LF inactive
+
+  // From a pose in the split ratio, the targets stay in it.
+  Eigen::VectorXd qs = q;
+  inhand::Actuation<double, 5, 5>::JointVector qv = qs;
+  ASSERT_TRUE(act.project(qv));
+  params.use_couplings = true;
+  ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, qv, 0.001, params, coupled)));
+  for (int f : {0, 1, 2}) {
+    const int off = model.fingerOffset(f);
+    EXPECT_NEAR(coupled.q_target[off + 2], coupled.q_target[off + 3], 1e-15);
+  }
+}
+
+TEST(HandIkCoupled, AnEmptyActuatorMapIsAnInvalidParameter) {
+  const auto model = inhand::shadowHand<double>();
+  inhand::HandData<double, 5, 5> data(model);
+  inhand::HandIkParameters<double, 5, 5> params(model);
+  inhand::HandIkResult<double, 5, 5> result(model);
+  params.actuation = inhand::Actuation<double, 5, 5>();
+  params.use_couplings = true;
+  const Eigen::VectorXd q = shadowGraspPose(model);
+  EXPECT_EQ(inhand::solveHandIk(model, data, Eigen::VectorXd::Zero(15), q, 0.001, params, result),
+            Status::kInvalidParameter);
+  EXPECT_EQ(result.q_target, q);
+}
+
 }  // namespace

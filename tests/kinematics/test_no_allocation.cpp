@@ -63,11 +63,14 @@ TEST(NoAllocation, AllegroHandDouble) { EXPECT_EQ(allocationsInKinematicsLoop(in
 // 10 000 controller cycles: inputs recorded from a closed loop on the spring
 // grasp (so the controller sees real, changing contacts), replayed while both
 // allocation checks watch.
-TEST(NoAllocation, HierarchicalControllerStep) {
+// With @p coupled, the IK runs in actuated coordinates (J1 + J2 one actuator).
+void controllerAllocations(bool coupled) {
   using Controller = inhand::HierarchicalController<double, 5, 5>;
   const auto model = inhand::shadowHand<double>();
   SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
-  Controller controller(model, Controller::Config(model));
+  Controller::Config config(model);
+  config.ik.use_couplings = coupled;
+  Controller controller(model, config);
   std::vector<Controller::Input> inputs;
   Controller::Output out(model);
   for (int k = 0; k < 500; ++k) {
@@ -98,6 +101,8 @@ TEST(NoAllocation, HierarchicalControllerStep) {
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(usable, 10000);
 }
+TEST(NoAllocation, HierarchicalControllerStep) { controllerAllocations(false); }
+TEST(NoAllocation, HierarchicalControllerStepCoupled) { controllerAllocations(true); }
 
 // The counter itself works: a std::vector allocation is seen.
 TEST(NoAllocation, CounterSeesAllocations) {

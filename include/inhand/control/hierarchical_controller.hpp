@@ -134,6 +134,10 @@ struct ControllerOutput {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
   typename Model::JointVector q_target;  ///< Joint position targets for the servos [rad], inside the limits.
   typename Model::JointVector qdot;      ///< Joint velocities from the IK [rad/s].
+  /// The command in actuated coordinates, a = A q_target (see Actuation): for
+  /// a hand with coupled joints (Shadow: 20 actuators for 24 joints) these are
+  /// the servo targets; without couplings it equals q_target [rad].
+  typename Model::JointVector actuator_target;
   FixedOrDynamicArray<FingerOutput<Scalar>, Fingers> finger{};  ///< Per finger.
   TrajectorySample<Scalar> desired;     ///< Desired object pose/twist used (at t + dt).
   PoseError<Scalar> object_error;       ///< Desired minus measured object pose.
@@ -147,6 +151,7 @@ struct ControllerOutput {
   explicit ControllerOutput(const Model& model) {
     q_target.setZero(model.nq());
     qdot.setZero(model.nq());
+    actuator_target.setZero(model.numActuators());
     if constexpr (Fingers == Dynamic) finger.resize(model.fingers.size());
   }
 };
@@ -163,11 +168,14 @@ class HierarchicalController {
   using Output = ControllerOutput<Scalar, Fingers, MaxJoints>;       ///< step() output.
   using Trajectory = ObjectTrajectory<Scalar, MaxSegments>;          ///< Object trajectory type.
 
-  /// Builds the controller; throws std::invalid_argument for an invalid model.
+  /// Builds the controller; throws std::invalid_argument for an invalid model
+  /// (or coupling). With config.ik.use_couplings the IK runs in actuated
+  /// coordinates of the model's couplings (config.ik.actuation is rebuilt from @p model).
   HierarchicalController(const Model& model, const Config& config)
       : model_(model), config_(config), data_(model), ik_(model), plan_(model.numFingers()),
-        q_cmd_(model.neutralConfiguration()), lower_(model.lowerLimits()), upper_(model.upperLimits()) {
-    model.checkValid();
+        actuation_(model), q_cmd_(model.neutralConfiguration()), lower_(model.lowerLimits()),
+        upper_(model.upperLimits()) {
+    config_.ik.actuation = actuation_;
     if constexpr (Fingers == Dynamic) {
       state_.resize(model.fingers.size());
       was_active_.resize(model.fingers.size());
@@ -366,6 +374,7 @@ class HierarchicalController {
       out.qdot[i] = isFinite(ik_.qdot[i]) ? Scalar(ik_.qdot[i]) : Scalar(0);
     }
     q_cmd_ = out.q_target;
+    (void)actuation_.toActuators(out.q_target, out.actuator_target);  // sizes checked above
 
     // Monitor and per-finger reports.
     bool degraded_ik = false;
@@ -407,6 +416,7 @@ class HierarchicalController {
     }
     for (int i = 0; i < nq; ++i) out.q_target[i] = clamp(q_cmd_[i], lower_[i], upper_[i]);
     out.qdot.setZero();
+    (void)actuation_.toActuators(out.q_target, out.actuator_target);  // resizes a run-time-sized output
     for (auto& fo : out.finger) {
       const bool active = fo.active;
       fo = FingerOutput<Scalar>();
@@ -422,6 +432,7 @@ class HierarchicalController {
   HandData<Scalar, Fingers, MaxJoints> data_;
   HandIkResult<Scalar, Fingers, MaxJoints> ik_;
   ForcePlan<Scalar, Fingers> plan_;
+  Actuation<Scalar, Fingers, MaxJoints> actuation_;
   FixedOrDynamicArray<CompositeState<Scalar>, Fingers> state_{};
   FixedOrDynamicArray<bool, Fingers> was_active_{};
   typename Model::JointVector q_cmd_, q_, lower_, upper_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "inhand/ik/wdls.hpp"
+#include "inhand/kinematics/actuation.hpp"
 #include "inhand/kinematics/hand_data.hpp"
 
 namespace inhand {
@@ -17,9 +18,17 @@ struct HandIkParameters {
   typename Model::JointVector joint_weights;            ///< Base W_q per joint (q order), > 0; default 1.
   FixedOrDynamicArray<Vector3<Scalar>, Fingers> task_weights;  ///< W_x per finger, > 0; default (1, 1, 1).
   FixedOrDynamicArray<bool, Fingers> enabled;  ///< The caller's choice: false makes a finger inactive.
+  /// Solve in actuated coordinates: each finger's WDLS runs on J_act = J S over
+  /// its actuators (see Actuation), and the joints move by the rigid split
+  /// q_dot = S a_dot. Off (the default): every joint is independent.
+  bool use_couplings = false;
+  /// The model's joint-to-actuator map (built by the constructor for a valid
+  /// model; empty otherwise, and use_couplings then fails with kInvalidParameter).
+  Actuation<Scalar, Fingers, MaxJoints> actuation;
 
-  /// Defaults for @p model: unit weights, every finger enabled.
+  /// Defaults for @p model: unit weights, every finger enabled, joints independent.
   explicit HandIkParameters(const Model& model) {
+    if (model.validate().empty()) actuation = Actuation<Scalar, Fingers, MaxJoints>(model);
     joint_weights.setOnes(model.nq());
     if constexpr (Fingers == Dynamic) {
       task_weights.resize(model.fingers.size());
@@ -50,7 +59,11 @@ struct HandIkResult {
 ///
 /// For every finger f that is enabled and in contact (HandData::Finger::in_contact,
 /// contact Jacobians computed), solves  u_f = J_f q_dot_f  by solveWdls() with
-/// the finger's joints; other fingers are inactive and hold (q_dot_f = 0). The
+/// the finger's joints; other fingers are inactive and hold (q_dot_f = 0). With
+/// params.use_couplings the unknowns are the finger's actuators instead:
+/// u_f = J_f S_f a_dot_f with the actuators' limits, velocity limits and the
+/// weights S^T W_q S, then q_dot_f = S_f a_dot_f (so q stays in the split
+/// ratio of each coupling if it starts there). The
 /// mount joints, if any, hold too (q_dot = 0). Then q_target = q + q_dot dt,
 /// clamped into the joint limits (report.joint_limited marks a clamp).
 ///
@@ -92,11 +105,16 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
   }
   if (!sizes_ok) return Status::kSizeMismatch;
   if (!isFinite(dt) || !(dt > Scalar(0))) return Status::kInvalidParameter;
+  if (params.use_couplings && params.actuation.numJoints() != nq) return Status::kInvalidParameter;
   if (!allFinite(q)) return Status::kNonFiniteInput;
 
+  const auto& act = params.actuation;
+  const bool coupled = params.use_couplings && act.coupled();
   Status overall = Status::kInactive;
   WdlsJoints<Scalar, MaxJoints> joints;
-  BoundedVector<Scalar, MaxJoints> qdot_f;
+  BoundedVector<Scalar, MaxJoints> qdot_f, adot_f;
+  BoundedColsMatrix<Scalar, 3, MaxJoints> jact;
+  BoundedVector<int, MaxJoints> column, actuator;  // per joint: its actuator's column; per column: the actuator
   for (int f = 0; f < nf; ++f) {
     const auto fs = static_cast<std::size_t>(f);
     const auto& chain = model.fingers[fs];
@@ -108,19 +126,54 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
     }
     const int n = chain.numJoints();
     const int off = model.fingerOffset(f);
-    joints.q = q.segment(off, n);
-    joints.weight = params.joint_weights.segment(off, n);
-    joints.lower.resize(n);
-    joints.upper.resize(n);
-    joints.velocity_limit.resize(n);
-    for (int j = 0; j < n; ++j) {
-      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
-      joints.lower[j] = jt.lower;
-      joints.upper[j] = jt.upper;
-      joints.velocity_limit[j] = jt.velocity_limit;
-    }
     const Vector3<Scalar> uf = u.template segment<3>(3 * f);
-    const Status s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
+    Status s = Status::kOk;
+    if (!coupled) {
+      joints.q = q.segment(off, n);
+      joints.weight = params.joint_weights.segment(off, n);
+      joints.lower.resize(n);
+      joints.upper.resize(n);
+      joints.velocity_limit.resize(n);
+      for (int j = 0; j < n; ++j) {
+        const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+        joints.lower[j] = jt.lower;
+        joints.upper[j] = jt.upper;
+        joints.velocity_limit[j] = jt.velocity_limit;
+      }
+      s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
+    } else {
+      // The finger's actuators (all joints of a coupling are in one finger).
+      column.resize(n);
+      actuator.resize(n);
+      int m = 0;
+      for (int j = 0; j < n; ++j) {
+        const int a = act.actuatorOf(off + j);
+        int c = 0;
+        while (c < m && actuator[c] != a) ++c;
+        if (c == m) actuator[m++] = a;
+        column[j] = c;
+      }
+      jact.setZero(3, m);
+      joints.q.setZero(m);
+      joints.weight.setZero(m);
+      joints.lower.resize(m);
+      joints.upper.resize(m);
+      joints.velocity_limit.resize(m);
+      for (int c = 0; c < m; ++c) {
+        joints.lower[c] = act.lowerLimits()[actuator[c]];
+        joints.upper[c] = act.upperLimits()[actuator[c]];
+        joints.velocity_limit[c] = act.velocityLimits()[actuator[c]];
+      }
+      for (int j = 0; j < n; ++j) {
+        const Scalar sj = act.split(off + j);
+        jact.col(column[j]) += sj * fd.jacobian.col(j);
+        joints.q[column[j]] += act.coefficient(off + j) * q[off + j];
+        joints.weight[column[j]] += sj * sj * params.joint_weights[off + j];
+      }
+      s = solveWdls(jact, uf, joints, params.task_weights[fs], params.options, adot_f, report);
+      qdot_f.resize(n);
+      for (int j = 0; j < n; ++j) qdot_f[j] = act.split(off + j) * adot_f[column[j]];
+    }
     if (isFailure(s)) {
       if (!isFailure(overall)) overall = s;
       continue;

@@ -105,6 +105,13 @@ class HandModel {
     for (const auto& c : fingers) n += c.numJoints();
     return n;
   }
+  /// Number of actuators of a valid model: nq less, per coupling, its joints
+  /// but one (Shadow: 24 joints, 20 actuators). See Actuation.
+  int numActuators() const {
+    int n = nq();
+    for (const auto& k : couplings) n -= static_cast<int>(k.joints.size()) - 1;
+    return n;
+  }
   /// Index in q of the first joint of finger @p finger.
   int fingerOffset(int finger) const {
     int n = numMountJoints();
@@ -123,6 +130,17 @@ class HandModel {
         if (j.name == joint_name) return idx;
         ++idx;
       }
+    return -1;
+  }
+  /// Finger whose chain holds joint @p joint (index in q), or -1 for a mount
+  /// joint or an index out of range.
+  int fingerOfJoint(int joint) const {
+    int start = numMountJoints();
+    if (joint < start) return -1;
+    for (int f = 0; f < numFingers(); ++f) {
+      start += fingers[static_cast<std::size_t>(f)].numJoints();
+      if (joint < start) return f;
+    }
     return -1;
   }
   /// Index of the finger called @p finger_name, or -1.
@@ -178,11 +196,40 @@ class HandModel {
         return bad("finger '" + c.name + "'", "bad tip frame or fingertip sphere");
     }
     const int n = nq();
-    for (const auto& k : couplings) {
+    std::vector<int> owner(static_cast<std::size_t>(n), -1);  // coupling of each joint
+    for (std::size_t i = 0; i < couplings.size(); ++i) {
+      using std::abs;
+      const auto& k = couplings[i];
+      const std::string where = "coupling '" + k.name + "'";
       if (k.joints.empty() || k.joints.size() != k.coefficients.size())
-        return bad("coupling '" + k.name + "'", "needs one coefficient per joint");
-      for (int idx : k.joints)
-        if (idx < 0 || idx >= n) return bad("coupling '" + k.name + "'", "joint index out of range");
+        return bad(where, "needs one coefficient per joint");
+      if (!k.split.empty() && k.split.size() != k.joints.size()) return bad(where, "needs one split entry per joint");
+      if (!isFinite(k.lower) || !isFinite(k.upper) || !(k.lower <= k.upper))
+        return bad(where, "limits must be finite with lower <= upper");
+      int finger = -2;
+      Scalar norm2 = Scalar(0), gain = Scalar(0);
+      for (std::size_t j = 0; j < k.joints.size(); ++j) {
+        const int idx = k.joints[j];
+        if (idx < 0 || idx >= n) return bad(where, "joint index out of range");
+        if (owner[static_cast<std::size_t>(idx)] >= 0)
+          return bad(where, "joint " + std::to_string(idx) + " is already in coupling '" +
+                                couplings[static_cast<std::size_t>(owner[static_cast<std::size_t>(idx)])].name + "'");
+        owner[static_cast<std::size_t>(idx)] = static_cast<int>(i);
+        const int f = fingerOfJoint(idx);
+        if (f < 0) return bad(where, "couples a mount joint (only finger joints can be coupled)");
+        if (finger != -2 && f != finger) return bad(where, "couples joints of different fingers");
+        finger = f;
+        const Scalar c = k.coefficients[j];
+        if (!isFinite(c) || c == Scalar(0)) return bad(where, "coefficients must be finite and non-zero");
+        norm2 += c * c;
+        if (!k.split.empty()) {
+          if (!isFinite(k.split[j])) return bad(where, "split entries must be finite");
+          gain += c * k.split[j];
+        }
+      }
+      if (!isFinite(norm2)) return bad(where, "coefficients too large");
+      if (!k.split.empty() && !(abs(gain - Scalar(1)) < Scalar(1e-4)))
+        return bad(where, "split must satisfy sum(coefficients * split) = 1");
     }
     return {};
   }

@@ -67,7 +67,10 @@ struct ContactSphere {
 
 /// A linear coupling of joints driven by one actuator: the actuated coordinate
 /// is a = sum_k coefficients[k] * q[joints[k]] (the Shadow hand's J0 = J1 + J2).
-/// Stored as data; kinematics ignore it.
+/// The kinematics ignore it; the actuated inverse kinematics (Actuation,
+/// HandIkParameters::use_couplings) move the joints by the rigid split model
+/// q_dot[joints[k]] = split[k] * a_dot, with sum_k coefficients[k] * split[k] = 1.
+/// All joints of one coupling belong to one finger chain.
 template <typename Scalar>
 struct JointCoupling {
   std::string name;                ///< Actuator name, e.g. "FFJ0".
@@ -75,6 +78,9 @@ struct JointCoupling {
   std::vector<Scalar> coefficients;  ///< One coefficient per joint.
   Scalar lower = Scalar(0);        ///< Lower limit of the actuated coordinate [rad].
   Scalar upper = Scalar(0);        ///< Upper limit of the actuated coordinate [rad].
+  /// Rigid split model, one entry per joint; empty (the default): the
+  /// minimum-norm split coefficients[k] / sum(coefficients^2) (J1 = J2 for the Shadow J0).
+  std::vector<Scalar> split;
 
   /// The same coupling in another scalar type.
   template <typename NewScalar>
@@ -86,6 +92,8 @@ struct JointCoupling {
     for (const Scalar& c : coefficients) out.coefficients.push_back(NewScalar(c));
     out.lower = NewScalar(lower);
     out.upper = NewScalar(upper);
+    out.split.reserve(split.size());
+    for (const Scalar& s : split) out.split.push_back(NewScalar(s));
     return out;
   }
 };
