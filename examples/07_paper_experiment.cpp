@@ -53,6 +53,8 @@ void usage(std::FILE* out) {
       "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0.2)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
+      "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
+      "                       coordinates\n"
       "  --period T           control period [s] (default 0.001)\n"
       "output:\n"
       "  --out DIR            write DIR/log.csv (every cycle) and DIR/summary.json (default: results)\n"
@@ -95,6 +97,10 @@ int main(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       usage(stdout);
       return 0;
+    }
+    if (arg == "--coupled") {
+      config.coupled = true;
+      continue;
     }
     if (arg == "--tactile") {
       config.noise.tactile_array = true;
@@ -218,11 +224,13 @@ int main(int argc, char** argv) {
               inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass, inhand_sim::toString(config.task),
               1e3 * config.noise.position_sigma, config.noise.force_sigma, config.noise.tactile_array ? ", tactile array" : "",
               config.paper_planner ? "paper" : "general");
+  if (config.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
   const auto r = inhand_sim::runExperiment(model, config);
   if (r.plan.ok)
-    std::printf("grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r\n",
+    std::printf("grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r; "
+                "imbalance %.2f\n",
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
-                std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)));
+                std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
   if (r.grasp.contact_time > 0) {
     std::printf("phase 0 (frozen): contact at %.3f s; forces", r.grasp.contact_time);
     for (int f : r.plan.fingers)

@@ -24,6 +24,8 @@ def row(directory):
     noise = s["noise"]
     sensing = "tactile array" if noise.get("tactile_array") else (
         "paper noise" if noise["position_sigma"] > 0 or noise["force_sigma"] > 0 else "exact")
+    if s.get("coupled"):
+        sensing += ", coupled hand"
     cells = [s["object"], sensing]
     if tr:
         forces = [x for x in tr["rms_force_error"] if x > 0]

@@ -69,8 +69,13 @@ int ControlLoop::runUntil(double t_end, const Controller& controller, int phase,
     sense();
     cycle_.phase = phase;
     cycle_.q_target = cycle_.q;
+    cycle_.actuator_target.resize(0);
     controller(cycle_);
-    sim_.setJointTargets(cycle_.q_target);
+    if (cycle_.actuator_target.size() > 0) {
+      sim_.setActuatorTargets(cycle_.actuator_target);
+    } else {
+      sim_.setJointTargets(cycle_.q_target);
+    }
     if (log) log->write(cycle_);
     const double next = (std::floor(sim_.time() / period_ + 1e-6) + 1) * period_;
     sim_.advanceTo(next);

@@ -88,7 +88,9 @@ const char* toString(Task t) {
 
 ExperimentResult runExperiment(const Model& model, const ExperimentConfig& config) {
   ExperimentResult result;
-  result.plan = planGrasp(model, config.sim.object);
+  GraspPlanOptions plan_options;
+  plan_options.coupled = config.coupled;
+  result.plan = planGrasp(model, config.sim.object, plan_options);
   if (!result.plan.ok) {
     result.message = "grasp planning failed: " + result.plan.message;
     return result;
@@ -96,6 +98,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
   placeForGrasp(sim_config, plan);
+  sim_config.coupled_joints = config.coupled;
   HandSimulation sim(model, sim_config);
   SensorModel sensors(model, config.noise);
   ControlLoop loop(sim, sensors, config.period);
@@ -130,6 +133,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   }
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
+  cc.ik.use_couplings = config.coupled;
   Controller controller(model, cc);
   Controller::Input in(model);
   Controller::Output out(model);
@@ -151,6 +155,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     }
     const inhand::Status s = controller.step(in, out);
     c.q_target = out.q_target;
+    if (config.coupled) c.actuator_target = out.actuator_target;  // the servos take actuator targets
     if (c.phase > 0 && std::abs(int(s)) > std::abs(worst) && s != inhand::Status::kDamped &&
         s != inhand::Status::kVelocityLimited)
       worst = int(s);
@@ -258,6 +263,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"gains\": {\"kPp\": " << config.kPp << ", \"kPf\": " << config.kPf << ", \"kIf\": " << config.kIf
     << "},\n";
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
+  o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
   o << "  \"message\": \"" << r.message << "\",\n";
   o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";

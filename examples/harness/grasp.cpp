@@ -109,9 +109,11 @@ bool surfacePoint(const ObjectParams& o, const Eigen::Vector3d& start, const Eig
 
 /// Newton-like iterations of inhand's hand IK driving the fingertip sphere
 /// centres to @p centre. Returns the largest remaining error [m].
-double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q) {
+double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q,
+                 bool coupled) {
   inhand::HandIkParameters<double, 5, 5> params(model);
   params.options.velocity_limits = false;
+  params.use_couplings = coupled;
   for (int f = 0; f < model.numFingers(); ++f) params.enabled[std::size_t(f)] = false;
   for (int f : kGraspFingers) params.enabled[std::size_t(f)] = true;
   inhand::HandIkResult<double, 5, 5> result(model);
@@ -194,6 +196,12 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
   for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
     q0.segment(model.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
   q0.segment(model.fingerOffset(inhand::kShadowTH), 5) << 0.3, 1.0, 0.0, 0.3, 0.4;
+  const inhand::Actuation<double, 5, 5> actuation(model);
+  if (options.coupled) {  // J1 = J2 from the start: the actuated IK keeps it
+    inhand::Actuation<double, 5, 5>::JointVector v = q0;
+    (void)actuation.project(v);
+    q0 = v;
+  }
   std::vector<double> knuckle_x(std::size_t(nf), 0);
   (void)inhand::forwardKinematics(model, data, q0);
   for (int f = 0; f < nf; ++f) knuckle_x[std::size_t(f)] = data.finger[std::size_t(f)].link[0].translation.x();
@@ -233,7 +241,7 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
       pre[std::size_t(f)] = p + (rt + options.approach) * n;
     }
     Eigen::VectorXd q = q0;
-    if (solveTips(model, data, tip, q) > 3e-4) return kReject;
+    if (solveTips(model, data, tip, q, options.coupled) > 3e-4) return kReject;
     (void)inhand::forwardKinematics(model, data, q);
     for (int f : kGraspFingers) {  // the pads (-y of the distal link) face the object
       const Eigen::Vector3d toward =
@@ -267,10 +275,11 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
     }
     plan.dexterity = sigma;
     Eigen::VectorXd qp = q;
-    if (solveTips(model, data, pre, qp) > 3e-4) return kReject;
+    if (solveTips(model, data, pre, qp, options.coupled) > 3e-4) return kReject;
     (void)inhand::forwardKinematics(model, data, qp);
     if (linkClearance(model, data, placed, options.link_radius) < options.min_clearance) return kReject;
     plan.ok = true;
+    plan.coupled = options.coupled;
     plan.q_contact = q;
     plan.q_pregrasp = qp;
     plan.joint_margin = margin;
@@ -279,9 +288,19 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
     // Margin from the joint limits and clearance, normals near y.
     double misalignment = 0;  // normals away from the grasp axis (sphere, ellipsoid)
     for (int f : kGraspFingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
+    // Imbalance: unit forces on the fingers and the best thumb force along its
+    // normal leave this net force [per unit grip force]; the planner would
+    // have to make up for it with unequal forces.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int f : kGraspFingers)
+      if (f != inhand::kShadowTH) sum += plan.contact_normal[std::size_t(f)];
+    const Eigen::Vector3d& n_th = plan.contact_normal[inhand::kShadowTH];
+    const double imbalance = (sum - sum.dot(n_th) * n_th).norm();
+    plan.imbalance = imbalance;
     return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
            options.tilt_penalty * std::abs(k.theta) -
-           0.1 * misalignment - 10 * std::abs(k.thumb_dx);
+           0.1 * misalignment - 10 * std::abs(k.thumb_dx) -
+           options.imbalance_penalty * std::max(0.0, imbalance - options.imbalance_tolerance);
   };
 
   GraspPlan best, plan;
@@ -388,6 +407,11 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
       const Eigen::VectorXd jn = data.finger[i].jacobian.transpose() * n;
       const double scale = jn.squaredNorm() > 0 ? 1.0 / jn.squaredNorm() : 0.0;
       q_target.segment(o, nj) += jn * (scale * options.force_gain * loop.period() * error);
+    }
+    if (plan.coupled) {  // one actuator per coupling: keep the split ratio
+      inhand::Actuation<double, 5, 5>::JointVector v = q_target;
+      (void)sim.actuation().project(v);
+      q_target = v;
     }
     c.q_target = q_target;
   }, 0, log);

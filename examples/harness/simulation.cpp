@@ -104,13 +104,14 @@ struct HandSimulation::Impl {
   std::vector<Force::MobilityLinearSpring> spring;  // q order
   std::vector<std::vector<int>> finger_joint;   // finger -> q indices
   std::vector<ContactSurfaceIndex> tip_surface; // finger -> fingertip surface
+  inhand::Actuation<double, 5, 5> actuation;
   MobilizedBody::Free object;
   bool has_object = false;
   bool frozen = false;
   State state;
   std::unique_ptr<Integrator> integrator;
 
-  Impl(const Model& m, const SimConfig& c) : model(m), config(c) {
+  Impl(const Model& m, const SimConfig& c) : model(m), config(c), actuation(m) {
     if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
     contact.setTransitionVelocity(c.contact.transition_velocity);
     if (c.gravity) Force::UniformGravity(forces, matter, toVec3(c.gravity_vector));
@@ -146,6 +147,22 @@ struct HandSimulation::Impl {
           Force::MobilityLinearStop(forces, pin, MobilizerQIndex(0), c.servo.stop_stiffness, c.servo.stop_dissipation,
                                     jt.lower, jt.upper);
         parent = pin;
+      }
+    }
+    if (c.coupled_joints) {
+      // Rigid split: consecutive joints k, l of a coupling keep s_l q_k - s_k q_l = 0.
+      for (const auto& k : m.couplings) {
+        for (std::size_t i = 0; i + 1 < k.joints.size(); ++i) {
+          const int a = k.joints[i], b = k.joints[i + 1];
+          Vector coefficients(3);
+          coefficients[0] = actuation.split(b);
+          coefficients[1] = -actuation.split(a);
+          coefficients[2] = 0;
+          const std::vector<MobilizedBodyIndex> bodies{joint_body[std::size_t(a)].getMobilizedBodyIndex(),
+                                                       joint_body[std::size_t(b)].getMobilizedBodyIndex()};
+          const std::vector<MobilizerQIndex> coords{MobilizerQIndex(0), MobilizerQIndex(0)};
+          Constraint::CoordinateCoupler(matter, new Function::Linear(coefficients), bodies, coords);
+        }
       }
     }
     if (c.palm_collision) {
@@ -222,6 +239,9 @@ struct HandSimulation::Impl {
     integrator->setAccuracy(config.accuracy);
     integrator->setAllowInterpolation(false);
     integrator->setMaximumStepSize(config.max_step);
+    // The coupling constraints: held to 1e-6 rad (the default ties this to the
+    // accuracy, 1e-2, which would let J1 and J2 drift apart visibly).
+    if (config.coupled_joints) integrator->setConstraintTolerance(1e-6);
     integrator->initialize(state);
   }
   /// The integrator's own state, to be modified; call changed() after.
@@ -242,7 +262,30 @@ HandSimulation::HandSimulation(const Model& model, const SimConfig& config)
     : impl_(std::make_unique<Impl>(model, config)) {}
 HandSimulation::~HandSimulation() = default;
 
-void HandSimulation::setJointAngles(const Eigen::VectorXd& q) {
+namespace {
+/// @p q with its coupled joints in the split ratio (when @p coupled).
+Eigen::VectorXd splitRatio(const inhand::Actuation<double, 5, 5>& act, bool coupled, const Eigen::VectorXd& q) {
+  if (!coupled) return q;
+  inhand::Actuation<double, 5, 5>::JointVector v = q;
+  if (!act.project(v)) throw std::invalid_argument("HandSimulation: joint vector of the wrong size");
+  return v;
+}
+}  // namespace
+
+bool HandSimulation::coupled() const { return impl_->config.coupled_joints; }
+const inhand::Actuation<double, 5, 5>& HandSimulation::actuation() const { return impl_->actuation; }
+
+void HandSimulation::setActuatorTargets(const Eigen::VectorXd& a_target) {
+  inhand::Actuation<double, 5, 5>::JointVector q;
+  if (!impl_->actuation.split(a_target, q))
+    throw std::invalid_argument("HandSimulation::setActuatorTargets: expected " +
+                                std::to_string(impl_->actuation.numActuators()) + " actuator targets");
+  State& s = impl_->editState();
+  for (std::size_t i = 0; i < impl_->spring.size(); ++i) impl_->spring[i].setQZero(s, q[Eigen::Index(i)]);
+}
+
+void HandSimulation::setJointAngles(const Eigen::VectorXd& q_in) {
+  const Eigen::VectorXd q = splitRatio(impl_->actuation, impl_->config.coupled_joints, q_in);
   State& s = impl_->editState();
   for (std::size_t i = 0; i < impl_->joint_body.size(); ++i) {
     impl_->joint_body[i].setOneQ(s, 0, q[Eigen::Index(i)]);
@@ -252,7 +295,8 @@ void HandSimulation::setJointAngles(const Eigen::VectorXd& q) {
   impl_->changed();
 }
 
-void HandSimulation::setJointTargets(const Eigen::VectorXd& q_target) {
+void HandSimulation::setJointTargets(const Eigen::VectorXd& q_in) {
+  const Eigen::VectorXd q_target = splitRatio(impl_->actuation, impl_->config.coupled_joints, q_in);
   State& s = impl_->editState();
   for (std::size_t i = 0; i < impl_->spring.size(); ++i) impl_->spring[i].setQZero(s, q_target[Eigen::Index(i)]);
   // A Dynamics-stage change (the spring zeros): CPodes carries on from its

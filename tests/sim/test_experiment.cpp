@@ -118,4 +118,55 @@ INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
                          ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kEllipsoid),
                          rotateCaseName);
 
+// The coupled hand (one actuator per J1 + J2, rigid split J1 = J2; issue 9):
+// the same targets as the uncoupled hand where that one meets them — sphere
+// translation, sphere and ellipsoid rotation, exact sensing. docs/results.md
+// has both side by side (the coupled cylinder is worse, see there).
+struct CoupledCase {
+  inhand_sim::ObjectShape shape;
+  inhand_sim::Task task;
+};
+
+class CoupledHandTargets : public ::testing::TestWithParam<CoupledCase> {};
+
+std::string coupledCaseName(const ::testing::TestParamInfo<CoupledCase>& info) {
+  return std::string(inhand_sim::toString(info.param.shape)) + "_" + inhand_sim::toString(info.param.task);
+}
+
+TEST_P(CoupledHandTargets, MeetsTheUncoupledTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = GetParam().shape;
+  config.task = GetParam().task;
+  config.coupled = true;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.plan.coupled);
+  for (int f : r.plan.fingers)  // the planned posture is in the split ratio
+    if (f != inhand::kShadowTH) {
+      const int o = model.fingerOffset(f);
+      EXPECT_NEAR(r.plan.q_contact[o + 2], r.plan.q_contact[o + 3], 1e-9) << f;
+    }
+  ASSERT_EQ(r.phases.size(), 2u);
+  const auto& t = r.phases[1];
+  if (GetParam().task == inhand_sim::Task::kTranslate) {
+    ASSERT_EQ(t.name, "translate");
+    EXPECT_LE(t.rms_task, 0.5e-3);
+    EXPECT_LE(t.max_off_axis, 1e-3);
+    EXPECT_LE(t.max_angle, 0.01);
+  } else {
+    ASSERT_EQ(t.name, "rotate");
+    EXPECT_LE(t.rms_task, 0.01);
+    EXPECT_LE(t.max_angle, 0.01);
+    EXPECT_LE(t.max_position, 1e-3);
+  }
+  EXPECT_GE(r.worst_status, 0) << "no failure status after the grasp";
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, CoupledHandTargets,
+                         ::testing::Values(CoupledCase{inhand_sim::ObjectShape::kSphere, inhand_sim::Task::kTranslate},
+                                           CoupledCase{inhand_sim::ObjectShape::kSphere, inhand_sim::Task::kRotate},
+                                           CoupledCase{inhand_sim::ObjectShape::kEllipsoid, inhand_sim::Task::kRotate}),
+                         coupledCaseName);
+
 }  // namespace

@@ -52,4 +52,47 @@ TEST(SimbodyKinematics, LinkFramesAndStationJacobiansEqualInhands) {
   EXPECT_LT(worst_j, 1e-12);
 }
 
+// The coupled hand (SimConfig::coupled_joints): a CoordinateCoupler per J0
+// keeps J1 = J2 while the servos move the fingers, and the actuator's servo
+// reaches its target a = J1 + J2 (gravity off: no load on the servos).
+TEST(SimbodyCoupledHand, CouplingConstraintHoldsAndActuatorTargetsAreReached) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::SimConfig config;
+  config.with_object = false;
+  config.gravity = false;
+  config.coupled_joints = true;
+  inhand_sim::HandSimulation sim(model, config);
+  ASSERT_TRUE(sim.coupled());
+  const auto& act = sim.actuation();
+  ASSERT_EQ(act.numActuators(), model.nq() - 4);
+  Eigen::VectorXd q0 = model.neutralConfiguration();
+  q0[model.jointIndex("FFJ2")] = 0.9;  // J1 = 0: projected to 0.45 / 0.45
+  sim.setJointAngles(q0);
+  const Eigen::VectorXd q = sim.jointAngles();
+  EXPECT_NEAR(q[model.jointIndex("FFJ2")], 0.45, 1e-12);
+  EXPECT_NEAR(q[model.jointIndex("FFJ1")], 0.45, 1e-12);
+
+  inhand::Actuation<double, 5, 5>::JointVector a;
+  ASSERT_TRUE(act.toActuators(q, a));
+  const int ff0 = act.actuatorOf(model.jointIndex("FFJ1")), mf0 = act.actuatorOf(model.jointIndex("MFJ1"));
+  a[ff0] = 1.6;
+  a[mf0] = 0.4;
+  a[act.actuatorOf(model.jointIndex("FFJ3"))] = 0.5;
+  sim.setActuatorTargets(a);
+  double worst_split = 0;
+  for (int k = 1; k <= 60; ++k) {
+    sim.advanceTo(0.01 * k);
+    const Eigen::VectorXd qk = sim.jointAngles();
+    for (const char* f : {"FF", "MF", "RF", "LF"})
+      worst_split = std::max(worst_split, std::abs(qk[model.jointIndex(std::string(f) + "J1")] -
+                                                   qk[model.jointIndex(std::string(f) + "J2")]));
+  }
+  EXPECT_LT(worst_split, 1e-5);
+  const Eigen::VectorXd qe = sim.jointAngles();
+  EXPECT_NEAR(qe[model.jointIndex("FFJ1")] + qe[model.jointIndex("FFJ2")], 1.6, 2e-3);
+  EXPECT_NEAR(qe[model.jointIndex("MFJ1")] + qe[model.jointIndex("MFJ2")], 0.4, 2e-3);
+  EXPECT_NEAR(qe[model.jointIndex("FFJ3")], 0.5, 2e-3);
+  EXPECT_THROW(sim.setActuatorTargets(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
 }  // namespace

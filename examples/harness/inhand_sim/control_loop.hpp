@@ -26,6 +26,10 @@ struct Cycle {
   std::vector<Measurement> measured;     ///< Sensed contacts per finger.
   std::vector<inhand::Pose<double>> distal;  ///< Distal link poses (palm frame).
   Eigen::VectorXd q_target;              ///< Targets the controller chose [rad].
+  /// Actuator targets (inhand::Actuation order) [rad]: when the controller
+  /// sets them (non-empty), the loop commands these instead of q_target (which
+  /// it still logs); reset to empty every cycle.
+  Eigen::VectorXd actuator_target;
   std::vector<double> extra;             ///< The controller's own columns for the log (CsvLog's extra_columns).
 };
 

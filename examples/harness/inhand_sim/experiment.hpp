@@ -48,6 +48,10 @@ struct ExperimentConfig {
   // Controller.
   double kPp = 0.3, kPf = 0.02, kIf = 0.2;  ///< Composite controller gains (see docs/results.md).
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
+  /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
+  /// the rigid split J1 = J2), grasp planned and IK solved in actuated
+  /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
+  bool coupled = false;
   double period = 1e-3;          ///< Control period [s].
   std::string csv_path;          ///< Per-cycle CSV log (empty: none).
 };

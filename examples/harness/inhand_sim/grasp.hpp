@@ -49,6 +49,13 @@ struct GraspPlan {
   /// Smallest singular value over the fingers' contact Jacobians at q_contact,
   /// each joint's column scaled down within GraspPlanOptions::dexterity_margin of a limit [m/rad].
   double dexterity = 0;
+  /// Net force left by unit forces on the three fingers and the best thumb force
+  /// along its normal (per unit grip force): 0 when the thumb's normal opposes
+  /// the fingers' sum exactly.
+  double imbalance = 0;
+  /// Planned for the coupled hand (GraspPlanOptions::coupled): runGrasp() then
+  /// keeps its targets in the split ratio.
+  bool coupled = false;
 };
 
 /// Options of planGrasp().
@@ -59,6 +66,14 @@ struct GraspPlanOptions {
   double palm_face_y = -0.011;   ///< Front face of the palm (palm frame y) the object keeps clear of [m].
   double dexterity_margin = 0.25;  ///< Joints closer than this to a limit count as partly lost for dexterity [rad].
   double tilt_penalty = 0.6;     ///< Score cost per radian of the normals' tilt from y.
+  /// Score cost per unit of GraspPlan::imbalance beyond imbalance_tolerance:
+  /// keeps the thumb opposite the fingers (without it the coupled hand's sphere
+  /// grasp had an imbalance of 1.08 and the planner loaded RF with 6 N).
+  double imbalance_penalty = 1.0;
+  double imbalance_tolerance = 0.5;  ///< Imbalance that costs nothing (the ellipsoid's grasps: 0.30).
+  /// Plan for the coupled hand: postures with the coupled joints in their
+  /// split ratio (Shadow J1 = J2), found by the IK in actuated coordinates.
+  bool coupled = false;
 };
 
 /// Chooses an object pose and the thumb-opposing-three-fingers postures for

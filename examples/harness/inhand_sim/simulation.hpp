@@ -86,6 +86,13 @@ struct SimConfig {
   /// of passing through it. Fingertip spheres are the only other contact geometry.
   bool palm_collision = true;
   double palm_face_y = -0.011;                 ///< [m]: the knuckles' radius in front of the joint axes.
+  /// Drive the model's couplings (Shadow J0 = J1 + J2) as one actuator each,
+  /// with the rigid split model: a Simbody CoordinateCoupler keeps the coupled
+  /// joints in their split ratio (J1 = J2), and the servo springs of a
+  /// coupling's joints pull toward the split of the actuator's target, i.e. a
+  /// spring kp * sum(split^2) on the actuated coordinate (kp / 2 for J0). Off:
+  /// every joint has its own servo. See docs/simulation.md.
+  bool coupled_joints = false;
 };
 
 /// Mean face edge of the mesh the harness builds for @p object [m] (0 for
@@ -114,10 +121,20 @@ class HandSimulation {
   HandSimulation(const HandSimulation&) = delete;
   HandSimulation& operator=(const HandSimulation&) = delete;
 
-  /// Sets the joint angles (and zero velocities) directly, and the servo targets to them.
+  /// Sets the joint angles (and zero velocities) directly, and the servo
+  /// targets to them (coupled joints: put into the split ratio first).
   void setJointAngles(const Eigen::VectorXd& q);
-  /// Sets the servo targets (q order) [rad].
+  /// Sets the servo targets (q order) [rad]. With SimConfig::coupled_joints
+  /// the targets of coupled joints are first put into the split ratio (their
+  /// actuator's target is A q_target).
   void setJointTargets(const Eigen::VectorXd& q_target);
+  /// Sets the servo targets per actuator (inhand::Actuation order: 18 for the
+  /// hand without wrist) [rad]; each joint's servo gets its split.
+  void setActuatorTargets(const Eigen::VectorXd& a_target);
+  /// Whether the couplings are driven as actuators (SimConfig::coupled_joints).
+  bool coupled() const;
+  /// The model's joint-to-actuator map.
+  const inhand::Actuation<double, 5, 5>& actuation() const;
   /// Freezes the object at its current pose (it does not move under contact forces).
   void freezeObject();
   /// Releases a frozen object.
