@@ -36,7 +36,8 @@ endif()
 
 # --- the Simbody harness (a library the example programs and end-to-end tests link)
 find_package(Simbody CONFIG REQUIRED)
-add_library(inhand_sim STATIC harness/simulation.cpp harness/sensors.cpp harness/control_loop.cpp harness/grasp.cpp harness/experiment.cpp)
+add_library(inhand_sim STATIC harness/simulation.cpp harness/sensors.cpp harness/control_loop.cpp harness/grasp.cpp
+            harness/experiment.cpp harness/cli.cpp)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
@@ -63,3 +64,21 @@ if(INHAND_BUILD_TESTS)
   set_tests_properties(example.07_paper_experiment_hold_and_plots PROPERTIES LABELS example)
   set_tests_properties(example.07_paper_experiment_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
 endif()
+
+# --- 08: the reliability campaign (docs/reliability.md) ---------------------------
+add_executable(08_campaign 08_campaign.cpp)
+target_link_libraries(08_campaign PRIVATE inhand_sim)
+if(INHAND_BUILD_TESTS)
+  # A fixed-seed subset as a regression test (trials 1-3 of seed 11: the box
+  # translated with 1x noise, the tactile array, dropouts and a mass change; with
+  # 2x noise and 50 stale cycles; waypoints with 1x noise, dropouts and 50 stale
+  # cycles): all must succeed, never command a NaN or an out-of-limit target,
+  # and name the stale data and the dropouts (08_campaign's exit status).
+  add_test(NAME example.08_campaign_regression
+           COMMAND 08_campaign --trials 3 --first 1 --seed 11 --jobs 2 --require-success
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
+  set_tests_properties(example.08_campaign_regression PROPERTIES LABELS "example;sim" TIMEOUT 300)
+  add_test(NAME example.08_campaign_bad_argument COMMAND 08_campaign --faults meteor)
+  set_tests_properties(example.08_campaign_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+endif()
+

@@ -99,6 +99,11 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   SimConfig sim_config = config.sim;
   placeForGrasp(sim_config, plan);
   sim_config.coupled_joints = config.coupled;
+  {  // a grasp that is not where it was planned: the offset in the reference frame
+    inhand::Pose<double>& pose = sim_config.object.pose;
+    pose.translation += plan.reference * config.object_offset.translation;
+    pose.rotation = plan.reference * config.object_offset.rotation * plan.reference.transpose() * pose.rotation;
+  }
   HandSimulation sim(model, sim_config);
   SensorModel sensors(model, config.noise);
   ControlLoop loop(sim, sensors, config.period);
@@ -143,9 +148,19 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   controller.setTrajectory(trajectory);
   Accumulator* acc = nullptr;
   int worst = 0;
+  // Faults (phase 2): their state.
+  const FaultParams& faults = config.faults;
+  double t2 = -1;  // start of phase 2
+  Controller::Input stale_in(model);
+  int stale_left = 0;
+  bool stale_started = false, impulse_done = false;
+  Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
+  Eigen::VectorXd stuck_q, last_cmd;
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
   const auto step = [&](Cycle& c) {
     in.q = c.q;
     in.time = c.time;
+    in.sensor_time = c.time;  // stamped: the controller checks their age
     in.object_pose = c.object_pose;
     for (std::size_t f = 0; f < c.measured.size(); ++f) {
       in.contact[f].valid = c.measured[f].valid;
@@ -153,9 +168,59 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
       in.contact[f].normal = c.measured[f].normal;
       in.contact[f].force = c.measured[f].force;
     }
-    const inhand::Status s = controller.step(in, out);
+    const double t_rel = t2 >= 0 ? c.time - t2 : -1;
+    // Stale data: the measurement of the cycle before the fault, again and again.
+    if (t_rel >= 0 && faults.stale_cycles > 0 && faults.stale_start >= 0 && !stale_started &&
+        t_rel >= faults.stale_start - 1e-9) {
+      stale_started = true;
+      stale_left = faults.stale_cycles;
+    }
+    const bool stale = stale_left > 0;
+    if (stale) {
+      --stale_left;
+      ++result.stale_cycles_injected;
+      stale_in.time = c.time;
+    } else {
+      stale_in = in;  // the latest fresh measurement
+    }
+    // Impulse and added weight: the object's external force this cycle.
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    if (t_rel >= 0 && faults.mass_change_time >= 0 && t_rel >= faults.mass_change_time - 1e-9)
+      force += faults.added_mass * sim_config.gravity_vector;
+    if (t_rel >= 0 && faults.impulse_time >= 0 && !impulse_done && t_rel >= faults.impulse_time - 1e-9) {
+      impulse_done = true;
+      force += plan.reference * faults.impulse / config.period;
+    }
+    if (force != applied_force) {
+      sim.setObjectExternalForce(force);
+      applied_force = force;
+    }
+    const inhand::Status s = controller.step(stale ? stale_in : in, out);
     c.q_target = out.q_target;
-    if (config.coupled) c.actuator_target = out.actuator_target;  // the servos take actuator targets
+    // A stuck finger: its servos keep the targets they had when it stuck.
+    const bool stuck = t_rel >= 0 && faults.stuck_finger >= 0 && t_rel >= faults.stuck_start - 1e-9 &&
+                       t_rel < faults.stuck_start + faults.stuck_duration;
+    if (stuck) {
+      const int o = model.fingerOffset(faults.stuck_finger);
+      const int n = model.fingers[std::size_t(faults.stuck_finger)].numJoints();
+      if (stuck_q.size() == 0) stuck_q = (last_cmd.size() ? last_cmd : c.q_target).segment(o, n);
+      c.q_target.segment(o, n) = stuck_q;
+    }
+    last_cmd = c.q_target;
+    if (config.coupled) {  // the servos take actuator targets
+      inhand::Actuation<double, 5, 5>::JointVector a;
+      (void)sim.actuation().toActuators(c.q_target, a);
+      c.actuator_target = a;
+    }
+    if (c.phase > 0) {
+      result.flags_seen |= out.flags;
+      if (s == inhand::Status::kStaleInput) ++result.stale_cycles_reported;
+      for (std::size_t f = 0; f < c.truth.size(); ++f)
+        result.hidden_contacts += c.truth[f].in_contact && !c.measured[f].valid ? 1 : 0;
+      const bool finite = out.q_target.allFinite() && out.qdot.allFinite() && out.actuator_target.allFinite();
+      if (!finite || (out.q_target.array() < lower.array()).any() || (out.q_target.array() > upper.array()).any())
+        ++result.bad_outputs;
+    }
     if (c.phase > 0 && std::abs(int(s)) > std::abs(worst) && s != inhand::Status::kDamped &&
         s != inhand::Status::kVelocityLimited)
       worst = int(s);
@@ -194,6 +259,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     a.x_r = x_r;
     a.y_r = y_r;
     acc = &a;
+    if (phase == 2 && t2 < 0) t2 = result.phase2_start = sim.time();
     loop.runUntil(t.startTime() + std::max(t.duration(), 1e-3), step, phase, log.get(),
                   [&](const Cycle&) { return result.dropped; });
     acc = nullptr;
@@ -264,6 +330,16 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << "},\n";
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
+  const FaultParams& f = config.faults;
+  o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
+    << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "
+    << f.impulse.z() << "], \"mass_change_time\": " << f.mass_change_time << ", \"added_mass\": " << f.added_mass
+    << ", \"stuck_finger\": " << f.stuck_finger << ", \"stuck_start\": " << f.stuck_start
+    << ", \"stuck_duration\": " << f.stuck_duration << "},\n";
+  o << "  \"phase2_start\": " << r.phase2_start << ", \"stale_cycles_injected\": " << r.stale_cycles_injected
+    << ", \"stale_cycles_reported\": " << r.stale_cycles_reported << ", \"hidden_contacts\": " << r.hidden_contacts
+    << ", \"bad_outputs\": " << r.bad_outputs
+    << ", \"flags_seen\": " << r.flags_seen << ",\n";
   o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
   o << "  \"message\": \"" << r.message << "\",\n";
   o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";

@@ -105,6 +105,7 @@ struct HandSimulation::Impl {
   std::vector<std::vector<int>> finger_joint;   // finger -> q indices
   std::vector<ContactSurfaceIndex> tip_surface; // finger -> fingertip surface
   inhand::Actuation<double, 5, 5> actuation;
+  Force::DiscreteForces external{forces, matter};  // faults: impulses, added weight
   MobilizedBody::Free object;
   bool has_object = false;
   bool frozen = false;
@@ -271,6 +272,14 @@ Eigen::VectorXd splitRatio(const inhand::Actuation<double, 5, 5>& act, bool coup
   return v;
 }
 }  // namespace
+
+void HandSimulation::setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  if (!impl_->has_object) return;
+  State& s = impl_->editState();
+  impl_->external.clearAllBodyForces(s);
+  impl_->external.setOneBodyForce(s, impl_->object, SpatialVec(toVec3(torque), toVec3(force)));
+  // A Dynamics-stage change, as the servo targets: the integrator carries on.
+}
 
 bool HandSimulation::coupled() const { return impl_->config.coupled_joints; }
 const inhand::Actuation<double, 5, 5>& HandSimulation::actuation() const { return impl_->actuation; }

@@ -4,6 +4,8 @@
 // experiments issue's accuracy targets where they are met.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "inhand_sim/experiment.hpp"
 
 namespace {
@@ -168,5 +170,31 @@ INSTANTIATE_TEST_SUITE_P(Objects, CoupledHandTargets,
                                            CoupledCase{inhand_sim::ObjectShape::kSphere, inhand_sim::Task::kRotate},
                                            CoupledCase{inhand_sim::ObjectShape::kEllipsoid, inhand_sim::Task::kRotate}),
                          coupledCaseName);
+
+// Injected faults (issue 8): the controller names what it can detect — stale
+// data (kStaleInput in every cycle older than max_sensor_age, within one cycle
+// of rounding) and contact dropouts (kFlagContactLost) — and the command stays
+// finite and inside the limits; the box survives them and a 30 g added weight.
+TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = inhand_sim::ObjectShape::kBox;
+  config.task = inhand_sim::Task::kTranslate;
+  config.faults.stale_start = 0.5;
+  config.faults.stale_cycles = 30;
+  config.faults.mass_change_time = 1.0;
+  config.faults.added_mass = 0.03;
+  config.noise.dropout_probability = 0.002;
+  config.noise.dropout_cycles = 5;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.stale_cycles_injected, 30);
+  EXPECT_LE(std::abs(r.stale_cycles_reported - 20), 1) << r.stale_cycles_reported;
+  EXPECT_NE(r.flags_seen & inhand::kFlagStaleInput, 0u);
+  EXPECT_NE(r.flags_seen & inhand::kFlagContactLost, 0u);
+  EXPECT_EQ(r.bad_outputs, 0);
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_LE(r.phases[1].rms_task, 1e-3);
+}
 
 }  // namespace

@@ -6,6 +6,7 @@
 /// reference frame, hold, or waypoints), with per-phase tracking metrics.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,33 @@ struct Waypoint {
   double duration = 1.0;                                  ///< Time to reach it [s].
 };
 
+/// Faults injected in phase 2 (the reliability campaign, docs/reliability.md).
+/// Times are from the start of phase 2 [s]; a negative time: that fault is off.
+struct FaultParams {
+  /// Stale data: from stale_start on, for stale_cycles cycles, the controller
+  /// gets the measurement of the cycle before, stamped with its time
+  /// (ControllerInput::sensor_time); older than max_sensor_age it says kStaleInput.
+  double stale_start = -1;
+  int stale_cycles = 0;
+  /// An impulse on the object at impulse_time, in the reference frame [N s],
+  /// applied as a constant force over one control period at the object's centre.
+  double impulse_time = -1;
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
+  /// From mass_change_time on the object weighs added_mass [kg] more (a force
+  /// along gravity; its inertia is not changed).
+  double mass_change_time = -1;
+  double added_mass = 0;
+  /// Finger stuck_finger's servos keep their targets from stuck_start for
+  /// stuck_duration [s] (the controller is not told).
+  int stuck_finger = -1;
+  double stuck_start = 0, stuck_duration = 0;
+  /// True when some fault is set.
+  bool any() const {
+    return (stale_start >= 0 && stale_cycles > 0) || impulse_time >= 0 || (mass_change_time >= 0 && added_mass > 0) ||
+           (stuck_finger >= 0 && stuck_duration > 0);
+  }
+};
+
 /// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
 struct ExperimentConfig {
   SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
@@ -53,6 +81,10 @@ struct ExperimentConfig {
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
   bool coupled = false;
   double period = 1e-3;          ///< Control period [s].
+  /// Offset of the object from the planned grasp pose while it is grasped
+  /// (reference frame, about the object's centre): a grasp that is not where planned.
+  inhand::Pose<double> object_offset;
+  FaultParams faults;            ///< Faults injected in phase 2.
   std::string csv_path;          ///< Per-cycle CSV log (empty: none).
 };
 
@@ -80,6 +112,14 @@ struct ExperimentResult {
   double real_time_factor = 0;     ///< Simulated seconds per wall second, whole run.
   long cycles = 0;                 ///< Control cycles run.
   int worst_status = 0;            ///< Most severe controller status seen after phase 0 (inhand::Status as int).
+  std::uint32_t flags_seen = 0;    ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
+  int stale_cycles_injected = 0;   ///< Cycles that got stale data (FaultParams::stale_cycles, unless dropped first).
+  int stale_cycles_reported = 0;   ///< Cycles in which step() returned kStaleInput.
+  /// Finger-cycles after phase 0 in which a true contact was not reported (dropouts).
+  int hidden_contacts = 0;
+  /// Cycles whose command was not finite or outside the joint limits (must be 0).
+  int bad_outputs = 0;
+  double phase2_start = -1;        ///< When phase 2 began [s].
 };
 
 /// Runs the experiment (deterministic for a given config and seed).

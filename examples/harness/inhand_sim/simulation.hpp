@@ -131,6 +131,9 @@ class HandSimulation {
   /// Sets the servo targets per actuator (inhand::Actuation order: 18 for the
   /// hand without wrist) [rad]; each joint's servo gets its split.
   void setActuatorTargets(const Eigen::VectorXd& a_target);
+  /// A constant external force [N] and torque [N m] on the object (palm frame,
+  /// at its origin) until changed; zero to remove it.
+  void setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque = Eigen::Vector3d::Zero());
   /// Whether the couplings are driven as actuators (SimConfig::coupled_joints).
   bool coupled() const;
   /// The model's joint-to-actuator map.

@@ -1,0 +1,237 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+#include "inhand_sim/cli.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace inhand_sim {
+
+namespace {
+
+bool number(const char* text, double* value) {
+  char* end = nullptr;
+  *value = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(*value);
+}
+
+bool numbers(const std::string& text, std::vector<double>* out, std::size_t count) {
+  out->clear();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double v = 0;
+    if (!number(item.c_str(), &v)) return false;
+    out->push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out->size() == count;
+}
+
+}  // namespace
+
+void printExperimentUsage(std::FILE* out) {
+  std::fprintf(out,
+      "usage: 07_paper_experiment [options]\n"
+      "object:\n"
+      "  --object NAME        sphere | cylinder | box | ellipsoid (default cylinder)\n"
+      "  --radius R           sphere/cylinder radius [m] (default 0.025 / 0.014)\n"
+      "  --height H           cylinder height [m] (default 0.09)\n"
+      "  --box X,Y,Z          box edges [m] (default 0.06,0.04,0.21)\n"
+      "  --semi-axes A,B,C    ellipsoid semi-axes [m] (default 0.020,0.025,0.035)\n"
+      "  --mass M             [kg] (default 0.05)\n"
+      "  --friction MS,MD     static, dynamic friction (default 1.0,0.8)\n"
+      "  --mesh-edge E        mean face edge of meshed objects (cylinder, box) [m] (default 0.002)\n"
+      "task:\n"
+      "  --task NAME          translate | rotate | translate+rotate | hold | waypoints (default translate+rotate)\n"
+      "  --amplitude A        translation along y [m] (default 0.005)\n"
+      "  --angle A            rotation about x [rad] (default -0.2)\n"
+      "  --move-time T        duration of each move [s] (default 1)\n"
+      "  --waypoints LIST     'x,y,z,rx,ry,rz,T;...' offsets from the release pose in the reference frame\n"
+      "                       [m, rad, s] (task waypoints)\n"
+      "  --duration T         hold time of the hold task [s] (default 2)\n"
+      "sensing:\n"
+      "  --noise SPEC         none | paper (0.5 cm, 0.3 N) | SIGMA_POS,SIGMA_FORCE [m,N] (default none)\n"
+      "  --dropout P,K        a contact is reported lost for K cycles with probability P per cycle\n"
+      "  --tactile            contact points from a 34-taxel fingertip array\n"
+      "  --seed N             noise seed (default 1)\n"
+      "controller:\n"
+      "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0.2)\n"
+      "  --grip F             desired grip force per finger [N] (default 1)\n"
+      "  --planner NAME       general | paper (default general)\n"
+      "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
+      "                       coordinates\n"
+      "  --period T           control period [s] (default 0.001)\n"
+      "faults (times from the start of phase 2):\n"
+      "  --offset X,Y,Z,RX,RY,RZ  object offset from the planned grasp pose, reference frame [m, rad]\n"
+      "  --stale T,K          at T [s] the controller gets the same (stale, stamped) measurement for K cycles\n"
+      "  --impulse T,JX,JY,JZ at T [s] an impulse on the object [N s], reference frame (one cycle's force)\n"
+      "  --add-mass T,M       at T [s] the object's weight grows by that of M [kg] (inertia unchanged)\n"
+      "  --stuck F,T,D        finger F's servos (0 FF .. 4 TH) keep their targets from T [s] for D [s]\n"
+      "output:\n"
+      "  --out DIR            write DIR/log.csv (every cycle) and DIR/summary.json (default: results)\n"
+      "  --visualize          Simbody's visualizer (not built in this version: reported and ignored)\n"
+      "  --help\n");
+}
+
+ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig* config) {
+  ParsedArgs r;
+  const auto fail = [&r](const std::string& message) {
+    r.ok = false;
+    r.error = message;
+    return r;
+  };
+  const int argc = int(args.size());
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = args[std::size_t(i)];
+    if (arg == "--help" || arg == "-h") {
+      r.help = true;
+      return r;
+    }
+    if (arg == "--coupled") {
+      config->coupled = true;
+      continue;
+    }
+    if (arg == "--tactile") {
+      config->noise.tactile_array = true;
+      continue;
+    }
+    if (arg == "--visualize") {
+      r.notes.push_back("--visualize is not available in this version; running without it");
+      continue;
+    }
+    if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);
+    const std::string value = args[std::size_t(++i)];
+    std::vector<double> v;
+    double x = 0;
+    const bool is_number = number(value.c_str(), &x);
+    const auto positive = [&](double* target) {
+      if (!is_number || !(x > 0)) return false;
+      *target = x;
+      return true;
+    };
+    if (arg == "--object") {
+      if (value == "sphere") config->sim.object.shape = inhand_sim::ObjectShape::kSphere;
+      else if (value == "cylinder") config->sim.object.shape = inhand_sim::ObjectShape::kCylinder;
+      else if (value == "box") config->sim.object.shape = inhand_sim::ObjectShape::kBox;
+      else if (value == "ellipsoid") config->sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
+      else return fail("unknown object '" + value + "'");
+    } else if (arg == "--radius") {
+      if (!positive(&config->sim.object.radius)) return fail("--radius needs a positive number");
+    } else if (arg == "--height") {
+      if (!positive(&config->sim.object.height)) return fail("--height needs a positive number");
+    } else if (arg == "--mesh-edge") {
+      if (!positive(&config->sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
+    } else if (arg == "--mass") {
+      if (!positive(&config->sim.object.mass)) return fail("--mass needs a positive number");
+    } else if (arg == "--box" || arg == "--semi-axes") {
+      if (!numbers(value, &v, 3) || std::min(v[0], std::min(v[1], v[2])) <= 0)
+        return fail(arg + " needs three positive numbers X,Y,Z");
+      (arg == "--box" ? config->sim.object.box_size : config->sim.object.semi_axes) = Eigen::Vector3d(v[0], v[1], v[2]);
+    } else if (arg == "--friction") {
+      if (!numbers(value, &v, 2) || !(v[1] > 0) || v[1] > v[0]) return fail("--friction needs MS,MD with 0 < MD <= MS");
+      config->sim.contact.static_friction = v[0];
+      config->sim.contact.dynamic_friction = v[1];
+    } else if (arg == "--task") {
+      if (value == "translate") config->task = inhand_sim::Task::kTranslate;
+      else if (value == "rotate") config->task = inhand_sim::Task::kRotate;
+      else if (value == "translate+rotate") config->task = inhand_sim::Task::kTranslateAndRotate;
+      else if (value == "hold") config->task = inhand_sim::Task::kHold;
+      else if (value == "waypoints") config->task = inhand_sim::Task::kWaypoints;
+      else return fail("unknown task '" + value + "'");
+    } else if (arg == "--amplitude") {
+      if (!is_number || std::abs(x) > 0.03) return fail("--amplitude needs a number within +-0.03 m");
+      config->translation = x;
+    } else if (arg == "--angle") {
+      if (!is_number || std::abs(x) > 0.6) return fail("--angle needs a number within +-0.6 rad");
+      config->rotation = x;
+    } else if (arg == "--move-time") {
+      if (!positive(&config->move_time)) return fail("--move-time needs a positive number");
+    } else if (arg == "--duration") {
+      if (!positive(&config->hold_time)) return fail("--duration needs a positive number");
+    } else if (arg == "--waypoints") {
+      std::size_t start = 0;
+      config->waypoints.clear();
+      while (start < value.size()) {
+        const std::size_t semi = value.find(';', start);
+        const std::string item = value.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
+        if (!numbers(item, &v, 7) || !(v[6] > 0)) return fail("--waypoints: each item needs x,y,z,rx,ry,rz,T with T > 0");
+        inhand_sim::Waypoint w;
+        w.translation = Eigen::Vector3d(v[0], v[1], v[2]);
+        w.rotation = Eigen::Vector3d(v[3], v[4], v[5]);
+        w.duration = v[6];
+        config->waypoints.push_back(w);
+        if (semi == std::string::npos) break;
+        start = semi + 1;
+      }
+      if (config->waypoints.empty() || config->waypoints.size() > 15) return fail("--waypoints needs 1 to 15 items");
+    } else if (arg == "--noise") {
+      if (value == "none") {
+        config->noise.position_sigma = config->noise.force_sigma = 0;
+      } else if (value == "paper") {
+        const auto paper = inhand_sim::NoiseParams::paper();
+        config->noise.position_sigma = paper.position_sigma;
+        config->noise.force_sigma = paper.force_sigma;
+      } else if (numbers(value, &v, 2) && v[0] >= 0 && v[1] >= 0) {
+        config->noise.position_sigma = v[0];
+        config->noise.force_sigma = v[1];
+      } else {
+        return fail("--noise needs none, paper or SIGMA_POS,SIGMA_FORCE");
+      }
+    } else if (arg == "--dropout") {
+      if (!numbers(value, &v, 2) || v[0] < 0 || v[0] > 1 || v[1] < 1) return fail("--dropout needs P,K with 0 <= P <= 1, K >= 1");
+      config->noise.dropout_probability = v[0];
+      config->noise.dropout_cycles = int(v[1]);
+    } else if (arg == "--seed") {
+      if (!is_number || x < 0) return fail("--seed needs a non-negative integer");
+      config->noise.seed = std::uint64_t(x);
+    } else if (arg == "--kpp" || arg == "--kpf" || arg == "--kif") {
+      if (!is_number || x < 0) return fail(arg + " needs a non-negative number");
+      (arg == "--kpp" ? config->kPp : arg == "--kpf" ? config->kPf : config->kIf) = x;
+    } else if (arg == "--grip") {
+      if (!positive(&config->grasp.grip_force)) return fail("--grip needs a positive number");
+    } else if (arg == "--planner") {
+      if (value != "paper" && value != "general") return fail("--planner needs paper or general");
+      config->paper_planner = value == "paper";
+    } else if (arg == "--period") {
+      if (!is_number || !(x >= 1e-4 && x <= 0.02)) return fail("--period needs a number in [0.0001, 0.02] s");
+      config->period = x;
+    } else if (arg == "--out") {
+      r.out_dir = value;
+    } else if (arg == "--offset") {
+      if (!numbers(value, &v, 6) || std::abs(v[0]) > 0.02 || std::abs(v[1]) > 0.02 || std::abs(v[2]) > 0.02 ||
+          std::abs(v[3]) > 0.5 || std::abs(v[4]) > 0.5 || std::abs(v[5]) > 0.5)
+        return fail("--offset needs X,Y,Z,RX,RY,RZ within +-0.02 m and +-0.5 rad");
+      config->object_offset.translation = Eigen::Vector3d(v[0], v[1], v[2]);
+      config->object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(v[3], v[4], v[5]));
+    } else if (arg == "--stale") {
+      if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 1) return fail("--stale needs T,K with T >= 0, K >= 1");
+      config->faults.stale_start = v[0];
+      config->faults.stale_cycles = int(v[1]);
+    } else if (arg == "--impulse") {
+      if (!numbers(value, &v, 4) || v[0] < 0) return fail("--impulse needs T,JX,JY,JZ with T >= 0");
+      config->faults.impulse_time = v[0];
+      config->faults.impulse = Eigen::Vector3d(v[1], v[2], v[3]);
+    } else if (arg == "--add-mass") {
+      if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 0) return fail("--add-mass needs T,M with T >= 0, M >= 0");
+      config->faults.mass_change_time = v[0];
+      config->faults.added_mass = v[1];
+    } else if (arg == "--stuck") {
+      if (!numbers(value, &v, 3) || v[0] < 0 || v[0] > 4 || v[0] != std::floor(v[0]) || v[1] < 0 || v[2] <= 0)
+        return fail("--stuck needs F,T,D with finger F in 0..4, T >= 0, D > 0");
+      config->faults.stuck_finger = int(v[0]);
+      config->faults.stuck_start = v[1];
+      config->faults.stuck_duration = v[2];
+    } else {
+      return fail("unknown option " + arg);
+    }
+  }
+  if (config->task == inhand_sim::Task::kWaypoints && config->waypoints.empty())
+    return fail("--task waypoints needs --waypoints");
+  r.ok = true;
+  return r;
+}
+
+}  // namespace inhand_sim
