@@ -85,7 +85,7 @@ add_test(NAME packaging.consumers
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DPKG_CONFIG_EXECUTABLE=${INHAND_PKG_CONFIG}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
-set_tests_properties(packaging.consumers PROPERTIES LABELS packaging TIMEOUT 900)
+set_tests_properties(packaging.consumers PROPERTIES LABELS packaging TIMEOUT 900 COST 500)
 
 # --- the fuzz target on step(): corpus replay (and the libFuzzer build) ---------
 add_subdirectory(fuzz)

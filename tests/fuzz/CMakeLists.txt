@@ -39,4 +39,5 @@ add_test(NAME fuzz.libfuzzer_corpus
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/libfuzzer
     -DCLANGXX=${INHAND_CLANGXX}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_libfuzzer_replay.cmake)
-set_tests_properties(fuzz.libfuzzer_corpus PROPERTIES LABELS libfuzzer TIMEOUT 900)
+# COST: ctest -j starts the longest test (~200 s: a clang build) first, beside the others.
+set_tests_properties(fuzz.libfuzzer_corpus PROPERTIES LABELS libfuzzer TIMEOUT 900 COST 1000)
