@@ -51,6 +51,7 @@ void usage(std::FILE* out) {
       "  --dropouts LIST   drawn from off,on (on: P 0.002, 5 cycles; default both)\n"
       "  --out DIR         writes DIR/trials.csv and DIR/summary.md (default campaign)\n"
       "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
+      "  --grip-adapt      every trial with 07_paper_experiment --grip-adapt (grip adaptation)\n"
       "  --help\n"
       "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
       "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
@@ -91,6 +92,7 @@ struct Options {
   std::vector<std::string> tactile{"off", "on"}, dropouts{"off", "on"};
   std::string out = "campaign";
   bool require_success = false;
+  bool grip_adapt = false;  // --grip-adapt for every trial
 };
 
 /// One trial: what was drawn, and the command line that runs it.
@@ -156,6 +158,7 @@ Trial draw(const Options& o, int index) {
   if (t.tactile) a.push_back("--tactile");
   if (t.dropouts) add("--dropout", "0.002,5");
   add("--seed", std::to_string(t.seed));
+  if (o.grip_adapt) a.push_back("--grip-adapt");
   if (t.fault == "stale") {
     const int k[] = {5, 20, 50};
     t.stale_cycles = k[std::size_t(u01(rng) * 3) % 3];
@@ -319,6 +322,10 @@ int main(int argc, char** argv) {
     }
     if (arg == "--require-success") {
       o.require_success = true;
+      continue;
+    }
+    if (arg == "--grip-adapt") {
+      o.grip_adapt = true;
       continue;
     }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);

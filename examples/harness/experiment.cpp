@@ -139,6 +139,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.ik.use_couplings = config.coupled;
+  cc.grip.enabled = config.grip_adaptation;
   Controller controller(model, cc);
   Controller::Input in(model);
   Controller::Output out(model);
@@ -330,6 +331,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << "},\n";
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
+  o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
   const FaultParams& f = config.faults;
   o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
     << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "

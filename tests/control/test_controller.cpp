@@ -289,6 +289,47 @@ TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
   EXPECT_GT(loop.out.finger[4].force_target, 0.0);
 }
 
+// Grip adaptation: an object off its target (a slip) scales the desired forces
+// up at the configured rate, never down, up to max_scale; off by default.
+TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget) {
+  const auto off_target = [](auto& in) { in.object_pose.translation.z() -= 0.005; };  // 5 mm: slipping
+  const auto target_sum = [&] {
+    double sum = 0;
+    for (int f : loop.grasp.fingers) sum += loop.out.finger[std::size_t(f)].force_target;
+    return sum;
+  };
+  EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_EQ(loop.out.grip_scale, 1.0) << "off by default";
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised);
+  const double unscaled = target_sum();
+
+  auto& grip = loop.controller->config().grip;
+  grip.enabled = true;
+  grip.rate = 2.0;
+  grip.max_scale = 1.5;
+  for (int k = 0; k < 100; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_NEAR(loop.out.grip_scale, 1.0 + 2.0 * 100 * loop.dt, 1e-9);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagGripRaised);
+  // The planner is asked for the scaled grip: the fingers' targets grow with it.
+  EXPECT_NEAR(target_sum() / unscaled, loop.out.grip_scale, 0.05);
+  // Back on target: kept, not raised.
+  const double kept = loop.out.grip_scale;
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_EQ(loop.out.grip_scale, kept);
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised);
+  // Capped at max_scale; reset() forgets it.
+  for (int k = 0; k < 300; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_EQ(loop.out.grip_scale, 1.5);
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised);
+  loop.controller->reset();
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_EQ(loop.out.grip_scale, 1.0);
+  // Nonsense options do nothing (and no NaN).
+  grip.rate = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_EQ(loop.out.grip_scale, 1.0);
+}
+
 TEST_F(ControllerBadInput, StaleMeasurementsHoldTheCommand) {
   const double age = loop.controller->config().max_sensor_age;
   // Fresh stamps (and unstamped input, the default) run as usual.

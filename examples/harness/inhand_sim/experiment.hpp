@@ -80,6 +80,9 @@ struct ExperimentConfig {
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
   bool coupled = false;
+  /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
+  /// desired forces while the object is more than 2 mm off its target.
+  bool grip_adaptation = false;
   double period = 1e-3;          ///< Control period [s].
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.

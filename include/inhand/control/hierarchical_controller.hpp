@@ -41,6 +41,21 @@ enum ControllerFlag : std::uint32_t {
   kFlagCommandLeadLimited = 1u << 14, ///< A joint command was held within max_command_lead of the measurement.
   kFlagForcePlanner = 1u << 15,       ///< The force planner rejected its input (desired forces used).
   kFlagStaleInput = 1u << 16,         ///< The measurements are older than max_sensor_age: held the command.
+  kFlagGripRaised = 1u << 17,         ///< Grip adaptation raised the grip (the object is off its target).
+};
+
+/// Grip adaptation (an extension of the paper's method, off by default): the
+/// object's mass and friction are unknown, so a fixed desired grip lets a heavy
+/// or slippery object slide out. While the measured object position is farther
+/// than `position_error` from the desired one (slip, or a push), the desired
+/// forces are scaled up at `rate` per second, up to `max_scale`; the scale never
+/// shrinks until reset() (a grip that once slipped stays firm).
+template <typename Scalar>
+struct GripAdaptationOptions {
+  bool enabled = false;                   ///< Off: the desired forces are used as given (the paper).
+  Scalar position_error = Scalar(0.002);  ///< Object position error that raises the grip [m], > 0.
+  Scalar rate = Scalar(2);                ///< Growth of the scale while above it [1/s], >= 0.
+  Scalar max_scale = Scalar(3);           ///< Largest scale of the desired forces, >= 1.
 };
 
 /// One contact measurement (tactile sensor + estimation), all in R.
@@ -70,6 +85,7 @@ struct ControllerConfig {
   FingerMotionOptions<Scalar> motion;      ///< Object correction limits.
   HandIkParameters<Scalar, Fingers, MaxJoints> ik;  ///< WDLS options and weights.
   StateMonitorOptions<Scalar> monitor;     ///< Monitor thresholds.
+  GripAdaptationOptions<Scalar> grip;      ///< Grip adaptation (off by default).
   Scalar max_contact_force = Scalar(50);   ///< Measured forces above this are rejected as absurd [N].
   /// Contact points farther than this from their finger's tip frame are
   /// rejected as absurd (kInvalidContact) [m].
@@ -144,6 +160,7 @@ struct ControllerOutput {
   ObjectStep<Scalar> object_step;       ///< The (clipped) correction requested this cycle.
   Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n [N].
   int active_contacts = 0;              ///< Fingers in contact and controlled.
+  Scalar grip_scale = Scalar(1);        ///< Factor on the desired forces (grip adaptation; 1 when off).
   Status status = Status::kOk;          ///< Most severe problem (same as step()'s return).
   std::uint32_t flags = 0;              ///< ControllerFlag bits: everything noticed.
 
@@ -188,6 +205,7 @@ class HierarchicalController {
   void reset() {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
+    grip_scale_ = Scalar(1);
     initialized_ = false;
     has_trajectory_ = false;
   }
@@ -323,13 +341,24 @@ class HierarchicalController {
       out.object_step = ObjectStep<Scalar>();
     }
 
+    // Grip adaptation: the object is off its target -> grip harder (never softer).
+    const GripAdaptationOptions<Scalar>& grip = config_.grip;
+    if (grip.enabled && pose_ok && has_trajectory_ && isFinite(grip.rate) && grip.rate >= Scalar(0) &&
+        isFinite(grip.max_scale) && grip.max_scale >= Scalar(1) &&
+        out.object_error.translation.norm() > grip.position_error) {
+      const Scalar raised = clamp(Scalar(grip_scale_ + grip.rate * dt), Scalar(1), grip.max_scale);
+      if (raised > grip_scale_) out.flags |= kFlagGripRaised;
+      grip_scale_ = raised;
+    }
+    out.grip_scale = grip.enabled ? grip_scale_ : Scalar(1);
+
     // Force planner.
     for (int f = 0; f < nf; ++f) {
       const auto fu = std::size_t(f);
       plan_.active[fu] = out.finger[fu].active;
       plan_.normal[fu] = data_.finger[fu].contact_normal;
       plan_.point[fu] = data_.finger[fu].contact_point;
-      plan_.desired[fu] = config_.desired_force[fu];
+      plan_.desired[fu] = config_.desired_force[fu] * out.grip_scale;
     }
     plan_.reference_point = pose_ok ? Vector3<Scalar>(pose.translation) : centroid;
     if (isFailure(planContactForces(config_.planner, plan_))) out.flags |= kFlagForcePlanner;
@@ -423,6 +452,7 @@ class HierarchicalController {
       fo.active = s == Status::kNoGrasp ? active : false;
     }
     out.residual_force.setZero();
+    out.grip_scale = config_.grip.enabled ? grip_scale_ : Scalar(1);
     out.status = s;
     return s;
   }
@@ -439,6 +469,7 @@ class HierarchicalController {
   BoundedVector<Scalar, Model::kMaxContactRows> u_;
   Trajectory trajectory_;
   Scalar last_time_ = Scalar(0);
+  Scalar grip_scale_ = Scalar(1);
   bool initialized_ = false;
   bool has_trajectory_ = false;
 };
