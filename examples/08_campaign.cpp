@@ -52,6 +52,7 @@ void usage(std::FILE* out) {
       "  --out DIR         writes DIR/trials.csv and DIR/summary.md (default campaign)\n"
       "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
       "  --grip-adapt      every trial with 07_paper_experiment --grip-adapt (grip adaptation)\n"
+      "  --cold-start      every trial with 07_paper_experiment --cold-start (the hand-over before the fix)\n"
       "  --help\n"
       "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
       "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
@@ -93,6 +94,7 @@ struct Options {
   std::string out = "campaign";
   bool require_success = false;
   bool grip_adapt = false;  // --grip-adapt for every trial
+  bool cold_start = false;  // --cold-start for every trial
 };
 
 /// One trial: what was drawn, and the command line that runs it.
@@ -159,6 +161,7 @@ Trial draw(const Options& o, int index) {
   if (t.dropouts) add("--dropout", "0.002,5");
   add("--seed", std::to_string(t.seed));
   if (o.grip_adapt) a.push_back("--grip-adapt");
+  if (o.cold_start) a.push_back("--cold-start");
   if (t.fault == "stale") {
     const int k[] = {5, 20, 50};
     t.stale_cycles = k[std::size_t(u01(rng) * 3) % 3];
@@ -326,6 +329,10 @@ int main(int argc, char** argv) {
     }
     if (arg == "--grip-adapt") {
       o.grip_adapt = true;
+      continue;
+    }
+    if (arg == "--cold-start") {
+      o.cold_start = true;
       continue;
     }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);

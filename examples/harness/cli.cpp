@@ -61,6 +61,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0.2)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
+      "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
+      "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while the object is\n"
       "                       more than 2 mm off its target (an extension of the paper's method)\n"
       "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
@@ -94,6 +96,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--coupled") {
       config->coupled = true;
+      continue;
+    }
+    if (arg == "--cold-start") {
+      config->cold_start = true;
       continue;
     }
     if (arg == "--grip-adapt") {

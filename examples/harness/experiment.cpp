@@ -141,6 +141,8 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   cc.ik.use_couplings = config.coupled;
   cc.grip.enabled = config.grip_adaptation;
   Controller controller(model, cc);
+  // Hand over from the squeeze: the servo targets hold the grip's preload.
+  if (!config.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
   Controller::Input in(model);
   Controller::Output out(model);
   const inhand::Pose<double> p0 = sim.objectPose();

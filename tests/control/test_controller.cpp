@@ -289,6 +289,32 @@ TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
   EXPECT_GT(loop.out.finger[4].force_target, 0.0);
 }
 
+// The hand-over from a squeezing hand: with setStartCommand() the first step
+// integrates from the servo targets (which hold the preload), not from the
+// measured angles; bad commands are refused.
+TEST(ControllerStartCommand, FirstStepIntegratesFromTheGivenCommand) {
+  ClosedLoop loop;
+  const Eigen::VectorXd q_meas = loop.grasp.q;
+  Eigen::VectorXd q_cmd = q_meas;
+  q_cmd[loop.model.jointIndex("FFJ3")] += 0.02;  // the servo target sits 0.02 rad into the object
+  Controller fresh(loop.model, loop.config);
+  EXPECT_FALSE(fresh.setStartCommand(Eigen::VectorXd::Zero(3)));
+  Eigen::VectorXd nan_cmd = q_cmd;
+  nan_cmd[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(fresh.setStartCommand(nan_cmd));
+  ASSERT_TRUE(fresh.setStartCommand(q_cmd));
+  loop.grasp.measure(loop.in, 0.0);
+  ASSERT_TRUE(inhand::isUsable(fresh.step(loop.in, loop.out)));
+  const int j = loop.model.jointIndex("FFJ3");
+  // q_target = q_cmd + qdot dt: within one cycle's motion of the given command, not of q.
+  EXPECT_NEAR(loop.out.q_target[j], q_cmd[j], 2.5 * 0.001);
+  EXPECT_GT(std::abs(loop.out.q_target[j] - q_meas[j]), 0.015);
+  // Without it (or after reset()) the first step starts from the measured angles.
+  fresh.reset();
+  ASSERT_TRUE(inhand::isUsable(fresh.step(loop.in, loop.out)));
+  EXPECT_NEAR(loop.out.q_target[j], q_meas[j], 2.5 * 0.001);
+}
+
 // Grip adaptation: an object off its target (a slip) scales the desired forces
 // up at the configured rate, never down, up to max_scale; off by default.
 TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget) {

@@ -78,6 +78,9 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
       EXPECT_LE(t.rms_task, 0.5e-3);
       EXPECT_LE(t.max_off_axis, 1e-3);
       EXPECT_LE(t.max_angle, 0.01);
+      // Settling after release, position part of the target (the controller
+      // starts from the squeeze's servo targets: setStartCommand).
+      EXPECT_LE(r.phases[0].max_position, 1e-3) << "settle";
       break;
     case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
     default: EXPECT_LE(t.rms_task, 1e-3); break;
@@ -117,7 +120,8 @@ TEST_P(RotateTargets, MeetsTheIssueTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
-                         ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kEllipsoid),
+                         ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kBox,
+                                           inhand_sim::ObjectShape::kEllipsoid),
                          rotateCaseName);
 
 // The coupled hand (one actuator per J1 + J2, rigid split J1 = J2; issue 9):

@@ -83,6 +83,11 @@ struct ExperimentConfig {
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
   /// desired forces while the object is more than 2 mm off its target.
   bool grip_adaptation = false;
+  /// Start the controller from the measured joint angles instead of the
+  /// squeeze's servo targets (HierarchicalController::setStartCommand): the
+  /// behaviour before that call existed, which drops the grip's preload at
+  /// the hand-over (kept for comparison, docs/results.md).
+  bool cold_start = false;
   double period = 1e-3;          ///< Control period [s].
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.

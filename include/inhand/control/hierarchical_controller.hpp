@@ -207,7 +207,23 @@ class HierarchicalController {
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     grip_scale_ = Scalar(1);
     initialized_ = false;
+    has_start_command_ = false;
     has_trajectory_ = false;
+  }
+
+  /// The joint command the servos hold now, for the first step() to integrate
+  /// from (clamped into the limits). Without it the first step() starts from
+  /// the measured angles — and a hand that already squeezes an object (its servo
+  /// targets inside the object by the contact deflection) loses that preload
+  /// at the hand-over. Call it after construction or reset(), before the first
+  /// step(). @return false, nothing changed, for a wrong size or a NaN/Inf.
+  template <typename Derived>
+  bool setStartCommand(const Eigen::MatrixBase<Derived>& q_command) {
+    const int nq = model_.nq();
+    if (q_command.size() != nq || !allFinite(q_command)) return false;
+    for (int i = 0; i < nq; ++i) q_cmd_[i] = clamp(Scalar(q_command[i]), lower_[i], upper_[i]);
+    has_start_command_ = true;
+    return true;
   }
 
   /// Follows @p trajectory from now on (absolute times, as step()'s input.time).
@@ -268,7 +284,7 @@ class HierarchicalController {
         out.flags |= kFlagJointsOutOfLimits;
       q_[i] = c;
     }
-    if (!initialized_) q_cmd_ = q_;
+    if (!initialized_ && !has_start_command_) q_cmd_ = q_;
     initialized_ = true;
     last_time_ = in.time;
 
@@ -438,7 +454,7 @@ class HierarchicalController {
     const int nq = model_.nq();
     if (out.q_target.size() != nq) out.q_target.resize(nq);  // only a run-time-sized output can differ
     if (out.qdot.size() != nq) out.qdot.resize(nq);
-    if (!initialized_) {
+    if (!initialized_ && !has_start_command_) {
       // Nothing commanded yet: the measured angles if usable, else the neutral pose.
       const bool q_ok = !size_error && in.q.size() == nq && allFinite(in.q);
       for (int i = 0; i < nq; ++i) q_cmd_[i] = clamp(q_ok ? Scalar(in.q[i]) : Scalar(0), lower_[i], upper_[i]);
@@ -472,6 +488,7 @@ class HierarchicalController {
   Scalar grip_scale_ = Scalar(1);
   bool initialized_ = false;
   bool has_trajectory_ = false;
+  bool has_start_command_ = false;
 };
 
 }  // namespace inhand

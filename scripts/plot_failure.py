@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""What happened in one run, for a failed campaign trial replayed with the demo.
+
+usage: /usr/bin/python3 scripts/plot_failure.py RESULTS_DIR OUT_BASENAME [TITLE]
+
+Reads RESULTS_DIR/log.csv and summary.json (07_paper_experiment --out
+RESULTS_DIR) and writes OUT_BASENAME.png and .svg with three panels over time:
+the object's displacement from its pose at release in the reference frame
+(x_r, y_r, z_r; gravity along -z_r) [mm], its rotation from that pose (rotation
+vector in the reference frame) [rad], and each finger's true normal force [N]
+(0 while out of contact). Stage boundaries are marked.
+Needs Debian's python3-matplotlib.
+"""
+import csv
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FINGERS = ["FF", "MF", "RF", "LF", "TH"]
+
+
+def rodrigues(r):
+    t = math.sqrt(sum(x * x for x in r))
+    if t < 1e-12:
+        return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    k = [x / t for x in r]
+    c, s, v = math.cos(t), math.sin(t), 1 - math.cos(t)
+    return [[c + k[0] * k[0] * v, k[0] * k[1] * v - k[2] * s, k[0] * k[2] * v + k[1] * s],
+            [k[1] * k[0] * v + k[2] * s, c + k[1] * k[1] * v, k[1] * k[2] * v - k[0] * s],
+            [k[2] * k[0] * v - k[1] * s, k[2] * k[1] * v + k[0] * s, c + k[2] * k[2] * v]]
+
+
+def mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def tr(a):
+    return [[a[j][i] for j in range(3)] for i in range(3)]
+
+
+def log_so3(m):
+    c = max(-1.0, min(1.0, (m[0][0] + m[1][1] + m[2][2] - 1) / 2))
+    t = math.acos(c)
+    if t < 1e-9:
+        return [0.0, 0.0, 0.0]
+    s = 2 * math.sin(t)
+    return [t * (m[2][1] - m[1][2]) / s, t * (m[0][2] - m[2][0]) / s, t * (m[1][0] - m[0][1]) / s]
+
+
+def main(argv):
+    if len(argv) < 3:
+        sys.stderr.write(__doc__)
+        return 2
+    d, out = argv[1], argv[2]
+    title = argv[3] if len(argv) > 3 else d
+    with open(d + "/summary.json") as f:
+        summary = json.load(f)
+    ref = summary["reference"]  # columns: x_r, y_r, z_r in the palm frame
+    with open(d + "/log.csv") as f:
+        rows = list(csv.DictReader(f))
+    release = next((r for r in rows if r["phase"] == "1"), rows[0])
+    p0 = [float(release["obj_" + a]) for a in "xyz"]
+    r0 = rodrigues([float(release["obj_r" + a]) for a in "xyz"])
+    t, disp, rot, force, stages = [], [], [], {f: [] for f in range(5)}, []
+    last_phase = None
+    for r in rows:
+        tt = float(r["time"])
+        t.append(tt)
+        if r["phase"] != last_phase:
+            stages.append((tt, r["phase"]))
+            last_phase = r["phase"]
+        p = [float(r["obj_" + a]) - p0[i] for i, a in enumerate("xyz")]
+        disp.append([1e3 * sum(ref[k][i] * p[k] for k in range(3)) for i in range(3)])
+        w = log_so3(mul(rodrigues([float(r["obj_r" + a]) for a in "xyz"]), tr(r0)))
+        rot.append([sum(ref[k][i] * w[k] for k in range(3)) for i in range(3)])
+        for f in range(5):
+            force[f].append(float(r["f%d_true_force" % f]) if r["f%d_true_contact" % f] == "1" else 0.0)
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for i, name in enumerate(["x_r", "y_r", "z_r"]):
+        axes[0].plot(t, [v[i] for v in disp], label=name)
+        axes[1].plot(t, [v[i] for v in rot], label="about " + name)
+    for f in range(5):
+        if any(force[f]):
+            axes[2].plot(t, force[f], label=FINGERS[f], lw=0.8)
+    axes[0].set_ylabel("displacement [mm]")
+    axes[1].set_ylabel("rotation [rad]")
+    axes[2].set_ylabel("true normal force [N]")
+    axes[2].set_xlabel("time [s]")
+    names = {"0": "grasp (frozen)", "1": "release, stabilise", "2": "task"}
+    for ax in axes:
+        ax.grid(True)
+        ax.legend(fontsize=8, loc="upper left")
+        for ts, ph in stages:
+            ax.axvline(ts, color="grey", lw=0.8)
+    for ts, ph in stages:
+        axes[0].text(ts, axes[0].get_ylim()[1], " " + names.get(ph, ph), fontsize=7, va="top")
+    end = "dropped at %.3f s" % summary["drop_time"] if summary["dropped"] else "kept"
+    axes[0].set_title("%s (%s)" % (title, end))
+    fig.tight_layout()
+    fig.savefig(out + ".png", dpi=100)
+    fig.savefig(out + ".svg")
+    print("wrote %s.png and %s.svg" % (out, out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
