@@ -14,6 +14,7 @@ Needs Debian's python3-matplotlib.
 import csv
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -21,26 +22,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_results import mat_mul, rodrigues, transpose  # noqa: E402  (the same rotation helpers)
+
 FINGERS = ["FF", "MF", "RF", "LF", "TH"]
-
-
-def rodrigues(r):
-    t = math.sqrt(sum(x * x for x in r))
-    if t < 1e-12:
-        return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
-    k = [x / t for x in r]
-    c, s, v = math.cos(t), math.sin(t), 1 - math.cos(t)
-    return [[c + k[0] * k[0] * v, k[0] * k[1] * v - k[2] * s, k[0] * k[2] * v + k[1] * s],
-            [k[1] * k[0] * v + k[2] * s, c + k[1] * k[1] * v, k[1] * k[2] * v - k[0] * s],
-            [k[2] * k[0] * v - k[1] * s, k[2] * k[1] * v + k[0] * s, c + k[2] * k[2] * v]]
-
-
-def mul(a, b):
-    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def tr(a):
-    return [[a[j][i] for j in range(3)] for i in range(3)]
 
 
 def log_so3(m):
@@ -76,7 +61,7 @@ def main(argv):
             last_phase = r["phase"]
         p = [float(r["obj_" + a]) - p0[i] for i, a in enumerate("xyz")]
         disp.append([1e3 * sum(ref[k][i] * p[k] for k in range(3)) for i in range(3)])
-        w = log_so3(mul(rodrigues([float(r["obj_r" + a]) for a in "xyz"]), tr(r0)))
+        w = log_so3(mat_mul(rodrigues([float(r["obj_r" + a]) for a in "xyz"]), transpose(r0)))
         rot.append([sum(ref[k][i] * w[k] for k in range(3)) for i in range(3)])
         for f in range(5):
             force[f].append(float(r["f%d_true_force" % f]) if r["f%d_true_contact" % f] == "1" else 0.0)
