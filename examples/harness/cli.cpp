@@ -63,8 +63,9 @@ void printExperimentUsage(std::FILE* out) {
       "  --planner NAME       general | paper (default general)\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
-      "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while the object is\n"
-      "                       more than 2 mm off its target (an extension of the paper's method)\n"
+      "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
+      "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
+      "                       (an extension of the paper's method)\n"
       "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
       "                       coordinates\n"
       "  --period T           control period [s] (default 0.001)\n"
@@ -76,7 +77,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --stuck F,T,D        finger F's servos (0 FF .. 4 TH) keep their targets from T [s] for D [s]\n"
       "output:\n"
       "  --out DIR            write DIR/log.csv (every cycle) and DIR/summary.json (default: results)\n"
-      "  --visualize          Simbody's visualizer (not built in this version: reported and ignored)\n"
+      "  --visualize          show the run in Simbody's visualizer (needs a display; without one the run\n"
+      "                       goes on without it and says so)\n"
       "  --help\n");
 }
 
@@ -111,7 +113,7 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       continue;
     }
     if (arg == "--visualize") {
-      r.notes.push_back("--visualize is not available in this version; running without it");
+      config->sim.visualize = true;
       continue;
     }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -333,6 +334,10 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
   grip.enabled = true;
   grip.rate = 2.0;
   grip.max_scale = 1.5;
+  // The measured pose jumps by 5 mm here and back below: the slip trigger
+  // (tested on its own below) would see that as sliding; only the position
+  // trigger is tested here.
+  grip.slip_speed = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 100; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
   EXPECT_NEAR(loop.out.grip_scale, 1.0 + 2.0 * 100 * loop.dt, 1e-9);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagGripRaised);
@@ -354,6 +359,115 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
   grip.rate = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
   EXPECT_EQ(loop.out.grip_scale, 1.0);
+}
+
+// Slip: the object's material point at a contact moving over the fingertip's,
+// tangentially. The tips stand still here (stepWith does not apply the
+// command), so a measured object motion is a slip at every contact, less its
+// normal part; a turn about a contact point is no slip at that contact.
+TEST_F(ControllerBadInput, SlipSpeedIsTheTangentialMotionOfTheObjectOverTheTips) {
+  const std::vector<int>& fingers = loop.grasp.fingers;
+  // Where the contacts are (the measurement does not depend on the object pose's motion below).
+  Controller::Input probe(loop.model);
+  loop.grasp.measure(probe, loop.t);
+  const auto expected = [&](const Eigen::Vector3d& v_of_point, int f) {
+    const Eigen::Vector3d n = probe.contact[std::size_t(f)].normal;
+    return (v_of_point - n * n.dot(v_of_point)).norm();
+  };
+  // Each motion starts where the one before would be now (no jump between them).
+  inhand::Pose<double> base = loop.grasp.object;
+  double t0 = loop.t;
+  std::function<inhand::Pose<double>(double)> motion = [&](double) { return base; };
+  const auto run = [&](int cycles) {
+    for (int k = 0; k < cycles; ++k)
+      EXPECT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.object_pose = motion(in.time - t0); })));
+  };
+  const auto next = [&](std::function<inhand::Pose<double>(double)> m) {
+    base = motion(loop.t - t0);
+    t0 = loop.t;
+    motion = std::move(m);
+  };
+  // 1. A translation at 10 mm/s along palm x.
+  const Eigen::Vector3d v(0.01, 0, 0);
+  next([&](double t) {
+    inhand::Pose<double> p = base;
+    p.translation += v * t;
+    return p;
+  });
+  run(60);
+  for (int f : fingers)
+    EXPECT_NEAR(loop.out.finger[std::size_t(f)].slip_speed, expected(v, f), 1e-5) << "finger " << f;
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagSlip);
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised) << "grip adaptation is off: flagged, not acted on";
+  EXPECT_EQ(loop.out.grip_scale, 1.0);
+  // 2. Along the first finger's normal: no slip there, the tangential part elsewhere.
+  const int f0 = fingers.front();
+  const Eigen::Vector3d n0 = probe.contact[std::size_t(f0)].normal;
+  next([&](double t) {
+    inhand::Pose<double> p = base;
+    p.translation += 0.01 * n0 * t;
+    return p;
+  });
+  run(60);
+  EXPECT_LT(loop.out.finger[std::size_t(f0)].slip_speed, 1e-5);
+  for (int f : fingers)
+    EXPECT_NEAR(loop.out.finger[std::size_t(f)].slip_speed, expected(0.01 * n0, f), 1e-5) << "finger " << f;
+  // 3. A turn at 0.5 rad/s about an axis through the first contact point: it
+  // pivots there (no slip), the others slide by w x (p - p0).
+  const Eigen::Vector3d p0 = probe.contact[std::size_t(f0)].point, w(0, 0.5, 0);
+  next([&](double t) {
+    const Eigen::Matrix3d r = inhand::expSO3<double>(Eigen::Vector3d(w * t));
+    inhand::Pose<double> p;
+    p.rotation = r * base.rotation;
+    p.translation = p0 + r * (base.translation - p0);
+    return p;
+  });
+  run(60);
+  EXPECT_LT(loop.out.finger[std::size_t(f0)].slip_speed, 1e-5);
+  for (int f : fingers) {
+    if (f == f0) continue;
+    const Eigen::Vector3d p = probe.contact[std::size_t(f)].point;
+    EXPECT_NEAR(loop.out.finger[std::size_t(f)].slip_speed, expected(w.cross(p - p0), f), 1e-5) << "finger " << f;
+  }
+  // 4. Standing still: the filtered speed decays below the threshold, no flag.
+  next([&](double) { return base; });
+  run(100);
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagSlip);
+  for (int f : fingers) EXPECT_LT(loop.out.finger[std::size_t(f)].slip_speed, 1e-6);
+}
+
+// The slip trigger of grip adaptation: while a contact slips, the grip grows
+// at slip_rate; it stops growing when the slip stops.
+TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileAContactSlips) {
+  auto& grip = loop.controller->config().grip;
+  grip.enabled = true;
+  grip.position_error = std::numeric_limits<double>::infinity();  // the slip trigger alone
+  grip.slip_rate = 10.0;
+  grip.max_scale = 3.0;
+  for (int k = 0; k < 20; ++k) EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_EQ(loop.out.grip_scale, 1.0) << "still: nothing raised";
+  const inhand::Pose<double> start = loop.grasp.object;
+  const double t0 = loop.t;
+  const auto falling = [&](auto& in) {  // sliding down at 2 cm/s
+    in.object_pose.translation = start.translation + Eigen::Vector3d(0, 0, -0.02) * (in.time - t0);
+  };
+  int raised = 0;
+  for (int k = 0; k < 100; ++k) {
+    EXPECT_TRUE(inhand::isUsable(stepWith(falling)));
+    raised += (loop.out.flags & inhand::kFlagGripRaised) ? 1 : 0;
+  }
+  // The filter (5 ms) crosses 4 mm/s within two cycles; then 10/s.
+  EXPECT_GE(raised, 97);
+  EXPECT_NEAR(loop.out.grip_scale, 1.0 + 10.0 * raised * loop.dt, 1e-9);
+  const double kept = loop.out.grip_scale;
+  const double t1 = loop.t;  // stopped where it was going to be now
+  const auto held = [&](auto& in) {
+    in.object_pose.translation = start.translation + Eigen::Vector3d(0, 0, -0.02) * (t1 - t0);
+  };
+  for (int k = 0; k < 100; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(held)));
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagSlip);
+  EXPECT_LT(loop.out.grip_scale, kept + 10.0 * 0.05) << "stops growing within tens of ms";
+  EXPECT_GT(loop.out.grip_scale, kept - 1e-12) << "never shrinks";
 }
 
 TEST_F(ControllerBadInput, StaleMeasurementsHoldTheCommand) {

@@ -81,7 +81,7 @@ struct ExperimentConfig {
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
   bool coupled = false;
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
-  /// desired forces while the object is more than 2 mm off its target.
+  /// desired forces while a contact slips or the object is more than 2 mm off its target.
   bool grip_adaptation = false;
   /// Start the controller from the measured joint angles instead of the
   /// squeeze's servo targets (HierarchicalController::setStartCommand): the
@@ -128,6 +128,10 @@ struct ExperimentResult {
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
   double phase2_start = -1;        ///< When phase 2 began [s].
+  /// SimConfig::visualize: HandSimulation::visualizerStatus() at the end
+  /// (empty when not asked for) and the frames shown.
+  std::string visualizer;
+  long visualizer_frames = 0;
 };
 
 /// Runs the experiment (deterministic for a given config and seed).

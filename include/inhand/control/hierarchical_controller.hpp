@@ -41,20 +41,33 @@ enum ControllerFlag : std::uint32_t {
   kFlagCommandLeadLimited = 1u << 14, ///< A joint command was held within max_command_lead of the measurement.
   kFlagForcePlanner = 1u << 15,       ///< The force planner rejected its input (desired forces used).
   kFlagStaleInput = 1u << 16,         ///< The measurements are older than max_sensor_age: held the command.
-  kFlagGripRaised = 1u << 17,         ///< Grip adaptation raised the grip (the object is off its target).
+  kFlagGripRaised = 1u << 17,         ///< Grip adaptation raised the grip (slip, or the object off its target).
+  kFlagSlip = 1u << 18,               ///< A contact slides faster than GripAdaptationOptions::slip_speed.
 };
 
 /// Grip adaptation (an extension of the paper's method, off by default): the
 /// object's mass and friction are unknown, so a fixed desired grip lets a heavy
-/// or slippery object slide out. While the measured object position is farther
-/// than `position_error` from the desired one (slip, or a push), the desired
-/// forces are scaled up at `rate` per second, up to `max_scale`; the scale never
-/// shrinks until reset() (a grip that once slipped stays firm).
+/// or slippery object slide out. The paper (sec. VI-A) leaves the internal
+/// forces to a slip detector; this is one. Two triggers scale the desired
+/// forces up, and the scale never shrinks until reset() (a grip that once
+/// slipped stays firm), up to `max_scale`:
+/// - slip: a contact's slip speed (FingerOutput::slip_speed: the fingertip's
+///   material point at the contact moving over the object's, tangentially —
+///   sliding, not rolling — from the tip and object poses of consecutive
+///   cycles, low-pass filtered over `slip_filter`) above `slip_speed` raises
+///   the scale at `slip_rate` per second;
+/// - position: the object farther than `position_error` from its target
+///   (a slow creep, a push) raises it at `rate` per second.
 template <typename Scalar>
 struct GripAdaptationOptions {
   bool enabled = false;                   ///< Off: the desired forces are used as given (the paper).
   Scalar position_error = Scalar(0.002);  ///< Object position error that raises the grip [m], > 0.
   Scalar rate = Scalar(2);                ///< Growth of the scale while above it [1/s], >= 0.
+  /// Slip speed that raises the grip [m/s], > 0 (and also sets kFlagSlip,
+  /// adaptation on or off); infinity: the slip trigger is off.
+  Scalar slip_speed = Scalar(0.004);
+  Scalar slip_rate = Scalar(20);          ///< Growth of the scale while a contact slips [1/s], >= 0.
+  Scalar slip_filter = Scalar(0.005);     ///< Time constant of the slip-speed low-pass [s], >= 0.
   Scalar max_scale = Scalar(3);           ///< Largest scale of the desired forces, >= 1.
 };
 
@@ -138,6 +151,10 @@ struct FingerOutput {
   Scalar force_measured = Scalar(0);                         ///< f [N] as used.
   Scalar force_target = Scalar(0);                           ///< f^t from the planner [N].
   Scalar force_integral = Scalar(0);                         ///< int e dt [N s].
+  /// Slip speed at the contact: tangential speed of the fingertip's material
+  /// point over the object's, low-pass filtered (GripAdaptationOptions) [m/s];
+  /// 0 without a contact or the poses of the cycle before.
+  Scalar slip_speed = Scalar(0);
   Vector3<Scalar> contact_target = Vector3<Scalar>::Zero();  ///< c* [m].
   ContactVelocity<Scalar> velocity;                          ///< u and its parts [m/s].
   WdlsReport<Scalar, 3> ik;                                  ///< IK report.
@@ -196,6 +213,7 @@ class HierarchicalController {
     if constexpr (Fingers == Dynamic) {
       state_.resize(model.fingers.size());
       was_active_.resize(model.fingers.size());
+      slip_.resize(model.fingers.size());
     }
     reset();
   }
@@ -206,6 +224,8 @@ class HierarchicalController {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     grip_scale_ = Scalar(1);
+    for (auto& s : slip_) s = SlipState();
+    slip_object_ok_ = false;
     initialized_ = false;
     has_start_command_ = false;
     has_trajectory_ = false;
@@ -339,6 +359,7 @@ class HierarchicalController {
     if (pose_ok && active > 0 && !((pose.translation - centroid).norm() <= config_.max_object_distance))
       pose_ok = false;
     if (!pose_ok) out.flags |= kFlagInvalidObjectPose;
+    if (updateSlip(in.time, pose, pose_ok, out)) out.flags |= kFlagSlip;
     if (active < 2) {
       out.flags |= kFlagNoGrasp;
       for (auto& s : state_) s.reset();
@@ -357,12 +378,16 @@ class HierarchicalController {
       out.object_step = ObjectStep<Scalar>();
     }
 
-    // Grip adaptation: the object is off its target -> grip harder (never softer).
+    // Grip adaptation: a contact slips, or the object is off its target ->
+    // grip harder (never softer).
     const GripAdaptationOptions<Scalar>& grip = config_.grip;
-    if (grip.enabled && pose_ok && has_trajectory_ && isFinite(grip.rate) && grip.rate >= Scalar(0) &&
-        isFinite(grip.max_scale) && grip.max_scale >= Scalar(1) &&
-        out.object_error.translation.norm() > grip.position_error) {
-      const Scalar raised = clamp(Scalar(grip_scale_ + grip.rate * dt), Scalar(1), grip.max_scale);
+    if (grip.enabled && isFinite(grip.max_scale) && grip.max_scale >= Scalar(1)) {
+      Scalar rate = Scalar(0);
+      if ((out.flags & kFlagSlip) && isFinite(grip.slip_rate) && grip.slip_rate >= Scalar(0)) rate = grip.slip_rate;
+      if (pose_ok && has_trajectory_ && out.object_error.translation.norm() > grip.position_error &&
+          isFinite(grip.rate) && grip.rate > rate)
+        rate = grip.rate;
+      const Scalar raised = clamp(Scalar(grip_scale_ + rate * dt), Scalar(1), grip.max_scale);
       if (raised > grip_scale_) out.flags |= kFlagGripRaised;
       grip_scale_ = raised;
     }
@@ -449,6 +474,49 @@ class HierarchicalController {
   }
 
  private:
+  /// Per finger: the tip pose of the last cycle and the filtered slip speed.
+  struct SlipState {
+    Pose<Scalar> tip;
+    Scalar speed = Scalar(0);
+    bool valid = false;  ///< tip is from an earlier cycle
+  };
+
+  /// Slip speeds (FingerOutput::slip_speed) from the tip and object poses of
+  /// the last cycle, then remembers this cycle's. The material point at the
+  /// contact point p was, a cycle ago, at T_tip' T_tip^-1 p on the finger and
+  /// at T_obj' T_obj^-1 p on the object: their difference's tangential part
+  /// over the time between is the slip velocity (rolling moves both alike).
+  /// @return true when a contact slips faster than config_.grip.slip_speed.
+  bool updateSlip(Scalar time, const Pose<Scalar>& pose, bool pose_ok, Output& out) {
+    const GripAdaptationOptions<Scalar>& grip = config_.grip;
+    const Scalar h = Scalar(time - slip_time_);
+    const bool timed = slip_object_ok_ && pose_ok && isFinite(h) && h > Scalar(0);
+    const Scalar tau = isFinite(grip.slip_filter) && grip.slip_filter > Scalar(0) ? grip.slip_filter : Scalar(0);
+    bool slipping = false;
+    for (std::size_t f = 0; f < slip_.size(); ++f) {
+      SlipState& st = slip_[f];
+      FingerOutput<Scalar>& fo = out.finger[f];
+      const auto& fd = data_.finger[f];
+      if (fo.active && timed && st.valid) {
+        const Vector3<Scalar>& p = fd.contact_point;
+        const Vector3<Scalar> d = slip_object_.act(pose.actInverse(p)) - st.tip.act(fd.tip.actInverse(p));
+        const Vector3<Scalar> tangential = d - fd.contact_normal * fd.contact_normal.dot(d);
+        const Scalar v = tangential.norm() / h;
+        if (isFinite(v)) st.speed += (v - st.speed) * (h / (h + tau));
+      } else {
+        st.speed = Scalar(0);
+      }
+      fo.slip_speed = st.speed;
+      slipping = slipping || (fo.active && st.speed > grip.slip_speed);
+      st.tip = fd.tip;
+      st.valid = true;
+    }
+    slip_object_ok_ = pose_ok;
+    if (pose_ok) slip_object_ = pose;
+    slip_time_ = time;
+    return slipping;
+  }
+
   /// Safe output: keep the previous command (clamped into the limits); zero velocities.
   Status hold(const Input& in, Output& out, Status s, bool size_error) {
     const int nq = model_.nq();
@@ -481,6 +549,10 @@ class HierarchicalController {
   Actuation<Scalar, Fingers, MaxJoints> actuation_;
   FixedOrDynamicArray<CompositeState<Scalar>, Fingers> state_{};
   FixedOrDynamicArray<bool, Fingers> was_active_{};
+  FixedOrDynamicArray<SlipState, Fingers> slip_{};
+  Pose<Scalar> slip_object_;
+  Scalar slip_time_ = Scalar(0);
+  bool slip_object_ok_ = false;
   typename Model::JointVector q_cmd_, q_, lower_, upper_;
   BoundedVector<Scalar, Model::kMaxContactRows> u_;
   Trajectory trajectory_;
