@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);
+  if (!r.visualizer.empty()) std::printf("%s; %ld frames shown\n", r.visualizer.c_str(), r.visualizer_frames);
   {
     std::ofstream json(out_dir + "/summary.json");
     json << inhand_sim::toJson(config, r);

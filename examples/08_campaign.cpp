@@ -53,6 +53,8 @@ void usage(std::FILE* out) {
       "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
       "  --grip-adapt      every trial with 07_paper_experiment --grip-adapt (grip adaptation)\n"
       "  --cold-start      every trial with 07_paper_experiment --cold-start (the hand-over before the fix)\n"
+      "  --grip F          every trial with 07_paper_experiment --grip F (desired force per finger [N],\n"
+      "                    default 1)\n"
       "  --help\n"
       "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
       "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
@@ -95,6 +97,7 @@ struct Options {
   bool require_success = false;
   bool grip_adapt = false;  // --grip-adapt for every trial
   bool cold_start = false;  // --cold-start for every trial
+  std::string grip;         // --grip F for every trial (empty: the demo's default)
 };
 
 /// One trial: what was drawn, and the command line that runs it.
@@ -162,6 +165,7 @@ Trial draw(const Options& o, int index) {
   add("--seed", std::to_string(t.seed));
   if (o.grip_adapt) a.push_back("--grip-adapt");
   if (o.cold_start) a.push_back("--cold-start");
+  if (!o.grip.empty()) add("--grip", o.grip);
   if (t.fault == "stale") {
     const int k[] = {5, 20, 50};
     t.stale_cycles = k[std::size_t(u01(rng) * 3) % 3];
@@ -340,6 +344,12 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     const long n = std::strtol(v.c_str(), &end, 10);
     const bool is_int = end != v.c_str() && *end == '\0';
+    if (arg == "--grip") {
+      const double g = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(g > 0 && g <= 20)) return fail("--grip needs a force in (0, 20] N");
+      o.grip = v;
+      continue;
+    }
     if (arg == "--trials") {
       if (!is_int || n < 1 || n > 100000) return fail("--trials needs 1..100000");
       o.trials = int(n);

@@ -42,6 +42,19 @@ target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
 
+# Simbody's visualizer (07_paper_experiment --visualize) is a separate program
+# that the Visualizer class looks for, first, next to the running executable.
+# Debian's libsimbody3.7 asks for the debug build's name, simbody-visualizer_d,
+# which the package does not ship: link both names to the installed program here.
+find_program(INHAND_SIMBODY_VISUALIZER simbody-visualizer
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec /usr/libexec/simbody
+                   ${Simbody_ROOT_DIR}/libexec/simbody NO_DEFAULT_PATH)
+if(INHAND_SIMBODY_VISUALIZER)
+  foreach(_name simbody-visualizer simbody-visualizer_d)
+    file(CREATE_LINK ${INHAND_SIMBODY_VISUALIZER} ${CMAKE_CURRENT_BINARY_DIR}/${_name} SYMBOLIC)
+  endforeach()
+endif()
+
 # --- 06-07: the Simbody harness, then the controller in it -----------------------
 add_executable(06_grasp_hold 06_grasp_hold.cpp)
 target_link_libraries(06_grasp_hold PRIVATE inhand_sim)
@@ -63,6 +76,18 @@ if(INHAND_BUILD_TESTS)
            COMMAND bash -c "$<TARGET_FILE:07_paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
   set_tests_properties(example.07_paper_experiment_hold_and_plots PROPERTIES LABELS example)
   set_tests_properties(example.07_paper_experiment_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+  # --visualize without a display: the run goes on and says why nothing is shown.
+  add_test(NAME example.07_visualize_without_display
+           COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:07_paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")
+  set_tests_properties(example.07_visualize_without_display PROPERTIES LABELS example)
+  # --visualize on a virtual display (xvfb-run, installed by scripts/setup.sh):
+  # the visualizer program starts and is sent frames.
+  find_program(INHAND_XVFB_RUN xvfb-run)
+  if(INHAND_SIMBODY_VISUALIZER AND INHAND_XVFB_RUN)
+    add_test(NAME example.07_visualize_xvfb
+             COMMAND bash -c "set -o pipefail; ${INHAND_XVFB_RUN} -a $<TARGET_FILE:07_paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_xvfb' | tee /dev/stderr | grep -E 'visualizer: running; [1-9][0-9]* frames shown' >/dev/null")
+    set_tests_properties(example.07_visualize_xvfb PROPERTIES LABELS example TIMEOUT 120)
+  endif()
 endif()
 
 # --- 08: the reliability campaign (docs/reliability.md) ---------------------------

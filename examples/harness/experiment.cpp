@@ -105,6 +105,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     pose.rotation = plan.reference * config.object_offset.rotation * plan.reference.transpose() * pose.rotation;
   }
   HandSimulation sim(model, sim_config);
+  result.visualizer = sim.visualizerStatus();
   SensorModel sensors(model, config.noise);
   ControlLoop loop(sim, sensors, config.period);
   std::unique_ptr<CsvLog> log;
@@ -114,6 +115,8 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     for (const char* part : {"pos", "force", "total"})
       for (const char* axis : {"x", "y", "z"}) extra.push_back(std::string("th_u_") + part + "_" + axis);
     for (const char* c : {"des_x", "des_y", "des_z", "des_rx", "des_ry", "des_rz", "status"}) extra.push_back(c);
+    for (int f = 0; f < model.numFingers(); ++f) extra.push_back("f" + std::to_string(f) + "_slip");
+    extra.push_back("grip_scale");
     log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq(), extra);
     if (!log->ok()) {
       result.message = "cannot write " + config.csv_path;
@@ -239,6 +242,8 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
       for (int k = 0; k < 3; ++k) c.extra.push_back(desired.translation[k]);
       for (int k = 0; k < 3; ++k) c.extra.push_back(r[k]);
       c.extra.push_back(double(int(s)));
+      for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].slip_speed);
+      c.extra.push_back(out.grip_scale);
     }
     int contacts = 0;
     for (const auto& t : c.truth) contacts += t.in_contact ? 1 : 0;
@@ -313,6 +318,8 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   }
   result.worst_status = worst;
   result.real_time_factor = loop.simulatedSeconds() / loop.wallSeconds();
+  result.visualizer = sim.visualizerStatus();
+  result.visualizer_frames = sim.visualizerFrames();
   result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.period));
   result.ok = !result.dropped;
   if (result.dropped) result.message = "object dropped";

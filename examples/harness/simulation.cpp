@@ -1,6 +1,9 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/simulation.hpp"
 
+#include <csignal>
+#include <cstdlib>
+#include <exception>
 #include <stdexcept>
 
 #include <Simbody.h>
@@ -111,6 +114,11 @@ struct HandSimulation::Impl {
   bool frozen = false;
   State state;
   std::unique_ptr<Integrator> integrator;
+  // SimConfig::visualize.
+  std::unique_ptr<Visualizer> viz;
+  std::string viz_status;
+  double next_frame = 0;
+  long frames = 0;
 
   Impl(const Model& m, const SimConfig& c) : model(m), config(c), actuation(m) {
     if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
@@ -131,6 +139,15 @@ struct HandSimulation::Impl {
         const auto& jt = chain.joints[std::size_t(j)];
         const double mass = jt.link_mass > 0 ? jt.link_mass : 0.005;
         Body::Rigid body(MassProperties(mass, Vec3(0), UnitInertia::sphere(0.01)));
+        if (c.visualize) {  // the link up to the next joint, or to the fingertip's centre
+          const bool distal = j + 1 == chain.numJoints();
+          const Eigen::Vector3d end =
+              distal ? chain.fingertip.center : chain.joints[std::size_t(j) + 1].origin.translation;
+          addLinkDecoration(body, end);
+          if (distal)
+            body.addDecoration(Transform(toVec3(chain.fingertip.center)),
+                               DecorativeSphere(chain.fingertip.radius).setColor(Vec3(0.85, 0.75, 0.6)));
+        }
         if (j + 1 == chain.numJoints()) {
           body.addContactSurface(Transform(toVec3(chain.fingertip.center)),
                                  ContactSurface(ContactGeometry::Sphere(chain.fingertip.radius), material)
@@ -176,6 +193,7 @@ struct HandSimulation::Impl {
           x_face, ContactSurface(ContactGeometry::HalfSpace(), material).joinClique(hand_clique));
     }
     if (c.with_object) addObject(material);
+    if (c.visualize) startVisualizer();
     state = system.realizeTopology();
     system.realizeModel(state);
     // Fingertip surfaces, for telling contacts apart.
@@ -220,9 +238,77 @@ struct HandSimulation::Impl {
         break;
       }
     }
+    if (config.visualize) {
+      const ContactGeometry& g = body.getContactSurface(0).getShape();
+      body.addDecoration(Transform(), g.createDecorativeGeometry().setColor(Vec3(0.9, 0.45, 0.1)).setOpacity(0.8));
+    }
     object = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
     object.setDefaultTransform(toTransform(o.pose));
     has_object = true;
+  }
+
+  /// A grey rod from the body's origin to @p end (body frame).
+  static void addLinkDecoration(Body::Rigid& body, const Eigen::Vector3d& end) {
+    const double length = end.norm();
+    if (!(length > 1e-6)) return;
+    const Vec3 d = toVec3(end);
+    body.addDecoration(Transform(Rotation(UnitVec3(d), YAxis), d / 2),
+                       DecorativeCylinder(0.006, length / 2).setColor(Vec3(0.55, 0.55, 0.6)));
+  }
+
+  /// Ground decorations (the palm), then Simbody's visualizer process. It
+  /// needs a display; without one, or if it fails to start, the run goes on
+  /// without it and viz_status says why.
+  void startVisualizer() {
+    // The palm: a slab behind its front face, spanning the fingers' bases.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (const auto& chain : model.fingers) {
+      const Eigen::Vector3d b = chain.joints[0].origin.translation;
+      lo = lo.cwiseMin(b);
+      hi = hi.cwiseMax(b);
+    }
+    const double t = 0.01;  // half thickness
+    const Vec3 half((hi.x() - lo.x()) / 2 + 0.012, t, (hi.z() - lo.z()) / 2 + 0.012);
+    const Vec3 centre((hi.x() + lo.x()) / 2, config.palm_face_y + t, (hi.z() + lo.z()) / 2);
+    matter.Ground().updBody().addDecoration(Transform(centre),
+                                            DecorativeBrick(half).setColor(Vec3(0.5, 0.5, 0.55)).setOpacity(0.6));
+    const char* display = std::getenv("DISPLAY");
+    if (display == nullptr || *display == '\0') {
+      viz_status = "visualizer: not shown (no display: DISPLAY is not set)";
+      return;
+    }
+    try {
+      std::signal(SIGPIPE, SIG_IGN);  // a closed window must not end the run
+      matter.setShowDefaultGeometry(false);  // no body-frame axes and mobilizer lines
+      viz = std::make_unique<Visualizer>(system);
+      viz->setMode(Visualizer::Sampling);  // drop frames rather than slow the simulation down
+      viz->setDesiredFrameRate(1.0 / config.visualize_interval);
+      viz->setBackgroundType(Visualizer::SolidColor);
+      viz->setBackgroundColor(White);
+      viz->setShowSimTime(true);
+      viz->setSystemUpDirection(ZAxis);
+      viz_status = "visualizer: running";
+    } catch (const std::exception& e) {
+      viz.reset();
+      viz_status = std::string("visualizer: not shown (") + e.what() + ")";
+    }
+  }
+
+  /// Sends a frame when one is due.
+  void report() {
+    if (!viz || state.getTime() + 1e-12 < next_frame) return;
+    try {
+      viz->report(state);
+      if (frames == 0) {  // the camera, once the window shows the scene: all of it, then closer
+        viz->zoomCameraToShowAllGeometry();
+        viz->setCameraFieldOfView(0.15);
+      }
+      ++frames;
+    } catch (const std::exception& e) {
+      viz_status = std::string("visualizer: stopped (") + e.what() + ")";
+      (void)viz.release();  // its pipe is gone: do not let its destructor write to it
+    }
+    next_frame = state.getTime() + config.visualize_interval;
   }
 
   void resetIntegrator() {
@@ -340,7 +426,12 @@ void HandSimulation::advanceTo(double t) {
     if (s == Integrator::EndOfSimulation) break;
   }
   impl_->state = impl_->integrator->getState();
+  impl_->report();
 }
+
+bool HandSimulation::visualizing() const { return impl_->viz != nullptr; }
+const std::string& HandSimulation::visualizerStatus() const { return impl_->viz_status; }
+long HandSimulation::visualizerFrames() const { return impl_->frames; }
 
 double HandSimulation::time() const { return impl_->current().getTime(); }
 

@@ -93,6 +93,14 @@ struct SimConfig {
   /// spring kp * sum(split^2) on the actuated coordinate (kp / 2 for J0). Off:
   /// every joint has its own servo. See docs/simulation.md.
   bool coupled_joints = false;
+  /// Show the run in Simbody's visualizer (the simbody-visualizer program, a
+  /// window on $DISPLAY): the hand's links and fingertips, the palm face and
+  /// the object, one frame per visualize_interval of simulated time, the
+  /// simulation not slowed down. If the visualizer cannot start (no display,
+  /// the program missing) the simulation runs without it and
+  /// HandSimulation::visualizerStatus() says why.
+  bool visualize = false;
+  double visualize_interval = 1.0 / 30;  ///< [s] of simulated time.
 };
 
 /// Mean face edge of the mesh the harness builds for @p object [m] (0 for
@@ -159,6 +167,14 @@ class HandSimulation {
   std::vector<ContactReading> contacts() const;
   /// Summed force of all fingertips on the object [N], palm frame.
   Eigen::Vector3d totalContactForce() const;
+
+  /// Whether frames are being sent to Simbody's visualizer (SimConfig::visualize).
+  bool visualizing() const;
+  /// What happened to the visualizer: empty when it was not asked for,
+  /// "visualizer: running" or why it is not shown.
+  const std::string& visualizerStatus() const;
+  /// Frames sent to the visualizer so far.
+  long visualizerFrames() const;
 
   /// Number of joints of finger @p finger.
   int numJoints(int finger) const;
