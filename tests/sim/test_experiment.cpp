@@ -94,8 +94,9 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
       // Settling after release, position part of the target (the controller
       // starts from the squeeze's servo targets: setStartCommand).
       EXPECT_LE(r.phases[0].max_position, 1e-3) << "settle";
-      if (GetParam().shape != inhand_sim::ObjectShape::kBox || GetParam().mesh_edge > 0)
+      if (GetParam().shape != inhand_sim::ObjectShape::kBox || GetParam().mesh_edge > 0) {
         EXPECT_LE(forceRms(t), 0.05) << "contact-force RMS [N]";
+      }
       break;
     case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
     default: EXPECT_LE(t.rms_task, 1e-3); break;
