@@ -61,6 +61,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0.2)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
+      "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
+      "                       (default 100; the library's default 1e4 balances almost exactly)\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
@@ -209,6 +211,8 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     } else if (arg == "--planner") {
       if (value != "paper" && value != "general") return fail("--planner needs paper or general");
       config->paper_planner = value == "paper";
+    } else if (arg == "--balance-weight") {
+      if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
     } else if (arg == "--period") {
       if (!is_number || !(x >= 1e-4 && x <= 0.02)) return fail("--period needs a number in [0.0001, 0.02] s");
       config->period = x;

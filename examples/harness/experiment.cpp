@@ -141,6 +141,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   }
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
+  cc.planner.balance_weight = config.balance_weight;
   cc.ik.use_couplings = config.coupled;
   cc.grip.enabled = config.grip_adaptation;
   Controller controller(model, cc);
@@ -339,6 +340,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"gains\": {\"kPp\": " << config.kPp << ", \"kPf\": " << config.kPf << ", \"kIf\": " << config.kIf
     << "},\n";
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
+  o << "  \"balance_weight\": " << config.balance_weight << ",\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
   const FaultParams& f = config.faults;

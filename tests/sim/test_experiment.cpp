@@ -44,20 +44,17 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
 // The experiments issue's translate targets, where this version meets them
 // (docs/results.md): y RMS <= 0.5 mm, off-axis <= 1 mm, orientation <= 0.01 rad
 // and the contact-force RMS <= 0.05 N exact; y RMS <= 1.5 mm with the paper's
-// noise; no drop and RMS <= 1 mm with the tactile array. The box meets the
-// force target on a 1 mm mesh, not on the default 2 mm one (docs/results.md).
+// noise; no drop and RMS <= 1 mm with the tactile array.
 struct TranslateCase {
   inhand_sim::ObjectShape shape;
-  int sensing;            // 0 exact, 1 paper noise, 2 tactile array
-  double mesh_edge = 0;   // > 0: ObjectParams::mesh_edge (meshed objects)
+  int sensing;  // 0 exact, 1 paper noise, 2 tactile array
 };
 
 class TranslateTargets : public ::testing::TestWithParam<TranslateCase> {};
 
 std::string translateCaseName(const ::testing::TestParamInfo<TranslateCase>& info) {
   static const char* const sensing[] = {"exact", "paper_noise", "tactile"};
-  return std::string(inhand_sim::toString(info.param.shape)) + "_" + sensing[info.param.sensing] +
-         (info.param.mesh_edge > 0 ? "_fine_mesh" : "");
+  return std::string(inhand_sim::toString(info.param.shape)) + "_" + sensing[info.param.sensing];
 }
 
 /// RMS over the fingers in contact of their force RMS (docs/results.md's column) [N].
@@ -74,7 +71,6 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = GetParam().shape;
   config.task = inhand_sim::Task::kTranslate;
-  if (GetParam().mesh_edge > 0) config.sim.object.mesh_edge = GetParam().mesh_edge;
   if (GetParam().sensing == 1) {
     const auto paper = inhand_sim::NoiseParams::paper();
     config.noise.position_sigma = paper.position_sigma;
@@ -94,9 +90,7 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
       // Settling after release, position part of the target (the controller
       // starts from the squeeze's servo targets: setStartCommand).
       EXPECT_LE(r.phases[0].max_position, 1e-3) << "settle";
-      if (GetParam().shape != inhand_sim::ObjectShape::kBox || GetParam().mesh_edge > 0) {
-        EXPECT_LE(forceRms(t), 0.05) << "contact-force RMS [N]";
-      }
+      EXPECT_LE(forceRms(t), 0.05) << "contact-force RMS [N]";
       break;
     case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
     default: EXPECT_LE(t.rms_task, 1e-3); break;
@@ -106,10 +100,10 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
 INSTANTIATE_TEST_SUITE_P(
     Objects, TranslateTargets,
     ::testing::Values(TranslateCase{inhand_sim::ObjectShape::kSphere, 0}, TranslateCase{inhand_sim::ObjectShape::kBox, 0},
-                      TranslateCase{inhand_sim::ObjectShape::kBox, 0, 0.001},
                       TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 0},
                       TranslateCase{inhand_sim::ObjectShape::kBox, 1},
-                      TranslateCase{inhand_sim::ObjectShape::kSphere, 2}),
+                      TranslateCase{inhand_sim::ObjectShape::kSphere, 2},
+                      TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 2}),
     translateCaseName);
 
 // The experiments issue's rotate targets where this version meets them

@@ -76,6 +76,10 @@ struct ExperimentConfig {
   // Controller.
   double kPp = 0.3, kPf = 0.02, kIf = 0.2;  ///< Composite controller gains (see docs/results.md).
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
+  /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
+  /// the library's 1e4: exact balance of measured (quantised, noisy) normals
+  /// turns their errors into large force swings (docs/results.md).
+  double balance_weight = 100;
   /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
