@@ -34,7 +34,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!args.ok) return fail(args.error);
-  for (const auto& note : args.notes) std::fprintf(stderr, "07_paper_experiment: %s\n", note.c_str());
   const std::string& out_dir = args.out_dir;
   // Output folder (one level is created; its parent must exist).
   struct stat st {};

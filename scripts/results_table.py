@@ -41,10 +41,17 @@ def force_rms(phase):
     return "%.3f" % math.sqrt(sum(x * x for x in forces) / len(forces)) if forces else "—"
 
 
+def finish(s, st, cells):
+    """The columns every row ends with (settle, drop, real-time factor), joined."""
+    cells.append("%.2f" % (1e3 * st["max_position"]) if st else "—")
+    cells.append("yes" if s["dropped"] else "no")
+    cells.append("%.2f" % s["real_time_factor"])
+    return "| " + " | ".join(cells) + " |"
+
+
 def pose_row(directory):
     s = load(directory)
     ph = {p["name"]: p for p in s["phases"]}
-    st = ph.get("stabilise")
     task = next((p for p in s["phases"] if p["name"] in ("hold", "waypoints")), None)
     cells = [s["object"], sensing(s), task["name"] if task else s.get("task", "?")]
     if task:
@@ -53,16 +60,13 @@ def pose_row(directory):
     else:
         cells += ["—"] * 2
     cells.append(force_rms(task))
-    cells.append("%.2f" % (1e3 * st["max_position"]) if st else "—")
-    cells.append("yes" if s["dropped"] else "no")
-    cells.append("%.2f" % s["real_time_factor"])
-    return "| " + " | ".join(cells) + " |"
+    return finish(s, ph.get("stabilise"), cells)
 
 
 def row(directory):
     s = load(directory)
     ph = {p["name"]: p for p in s["phases"]}
-    tr, ro, st = ph.get("translate"), ph.get("rotate"), ph.get("stabilise")
+    tr, ro = ph.get("translate"), ph.get("rotate")
     cells = [s["object"], sensing(s)]
     if tr:
         cells += ["%.3f / %.3f" % (1e3 * tr["rms_task"], 1e3 * tr["max_task"]), "%.3f" % (1e3 * tr["max_off_axis"]),
@@ -75,10 +79,7 @@ def row(directory):
     else:
         cells += ["—"] * 3
     cells.append(force_rms(tr))
-    cells.append("%.2f" % (1e3 * st["max_position"]) if st else "—")
-    cells.append("yes" if s["dropped"] else "no")
-    cells.append("%.2f" % s["real_time_factor"])
-    return "| " + " | ".join(cells) + " |"
+    return finish(s, ph.get("stabilise"), cells)
 
 
 def main(argv):

@@ -429,7 +429,6 @@ void HandSimulation::advanceTo(double t) {
   impl_->report();
 }
 
-bool HandSimulation::visualizing() const { return impl_->viz != nullptr; }
 const std::string& HandSimulation::visualizerStatus() const { return impl_->viz_status; }
 long HandSimulation::visualizerFrames() const { return impl_->frames; }
 

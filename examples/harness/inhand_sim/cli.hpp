@@ -19,7 +19,6 @@ struct ParsedArgs {
   bool help = false;                ///< --help was given (stop, print the usage).
   std::string error;                ///< What was wrong (ok = false).
   std::string out_dir = "results";  ///< --out.
-  std::vector<std::string> notes;   ///< Warnings to print (e.g. --visualize unavailable).
 };
 
 /// Applies the options in @p args (without the program name) to @p config.

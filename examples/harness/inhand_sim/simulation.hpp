@@ -168,8 +168,6 @@ class HandSimulation {
   /// Summed force of all fingertips on the object [N], palm frame.
   Eigen::Vector3d totalContactForce() const;
 
-  /// Whether frames are being sent to Simbody's visualizer (SimConfig::visualize).
-  bool visualizing() const;
   /// What happened to the visualizer: empty when it was not asked for,
   /// "visualizer: running" or why it is not shown.
   const std::string& visualizerStatus() const;
