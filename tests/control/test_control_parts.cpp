@@ -280,6 +280,73 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   EXPECT_EQ(inhand::planContactForces(bad, plan), Status::kInvalidParameter);
 }
 
+TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
+  using S = TypeParam;
+  // The paper's grasp (three fingers along -y, the thumb along +y) and a
+  // load to carry: a resultant r pushing the object along +y, then along -y.
+  inhand::ForcePlan<S, 5> plan;
+  for (int i = 0; i < 5; ++i) {
+    plan.active[std::size_t(i)] = i != 3;
+    plan.normal[std::size_t(i)] = inhand::Vector3<S>(S(0.1) * S(i - 2), i == 4 ? S(1) : S(-1), S(0)).normalized();
+    plan.desired[std::size_t(i)] = S(1);
+  }
+  inhand::ForcePlannerOptions<S> paper;
+  paper.opposing_finger = 4;
+  inhand::ForcePlannerOptions<S> general = paper;
+  general.type = inhand::ForcePlannerType::kGeneral;
+  general.balance_weight = S(1e6);
+  const auto sum = [&](const inhand::ForcePlan<S, 5>& p) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 5; ++i)
+      if (p.active[std::size_t(i)]) f += double(p.target[std::size_t(i)]) * Eigen::Vector3d(toDouble(p.normal[std::size_t(i)]));
+    return f;
+  };
+  const auto residual = [&] { return Eigen::Vector3d(toDouble(plan.residual_force)); };
+  // Zero first: the thumb carries the others.
+  ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
+  const double thumb0 = double(plan.target[4]);
+  plan.resultant = inhand::Vector3<S>(S(0), S(2), S(0));
+  ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
+  // The paper's planner adds r along the thumb's normal to the thumb alone.
+  EXPECT_NEAR(double(plan.target[4]), thumb0 + 2 * double(plan.normal[4].y()), 1e-5);
+  EXPECT_NEAR(double(plan.target[0]), 1.0, 1e-6);
+  const Eigen::Vector3d n_thumb(toDouble(plan.normal[4]));
+  EXPECT_NEAR(sum(plan).dot(n_thumb), 2 * n_thumb.y(), 1e-5) << "balanced along the thumb's normal";
+  EXPECT_NEAR(residual().dot(n_thumb), 0.0, 1e-5) << "the residual is sum - r";
+  // The general one meets any r the normals can make with f >= f_d: r = sum
+  // f*_i n_i for a feasible f*, first with the thumb pushing harder, then the fingers.
+  const auto resultantOf = [&](std::initializer_list<double> f_star) {
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    int i = 0;
+    for (double f : f_star) {
+      r += f * Eigen::Vector3d(toDouble(plan.normal[std::size_t(i == 3 ? 4 : i)]));
+      ++i;
+    }
+    return r;
+  };
+  for (const Eigen::Vector3d& r : {resultantOf({1.5, 1.2, 1.0, 5.0}), resultantOf({2.0, 1.5, 2.0, 1.0})}) {
+    plan.resultant = r.cast<S>();
+    ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
+    EXPECT_LT((sum(plan) - r).norm(), pick<S>(2e-2, 1e-4));
+    EXPECT_LT(residual().norm(), pick<S>(2e-2, 1e-4));
+    for (int i : {0, 1, 2, 4}) EXPECT_GE(double(plan.target[std::size_t(i)]), 1.0 - 1e-6);
+  }
+  EXPECT_GT(double(plan.target[0] + plan.target[1] + plan.target[2]), 4.0) << "the fingers push harder";
+  // A resultant no normal force can make (along z, every normal in x-y):
+  // the planner gets as close as it can, and says how far it is.
+  plan.resultant = inhand::Vector3<S>(S(0), S(0), S(1));
+  ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
+  EXPECT_NEAR(residual().z(), -1.0, 1e-5);
+  // Not finite: rejected, the desired forces, the residual is the plain sum.
+  plan.resultant = inhand::Vector3<S>(std::numeric_limits<S>::quiet_NaN(), S(0), S(0));
+  for (const auto& o : {paper, general}) {
+    EXPECT_EQ(inhand::planContactForces(o, plan), Status::kInvalidParameter);
+    for (int i : {0, 1, 2, 4}) EXPECT_EQ(double(plan.target[std::size_t(i)]), 1.0);
+    EXPECT_TRUE(residual().allFinite());
+    EXPECT_LT((residual() - sum(plan)).norm(), 1e-6);
+  }
+}
+
 TYPED_TEST(ControlParts, CompositeControllerSumsPartsAndLimitsItsIntegral) {
   using S = TypeParam;
   inhand::CompositeGains<S> g;

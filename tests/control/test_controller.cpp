@@ -191,6 +191,52 @@ void closedLoopHold(double* force_error, double* position_error) {
   *position_error = (grasp.object.translation - controller.trajectory().evaluate(Scalar(3)).pose.translation.template cast<double>()).norm();
 }
 
+// Load compensation, closed loop: a 300 g object whose weight presses it onto
+// the thumb, along the grasp axis, where friction cannot carry it. Without
+// compensation the force loop keeps the thumb's force at its target and the
+// object sinks away from its pose; with it the planned resultant learns the
+// weight and the pose is held.
+TEST(ControllerClosedLoop, LoadCompensationCarriesAWeightAlongTheGraspAxis) {
+  double error[2] = {0, 0}, thumb[2] = {0, 0}, load[2] = {0, 0}, force_error[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    ClosedLoop loop;
+    auto& lc = loop.controller->config().load;
+    lc.enabled = on == 1;
+    // Faster than the defaults (100 N/m, 1000 N/(m s), 5 N, which did not
+    // disturb the Simbody campaign, docs/reliability.md): these springs give
+    // way within a second, and the quasi-static world has no dynamics to excite.
+    lc.stiffness = 500;
+    lc.integral_gain = 2e4;
+    lc.max_force = 10;
+    loop.grasp.tangential_ratio = 0.02;  // (10 N/m): the normals carry the weight, not the springs' shear
+    loop.grasp.measure(loop.in, 0);
+    const Eigen::Vector3d n_thumb = loop.in.contact[inhand::kShadowTH].normal;
+    for (int k = 0; k < 200; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const inhand::Pose<double> hold = loop.controller->trajectory().evaluate(loop.t).pose;
+    loop.grasp.mass = 0.3;
+    loop.grasp.gravity = -9.81 * n_thumb;
+    loop.grasp.settle();
+    for (int k = 0; k < 3000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
+    error[on] = (loop.grasp.object.translation - hold.translation).norm();
+    thumb[on] = loop.out.finger[inhand::kShadowTH].force_target;
+    load[on] = loop.out.load_force.dot(n_thumb);
+    force_error[on] = loop.forceError();
+  }
+  RecordProperty("error_without_m", std::to_string(error[0]));
+  RecordProperty("error_with_m", std::to_string(error[1]));
+  // Without: the weight pushes the object off (7.6 mm), and away from a
+  // finger, whose force is lost. With: the pose is held (12 um) and the forces
+  // are near their targets (8 %).
+  EXPECT_GT(error[0], 2e-3);
+  EXPECT_GT(force_error[0], 0.5);
+  EXPECT_LT(error[1], 0.05e-3);
+  EXPECT_LT(force_error[1], 0.15);
+  EXPECT_EQ(load[0], 0.0);
+  // The thumb pushes the weight (2.94 N) more than without.
+  EXPECT_GT(thumb[1] - thumb[0], 0.5 * 0.3 * 9.81);
+  EXPECT_GT(load[1], 0.5 * 0.3 * 9.81);
+}
+
 TEST(ControllerClosedLoop, FloatAndRuntimeSizedControllersHoldToo) {
   double fe = 1, pe = 1;
   closedLoopHold<float, 5, 5>(&fe, &pe);
@@ -359,6 +405,66 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
   grip.rate = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(inhand::isUsable(stepWith(off_target)));
   EXPECT_EQ(loop.out.grip_scale, 1.0);
+}
+
+// Load compensation, open loop (stepWith does not apply the command): the
+// resultant asked of the planner is stiffness e + integral_gain int e dt,
+// bounded by max_force, held while the data are stale, and forgotten with the
+// grasp; off by default.
+TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
+  const Eigen::Vector3d e(0, 0, 0.001);  // the object 1 mm below its target
+  const auto low = [&](auto& in) { in.object_pose.translation -= e; };
+  EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero()) << "off by default";
+  auto& lc = loop.controller->config().load;
+  lc.enabled = true;
+  lc.stiffness = 500;
+  lc.integral_gain = 2e4;
+  lc.max_force = 3;
+  const int n = 50;
+  for (int k = 0; k < n; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  const Eigen::Vector3d err = loop.out.object_error.translation;
+  EXPECT_LT((err - e).norm(), 1e-5);
+  // The error is constant (the command is not applied): r = K e + Ki e n dt.
+  EXPECT_LT((loop.out.load_force - (500 + 2e4 * n * loop.dt) * err).norm(), 1e-9);
+  // The planner is asked for it: sum f n - r, its residual, is small.
+  EXPECT_LT(loop.out.residual_force.norm(), 0.05 * loop.out.load_force.norm());
+  // Stale data: held, not integrated.
+  const Eigen::Vector3d before = loop.out.load_force;
+  const Eigen::Vector3d integral_before = before - 500 * err;
+  EXPECT_EQ(stepWith([&](auto& in) {
+              low(in);
+              in.sensor_time = in.time - 1.0;
+            }),
+            Status::kStaleInput);
+  loop.in.sensor_time = kNaN;  // unstamped again
+  EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  EXPECT_LT((loop.out.load_force - (integral_before + (2e4 * loop.dt + 500) * err)).norm(), 1e-9);
+  // Bounded, with the integral (no wind-up): back on target it is the integral alone.
+  for (int k = 0; k < 300; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  EXPECT_NEAR(loop.out.load_force.norm(), 3.0, 1e-9);
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_NEAR(loop.out.load_force.norm(), 3.0, 1e-6);
+  const auto up = [&](auto& in) { in.object_pose.translation += e; };
+  for (int k = 0; k < 150; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(up)));  // unwinds at 20 N/s
+  EXPECT_LT(loop.out.load_force.norm(), 0.5 + 1e-9);
+  EXPECT_LT(loop.out.load_force.z(), 0.0);
+  // The grasp lost: forgotten.
+  EXPECT_EQ(stepWith([](auto& in) {
+              for (auto& c : in.contact) c.valid = false;
+            }),
+            Status::kNoGrasp);
+  EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_LT(loop.out.load_force.norm(), 500 * 1e-5) << "the integral starts from zero";
+  // Nonsense gains: no compensation, and no NaN.
+  lc.integral_gain = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero());
+  lc.integral_gain = 2e4;
+  lc.max_force = -1;
+  EXPECT_TRUE(inhand::isUsable(stepWith(low)));
+  EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero());
 }
 
 // Slip: the object's material point at a contact moving over the fingertip's,

@@ -104,6 +104,7 @@ void run(ByteReader& in, bool general_planner) {
 
   typename Controller::Config config(model);
   if (general_planner) config.planner.type = inhand::ForcePlannerType::kGeneral;
+  config.load.enabled = general_planner;  // load compensation: the planner's resultant from fuzzed poses
   Controller controller(model, config);
   typename Controller::Input input(model);
   typename Controller::Output output(model);
@@ -213,6 +214,8 @@ void run(ByteReader& in, bool general_planner) {
         fail("finger IK report not finite", f);
     }
     if (!inhand::allFinite(output.residual_force)) fail("residual force not finite", 0);
+    if (!inhand::allFinite(output.load_force) || output.load_force.norm() > config.load.max_force * Scalar(1.0001))
+      fail("load compensation force not finite or above its bound", 0);
     // The status names what was wrong with the input (most severe first).
     if (status == inhand::Status::kOk) {
       if (!q_finite) fail("kOk with non-finite joint angles", 0);

@@ -70,6 +70,8 @@ void controllerAllocations(bool coupled) {
   SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
   Controller::Config config(model);
   config.ik.use_couplings = coupled;
+  config.grip.enabled = true;  // the extensions' paths too
+  config.load.enabled = true;
   Controller controller(model, config);
   std::vector<Controller::Input> inputs;
   Controller::Output out(model);

@@ -1,7 +1,8 @@
 // A quasi-static grasp without a physics engine, for closed-loop tests of the
 // controller: ideal joint servos (the hand is where it was commanded), and each
 // fingertip contact a 3-D linear spring between a point fixed on the distal link
-// and a point fixed on a free rigid object. Every cycle the object pose is
+// and a point fixed on a free rigid object (its stiffness across the normal
+// may be lower than along it). Every cycle the object pose is
 // solved for static equilibrium (springs + gravity) by Newton's method.
 #pragma once
 
@@ -23,7 +24,11 @@ struct SpringGrasp {
   std::vector<Eigen::Vector3d> obj_local;  // attachment point in the object frame
   std::vector<Eigen::Vector3d> n_local;    // contact normal (finger into object), object frame
   inhand::Pose<double> object;
-  double stiffness = 500.0;                // N/m per contact
+  double stiffness = 500.0;                // N/m per contact, along the normal
+  /// Tangential stiffness as a fraction of `stiffness` (1: an isotropic
+  /// spring; small: the contact carries little across its normal, like
+  /// friction about to slide).
+  double tangential_ratio = 1.0;
   double mass = 0.05;                      // kg
   Eigen::Vector3d gravity{0, 0, -9.81};
 
@@ -54,7 +59,9 @@ struct SpringGrasp {
 
   Eigen::Vector3d tipPoint(std::size_t k) const { return data.finger[std::size_t(fingers[k])].link.back().act(tip_local[k]); }
   Eigen::Vector3d springForce(std::size_t k, const inhand::Pose<double>& x) const {  // on the object
-    return stiffness * (tipPoint(k) - x.act(obj_local[k]));
+    const Eigen::Vector3d d = tipPoint(k) - x.act(obj_local[k]);
+    const Eigen::Vector3d n = x.rotation * n_local[k];
+    return stiffness * (tangential_ratio * d + (1 - tangential_ratio) * n * n.dot(d));
   }
   Eigen::Matrix<double, 6, 1> residual(const inhand::Pose<double>& x) const {
     Eigen::Matrix<double, 6, 1> r;

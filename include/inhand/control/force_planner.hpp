@@ -1,7 +1,8 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// Online force balancers: target normal-force magnitudes f_i^t along the
-/// contact normals n_i with a zero resultant sum_i f_i^t n_i = 0.
+/// contact normals n_i with a zero resultant sum_i f_i^t n_i = 0, or with a
+/// given resultant r (a load to carry, ForcePlan::resultant).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -57,7 +58,12 @@ struct ForcePlan {
   FixedOrDynamicArray<Scalar, MaxContacts> desired{};           ///< Desired grip force [N].
   FixedOrDynamicArray<Scalar, MaxContacts> target{};            ///< Output: target force [N] (0 if inactive).
   Vector3<Scalar> reference_point = Vector3<Scalar>::Zero();    ///< Moment reference (object origin).
-  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();     ///< Output: sum f_i^t n_i [N].
+  /// The resultant sum f_i^t n_i the targets should have [N]: zero (default)
+  /// for a pure squeeze; a force r pushes the object along r (e.g. -m g to
+  /// carry its weight on the normal forces instead of on friction alone).
+  /// Non-finite: rejected (kInvalidParameter, the targets are the desired forces).
+  Vector3<Scalar> resultant = Vector3<Scalar>::Zero();
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();     ///< Output: sum f_i^t n_i - resultant [N].
   Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();    ///< Output: sum (c_i - p) x f_i^t n_i [N m].
 
   /// Sized for @p n contacts (only needed for a run-time count).
@@ -151,7 +157,7 @@ void boxQp(const BoundedMatrix<Scalar, Max, Max>& h, const BoundedVector<Scalar,
 /// MaxContacts, never throws.
 /// @return kOk; kInactive when fewer than two contacts are active (targets =
 ///         the desired forces, clamped); kInvalidParameter for options out of
-///         domain or an opposing finger without contact (kOpposing), with the
+///         domain, a non-finite resultant, or an opposing finger without contact (kOpposing), with the
 ///         targets then equal to the clamped desired forces.
 template <typename Scalar, int MaxContacts>
 Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<Scalar, MaxContacts>& plan) {
@@ -166,8 +172,10 @@ Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<S
     plan.target[iu] = plan.active[iu] ? clamp(plan.desired[iu], lower(i), options.max_force) : Scalar(0);
     active += plan.active[iu] ? 1 : 0;
   }
+  const bool resultant_ok = allFinite(plan.resultant);
+  const Vector3<Scalar> r = resultant_ok ? Vector3<Scalar>(plan.resultant) : Vector3<Scalar>::Zero();
   const auto finish = [&](Status s) {
-    plan.residual_force.setZero();
+    plan.residual_force = resultant_ok ? Vector3<Scalar>(-plan.resultant) : Vector3<Scalar>::Zero();
     plan.residual_moment.setZero();
     for (int i = 0; i < n; ++i) {
       const auto iu = std::size_t(i);
@@ -183,21 +191,21 @@ Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<S
                           isFinite(options.max_force) && options.max_force >= options.min_force &&
                           isFinite(options.balance_weight) && options.balance_weight > Scalar(0) &&
                           isFinite(options.moment_length) && options.moment_length > Scalar(0);
-  if (!options_ok) return finish(Status::kInvalidParameter);
+  if (!options_ok || !resultant_ok) return finish(Status::kInvalidParameter);
   if (active < 2) return finish(Status::kInactive);
 
   if (options.type == ForcePlannerType::kOpposing) {
     const int o = options.opposing_finger;
     if (o < 0 || o >= n || !plan.active[std::size_t(o)]) return finish(Status::kInvalidParameter);
     const Vector3<Scalar>& no = plan.normal[std::size_t(o)];
-    Scalar sum = Scalar(0);
+    Scalar sum = r.dot(no);
     for (int i = 0; i < n; ++i)
       if (i != o && plan.active[std::size_t(i)]) sum -= plan.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
     plan.target[std::size_t(o)] = clamp(sum, lower(o), options.max_force);
     return finish(Status::kOk);
   }
 
-  // General: min ||f - f_d||^2 + rho ||A f||^2, lower <= f <= max, over the active contacts;
+  // General: min ||f - f_d||^2 + rho ||A f - r||^2, lower <= f <= max, over the active contacts;
   // A = [n_1 ... n_k] (3 x k), or with moments [n_i ; (c_i - p) x n_i / L] (6 x k).
   constexpr int kMax = MaxContacts;
   int k = 0;
@@ -218,7 +226,7 @@ Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<S
   }
   BoundedMatrix<Scalar, kMax, kMax> h = options.balance_weight * (a.transpose() * a);
   h.diagonal().array() += Scalar(1);
-  c = -fd;
+  c = -fd - options.balance_weight * (a.template topRows<3>().transpose() * r);
   detail::boxQp<Scalar, kMax>(h, c, lo, hi, f);
   for (int j = 0; j < k; ++j) {
     const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];

@@ -71,6 +71,25 @@ struct GripAdaptationOptions {
   Scalar max_scale = Scalar(3);           ///< Largest scale of the desired forces, >= 1.
 };
 
+/// Load compensation (an extension of the paper's method, off by default):
+/// the planner's targets have a zero resultant, so an object's weight (unknown)
+/// must be carried by friction alone, and where gravity points along the grasp
+/// axis it cannot be: the object sinks onto the opposing finger, whose force
+/// the force loop holds at its target. With compensation the resultant of the
+/// targets is a PI law on the object's position error e (desired minus
+/// measured, in R): r = stiffness e + integral_gain * int e dt, norm at most
+/// `max_force` (the integral too: no wind-up). The integral learns the load
+/// (weight, a push) without a model; it runs only while the object is grasped
+/// and its pose valid, holds on a hold() (stale data), and resets with the
+/// grasp (fewer than two contacts) and reset().
+template <typename Scalar>
+struct LoadCompensationOptions {
+  bool enabled = false;                       ///< Off: a zero resultant (the paper).
+  Scalar stiffness = Scalar(100);             ///< P gain [N/m], >= 0.
+  Scalar integral_gain = Scalar(1000);        ///< I gain [N/(m s)], >= 0.
+  Scalar max_force = Scalar(5);               ///< Largest resultant [N], >= 0.
+};
+
 /// One contact measurement (tactile sensor + estimation), all in R.
 template <typename Scalar>
 struct ContactMeasurement {
@@ -99,6 +118,7 @@ struct ControllerConfig {
   HandIkParameters<Scalar, Fingers, MaxJoints> ik;  ///< WDLS options and weights.
   StateMonitorOptions<Scalar> monitor;     ///< Monitor thresholds.
   GripAdaptationOptions<Scalar> grip;      ///< Grip adaptation (off by default).
+  LoadCompensationOptions<Scalar> load;    ///< Load compensation (off by default).
   Scalar max_contact_force = Scalar(50);   ///< Measured forces above this are rejected as absurd [N].
   /// Contact points farther than this from their finger's tip frame are
   /// rejected as absurd (kInvalidContact) [m].
@@ -175,7 +195,9 @@ struct ControllerOutput {
   TrajectorySample<Scalar> desired;     ///< Desired object pose/twist used (at t + dt).
   PoseError<Scalar> object_error;       ///< Desired minus measured object pose.
   ObjectStep<Scalar> object_step;       ///< The (clipped) correction requested this cycle.
-  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n [N].
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n minus load_force [N].
+  /// The resultant asked of the planner (LoadCompensationOptions; 0 when off) [N].
+  Vector3<Scalar> load_force = Vector3<Scalar>::Zero();
   int active_contacts = 0;              ///< Fingers in contact and controlled.
   Scalar grip_scale = Scalar(1);        ///< Factor on the desired forces (grip adaptation; 1 when off).
   Status status = Status::kOk;          ///< Most severe problem (same as step()'s return).
@@ -224,6 +246,7 @@ class HierarchicalController {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     grip_scale_ = Scalar(1);
+    load_integral_.setZero();
     for (auto& s : slip_) s = SlipState();
     slip_object_ok_ = false;
     initialized_ = false;
@@ -363,6 +386,7 @@ class HierarchicalController {
     if (active < 2) {
       out.flags |= kFlagNoGrasp;
       for (auto& s : state_) s.reset();
+      load_integral_.setZero();
       return hold(in, out, Status::kNoGrasp, false);
     }
 
@@ -393,6 +417,9 @@ class HierarchicalController {
     }
     out.grip_scale = grip.enabled ? grip_scale_ : Scalar(1);
 
+    // Load compensation: a PI law on the position error sets the resultant.
+    out.load_force = updateLoad(pose_ok && has_trajectory_, out.object_error.translation, dt);
+
     // Force planner.
     for (int f = 0; f < nf; ++f) {
       const auto fu = std::size_t(f);
@@ -402,6 +429,7 @@ class HierarchicalController {
       plan_.desired[fu] = config_.desired_force[fu] * out.grip_scale;
     }
     plan_.reference_point = pose_ok ? Vector3<Scalar>(pose.translation) : centroid;
+    plan_.resultant = out.load_force;
     if (isFailure(planContactForces(config_.planner, plan_))) out.flags |= kFlagForcePlanner;
     out.residual_force = plan_.residual_force;
 
@@ -517,6 +545,26 @@ class HierarchicalController {
     return slipping;
   }
 
+  /// The load compensation's resultant for this cycle (and its integral).
+  Vector3<Scalar> updateLoad(bool feedback, const Vector3<Scalar>& error, Scalar dt) {
+    const LoadCompensationOptions<Scalar>& lc = config_.load;
+    const bool options_ok = isFinite(lc.stiffness) && lc.stiffness >= Scalar(0) && isFinite(lc.integral_gain) &&
+                            lc.integral_gain >= Scalar(0) && isFinite(lc.max_force) && lc.max_force >= Scalar(0);
+    if (!lc.enabled || !options_ok) {
+      load_integral_.setZero();
+      return Vector3<Scalar>::Zero();
+    }
+    const auto bounded = [&](Vector3<Scalar> v) {
+      const Scalar norm = v.norm();
+      if (!isFinite(norm)) return Vector3<Scalar>(Vector3<Scalar>::Zero());
+      if (norm > lc.max_force) v *= lc.max_force / norm;
+      return v;
+    };
+    if (!feedback || !allFinite(error)) return bounded(load_integral_);
+    load_integral_ = bounded(load_integral_ + (lc.integral_gain * dt) * error);
+    return bounded(lc.stiffness * error + load_integral_);
+  }
+
   /// Safe output: keep the previous command (clamped into the limits); zero velocities.
   Status hold(const Input& in, Output& out, Status s, bool size_error) {
     const int nq = model_.nq();
@@ -536,6 +584,7 @@ class HierarchicalController {
       fo.active = s == Status::kNoGrasp ? active : false;
     }
     out.residual_force.setZero();
+    out.load_force.setZero();
     out.grip_scale = config_.grip.enabled ? grip_scale_ : Scalar(1);
     out.status = s;
     return s;
@@ -558,6 +607,7 @@ class HierarchicalController {
   Trajectory trajectory_;
   Scalar last_time_ = Scalar(0);
   Scalar grip_scale_ = Scalar(1);
+  Vector3<Scalar> load_integral_ = Vector3<Scalar>::Zero();
   bool initialized_ = false;
   bool has_trajectory_ = false;
   bool has_start_command_ = false;
