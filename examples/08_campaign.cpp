@@ -55,6 +55,8 @@ void usage(std::FILE* out) {
       "  --cold-start      every trial with 07_paper_experiment --cold-start (the hand-over before the fix)\n"
       "  --grip F          every trial with 07_paper_experiment --grip F (desired force per finger [N],\n"
       "                    default 1)\n"
+      "  --demo-args 'A B'  more 07_paper_experiment options for every trial, e.g. '--load-comp'\n"
+      "                    (checked by the demo's parser first; the draws do not change)\n"
       "  --help\n"
       "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
       "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
@@ -98,6 +100,7 @@ struct Options {
   bool grip_adapt = false;  // --grip-adapt for every trial
   bool cold_start = false;  // --cold-start for every trial
   std::string grip;         // --grip F for every trial (empty: the demo's default)
+  std::vector<std::string> demo_args;  // --demo-args: appended to every trial's command line
 };
 
 /// One trial: what was drawn, and the command line that runs it.
@@ -166,6 +169,7 @@ Trial draw(const Options& o, int index) {
   if (o.grip_adapt) a.push_back("--grip-adapt");
   if (o.cold_start) a.push_back("--cold-start");
   if (!o.grip.empty()) add("--grip", o.grip);
+  a.insert(a.end(), o.demo_args.begin(), o.demo_args.end());
   if (t.fault == "stale") {
     const int k[] = {5, 20, 50};
     t.stale_cycles = k[std::size_t(u01(rng) * 3) % 3];
@@ -344,6 +348,18 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     const long n = std::strtol(v.c_str(), &end, 10);
     const bool is_int = end != v.c_str() && *end == '\0';
+    if (arg == "--demo-args") {
+      std::stringstream ss(v);
+      std::string word;
+      o.demo_args.clear();
+      while (ss >> word) o.demo_args.push_back(word);
+      inhand_sim::ExperimentConfig probe;
+      const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, &probe);
+      const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
+      if (!parsed.ok || parsed.help || own)
+        return fail("--demo-args: " + (parsed.ok ? std::string("--help and --out are the campaign's") : parsed.error));
+      continue;
+    }
     if (arg == "--grip") {
       const double g = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(g > 0 && g <= 20)) return fail("--grip needs a force in (0, 20] N");
@@ -475,7 +491,11 @@ int main(int argc, char** argv) {
   const auto pct = [](int a, int b) { return b ? fmt(100.0 * a / b, "%.1f") + " %" : std::string("—"); };
   md << "# Campaign: " << o.trials << " trials, seed " << o.seed << ", first " << o.first << "\n\n";
   md << "Command: `08_campaign";
-  for (int i = 1; i < argc; ++i) md << " " << argv[i];
+  for (int i = 1; i < argc; ++i) {  // quoted where a shell would split or glob it
+    const std::string a = argv[i];
+    const bool plain = !a.empty() && a.find_first_of(" \t'\";*?$&|<>()") == std::string::npos;
+    md << " " << (plain ? a : "'" + a + "'");
+  }
   md << "`\n\n";
   md << "- success: " << ok << " / " << rows.size() << " (" << pct(ok, int(rows.size())) << ")\n";
   md << "- crashes: " << crashes << "; trials with a non-finite or out-of-limit command: " << bad << "\n";

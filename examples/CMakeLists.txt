@@ -76,6 +76,10 @@ if(INHAND_BUILD_TESTS)
            COMMAND bash -c "$<TARGET_FILE:07_paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
   set_tests_properties(example.07_paper_experiment_hold_and_plots PROPERTIES LABELS example)
   set_tests_properties(example.07_paper_experiment_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+  add_test(NAME example.07_paper_experiment_bad_servo COMMAND 07_paper_experiment --servo 0,0.03)
+  add_test(NAME example.07_paper_experiment_bad_load_gains COMMAND 07_paper_experiment --load-gains 500,-1,10)
+  set_tests_properties(example.07_paper_experiment_bad_servo example.07_paper_experiment_bad_load_gains
+    PROPERTIES LABELS example WILL_FAIL TRUE)
   # --visualize without a display: the run goes on and says why nothing is shown.
   add_test(NAME example.07_visualize_without_display
            COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:07_paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")
@@ -105,5 +109,10 @@ if(INHAND_BUILD_TESTS)
   set_tests_properties(example.08_campaign_regression PROPERTIES LABELS "example;sim" TIMEOUT 300)
   add_test(NAME example.08_campaign_bad_argument COMMAND 08_campaign --faults meteor)
   set_tests_properties(example.08_campaign_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+  # --demo-args goes through the demo's parser before any trial runs.
+  add_test(NAME example.08_campaign_bad_demo_args COMMAND 08_campaign --demo-args "--grip -1")
+  add_test(NAME example.08_campaign_demo_args_out COMMAND 08_campaign --demo-args "--out elsewhere")
+  set_tests_properties(example.08_campaign_bad_demo_args example.08_campaign_demo_args_out
+    PROPERTIES LABELS example WILL_FAIL TRUE)
 endif()
 

@@ -63,14 +63,20 @@ void printExperimentUsage(std::FILE* out) {
       "  --planner NAME       general | paper (default general)\n"
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
       "                       (default 100; the library's default 1e4 balances almost exactly)\n"
+      "  --balance-moment     general planner: balance the moment of the normal forces about the object too\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
       "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
       "                       (an extension of the paper's method)\n"
+      "  --load-comp          load compensation: the planned forces push the object back toward its target\n"
+      "                       (a PI law on its position error; carries an unknown weight on the normal forces)\n"
+      "  --load-gains KP,KI,MAX  its gains [N/m, N/(m s), N] (default 100,1000,5; implies --load-comp)\n"
       "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
       "                       coordinates\n"
       "  --period T           control period [s] (default 0.001)\n"
+      "  --servo KP,KD        the simulated hand's joint servos: stiffness [N m/rad], damping [N m s/rad]\n"
+      "                       (default 2,0.03)\n"
       "faults (times from the start of phase 2):\n"
       "  --offset X,Y,Z,RX,RY,RZ  object offset from the planned grasp pose, reference frame [m, rad]\n"
       "  --stale T,K          at T [s] the controller gets the same (stale, stamped) measurement for K cycles\n"
@@ -108,6 +114,14 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--grip-adapt") {
       config->grip_adaptation = true;
+      continue;
+    }
+    if (arg == "--balance-moment") {
+      config->balance_moment = true;
+      continue;
+    }
+    if (arg == "--load-comp") {
+      config->load.enabled = true;
       continue;
     }
     if (arg == "--tactile") {
@@ -213,6 +227,17 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       config->paper_planner = value == "paper";
     } else if (arg == "--balance-weight") {
       if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
+    } else if (arg == "--load-gains") {
+      if (!numbers(value, &v, 3) || v[0] < 0 || v[1] < 0 || v[2] < 0)
+        return fail("--load-gains needs KP,KI,MAX, all >= 0");
+      config->load.enabled = true;
+      config->load.stiffness = v[0];
+      config->load.integral_gain = v[1];
+      config->load.max_force = v[2];
+    } else if (arg == "--servo") {
+      if (!numbers(value, &v, 2) || !(v[0] > 0) || v[1] < 0) return fail("--servo needs KP,KD with KP > 0, KD >= 0");
+      config->sim.servo.kp = v[0];
+      config->sim.servo.kd = v[1];
     } else if (arg == "--period") {
       if (!is_number || !(x >= 1e-4 && x <= 0.02)) return fail("--period needs a number in [0.0001, 0.02] s");
       config->period = x;

@@ -117,6 +117,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     for (const char* c : {"des_x", "des_y", "des_z", "des_rx", "des_ry", "des_rz", "status"}) extra.push_back(c);
     for (int f = 0; f < model.numFingers(); ++f) extra.push_back("f" + std::to_string(f) + "_slip");
     extra.push_back("grip_scale");
+    for (const char* c : {"load_x", "load_y", "load_z"}) extra.push_back(c);
     log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq(), extra);
     if (!log->ok()) {
       result.message = "cannot write " + config.csv_path;
@@ -142,8 +143,10 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.balance_weight;
+  cc.planner.balance_moment = config.balance_moment;
   cc.ik.use_couplings = config.coupled;
   cc.grip.enabled = config.grip_adaptation;
+  cc.load = config.load;
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
   if (!config.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
@@ -245,6 +248,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
       c.extra.push_back(double(int(s)));
       for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].slip_speed);
       c.extra.push_back(out.grip_scale);
+      for (int k = 0; k < 3; ++k) c.extra.push_back(out.load_force[k]);
     }
     int contacts = 0;
     for (const auto& t : c.truth) contacts += t.in_contact ? 1 : 0;
@@ -341,8 +345,13 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << "},\n";
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"balance_weight\": " << config.balance_weight << ",\n";
+  o << "  \"balance_moment\": " << (config.balance_moment ? "true" : "false") << ",\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
+  o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")
+    << ", \"stiffness\": " << config.load.stiffness << ", \"integral_gain\": " << config.load.integral_gain
+    << ", \"max_force\": " << config.load.max_force << "},\n";
+  o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
   const FaultParams& f = config.faults;
   o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
     << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "inhand/control/hierarchical_controller.hpp"
 #include "inhand_sim/grasp.hpp"
 
 namespace inhand_sim {
@@ -80,6 +81,9 @@ struct ExperimentConfig {
   /// the library's 1e4: exact balance of measured (quantised, noisy) normals
   /// turns their errors into large force swings (docs/results.md).
   double balance_weight = 100;
+  /// General planner: also balance the moment of the normal forces about the
+  /// object's origin (inhand::ForcePlannerOptions::balance_moment).
+  bool balance_moment = false;
   /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
@@ -87,6 +91,9 @@ struct ExperimentConfig {
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
   /// desired forces while a contact slips or the object is more than 2 mm off its target.
   bool grip_adaptation = false;
+  /// Load compensation (inhand::LoadCompensationOptions; off by default): the
+  /// planner's resultant from a PI law on the object's position error.
+  inhand::LoadCompensationOptions<double> load;
   /// Start the controller from the measured joint angles instead of the
   /// squeeze's servo targets (HierarchicalController::setStartCommand): the
   /// behaviour before that call existed, which drops the grip's preload at
