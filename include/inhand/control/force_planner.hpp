@@ -175,7 +175,7 @@ Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<S
   const bool resultant_ok = allFinite(plan.resultant);
   const Vector3<Scalar> r = resultant_ok ? Vector3<Scalar>(plan.resultant) : Vector3<Scalar>::Zero();
   const auto finish = [&](Status s) {
-    plan.residual_force = resultant_ok ? Vector3<Scalar>(-plan.resultant) : Vector3<Scalar>::Zero();
+    plan.residual_force = -r;  // (zero for a rejected resultant)
     plan.residual_moment.setZero();
     for (int i = 0; i < n; ++i) {
       const auto iu = std::size_t(i);
