@@ -52,12 +52,18 @@ int main(int argc, char** argv) {
                 "imbalance %.2f\n",
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
                 std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
+  if (config.grasp_on_pose)
+    std::printf("grasp on the object's pose: %s\n",
+                r.grasp_moved ? ("carried " + std::to_string(int(100 * r.grasp_carried + 0.5)) + " % of the way").c_str()
+                              : ("not possible, planned postures used (" + r.moved_plan_message + ")").c_str());
   if (r.grasp.contact_time > 0) {
     std::printf("phase 0 (frozen): contact at %.3f s; forces", r.grasp.contact_time);
     for (int f : r.plan.fingers)
       std::printf(" %s %.2f/%.2f N", model.fingers[std::size_t(f)].name.c_str(), r.grasp.force[std::size_t(f)],
                   r.grasp.force_target[std::size_t(f)]);
-    std::printf("\n");
+    std::printf("\n                  imbalance of the contacts as they are %.2f; net normal force %.2f N "
+                "(friction carries it)\n",
+                r.grasp.imbalance, r.grasp.net_normal_force);
   }
   std::printf("\n%-10s %8s %10s %10s %12s %10s %10s %12s\n", "phase", "time[s]", "task rms", "task max", "off-axis max",
               "pos max", "angle max", "force rms[N]");

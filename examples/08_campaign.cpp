@@ -210,7 +210,7 @@ std::string quoted(const std::vector<std::string>& args) {
 const char* kHeader =
     "trial,seed,object,task,noise,tactile,dropouts,fault,success,reason,dropped,metric,bound,max_position_mm,"
     "max_angle_rad,stale_injected,stale_reported,hidden_contacts,contact_lost_flag,bad_outputs,worst_status,"
-    "wall_s,args";
+    "grasp_imbalance,net_normal_force,wall_s,args";
 
 /// Runs one trial (in a child process) and returns its CSV row.
 std::string runTrial(const Trial& t) {
@@ -260,7 +260,7 @@ std::string runTrial(const Trial& t) {
       << fmt(1e3 * max_pos) << "," << fmt(max_angle) << "," << r.stale_cycles_injected << ","
       << r.stale_cycles_reported << "," << r.hidden_contacts << ","
       << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status
-      << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
+      << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
   return row.str();
 }
 
@@ -291,7 +291,7 @@ Row parseRow(const Trial& t, const std::string& line) {
     }
   }
   c.push_back(cell);
-  if (c.size() < 23) {
+  if (c.size() < 25) {
     r.crashed = true;
     r.reason = "no result";
     return r;

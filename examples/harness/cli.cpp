@@ -64,6 +64,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
       "                       (default 100; the library's default 1e4 balances almost exactly)\n"
       "  --balance-moment     general planner: balance the moment of the normal forces about the object too\n"
+      "  --grasp-on-pose      the grasp is carried to the object's measured pose before the fingers close\n"
+      "                       (pose-aware grasp: an --offset no longer moves the contacts on the object)\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
@@ -114,6 +116,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--grip-adapt") {
       config->grip_adaptation = true;
+      continue;
+    }
+    if (arg == "--grasp-on-pose") {
+      config->grasp_on_pose = true;
       continue;
     }
     if (arg == "--balance-moment") {

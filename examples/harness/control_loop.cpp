@@ -13,7 +13,7 @@ CsvLog::CsvLog(const std::string& path, int fingers, int joints, const std::vect
   for (int f = 0; f < fingers; ++f) {
     std::fprintf(file_, ",f%d_valid,f%d_px,f%d_py,f%d_pz,f%d_nx,f%d_ny,f%d_nz,f%d_force", f, f, f, f, f, f, f, f);
     std::fprintf(file_, ",f%d_true_contact,f%d_true_px,f%d_true_py,f%d_true_pz,f%d_true_nx,f%d_true_ny,f%d_true_nz,"
-                        "f%d_true_force", f, f, f, f, f, f, f, f);
+                        "f%d_true_force,f%d_true_tangential", f, f, f, f, f, f, f, f, f);
   }
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q%d", j);
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q_target%d", j);
@@ -36,8 +36,8 @@ void CsvLog::write(const Cycle& c) {
     const ContactReading& t = c.truth[std::size_t(f)];
     std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g", int(m.valid), m.point.x(), m.point.y(), m.point.z(),
                  m.normal.x(), m.normal.y(), m.normal.z(), m.force);
-    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g", int(t.in_contact), t.point.x(), t.point.y(),
-                 t.point.z(), t.normal.x(), t.normal.y(), t.normal.z(), t.normal_force);
+    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g", int(t.in_contact), t.point.x(), t.point.y(),
+                 t.point.z(), t.normal.x(), t.normal.y(), t.normal.z(), t.normal_force, t.tangential_force.norm());
   }
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q[j]);
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q_target.size() > j ? c.q_target[j] : 0.0);

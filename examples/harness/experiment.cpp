@@ -126,7 +126,15 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   }
 
   // Phase 0: grasp the frozen object.
-  result.grasp = runGrasp(sim, loop, model, plan, config.grasp, log.get());
+  GraspPlan grasp_plan = plan;
+  if (config.grasp_on_pose) {  // the object's pose is measured: carry the grasp there
+    const GraspPlan moved = moveGraspPlan(model, plan, sim_config.object, plan_options);
+    result.grasp_moved = moved.ok;
+    result.moved_plan_message = moved.message;
+    result.grasp_carried = moved.ok ? moved.carried : 0.0;
+    if (moved.ok) grasp_plan = moved;
+  }
+  result.grasp = runGrasp(sim, loop, model, grasp_plan, config.grasp, log.get());
   if (result.grasp.contact_time == 0) {
     result.message = "grasp failed: " + result.grasp.message;
     return result;
@@ -372,6 +380,10 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", " << r.plan.reference(i, 2) << "]";
   o << "],\n";
   o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
+  o << "  \"grasp_on_pose\": {\"enabled\": " << (config.grasp_on_pose ? "true" : "false")
+    << ", \"moved\": " << (r.grasp_moved ? "true" : "false") << ", \"carried\": " << r.grasp_carried << "},\n";
+  o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance
+    << ", \"net_normal_force\": " << r.grasp.net_normal_force << "},\n";
   o << "  \"phases\": [";
   for (std::size_t k = 0; k < r.phases.size(); ++k) {
     const PhaseMetrics& p = r.phases[k];

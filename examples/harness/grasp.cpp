@@ -168,6 +168,70 @@ void placeForGrasp(SimConfig& config, const GraspPlan& plan) {
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
 }
 
+GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectParams& object,
+                        const GraspPlanOptions& options) {
+  GraspPlan moved = plan;
+  moved.ok = false;
+  if (!plan.ok) {
+    moved.message = "no plan to move";
+    return moved;
+  }
+  // The rigid motion from the planned object pose to the actual one, as a
+  // rotation vector and the motion of the planned object centre.
+  const Eigen::Vector3d w = inhand::logSO3<double>(object.pose.rotation * plan.object_pose.rotation.transpose());
+  const Eigen::Vector3d shift = object.pose.translation - plan.object_pose.translation;
+  const int nf = model.numFingers();
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  Data data(model);
+  for (double s : {1.0, 0.75, 0.5, 0.25}) {
+    const Eigen::Matrix3d dr = inhand::expSO3<double>(Eigen::Vector3d(s * w));
+    const Eigen::Vector3d centre = plan.object_pose.translation + s * shift;
+    // The object where the grasp is carried to (for the clearance check).
+    ObjectParams there = object;
+    there.pose.rotation = dr * plan.object_pose.rotation;
+    there.pose.translation = centre;
+    std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
+    for (int f : plan.fingers) {
+      const std::size_t i = std::size_t(f);
+      moved.contact_point[i] = centre + dr * (plan.contact_point[i] - plan.object_pose.translation);
+      moved.contact_normal[i] = dr * plan.contact_normal[i];
+      const double rt = model.fingers[i].fingertip.radius;
+      tip[i] = moved.contact_point[i] + rt * moved.contact_normal[i];
+      pre[i] = moved.contact_point[i] + (rt + plan.approach) * moved.contact_normal[i];
+    }
+    Eigen::VectorXd q = plan.q_contact, qp = plan.q_pregrasp;
+    if (solveTips(model, data, tip, q, plan.coupled) > 3e-4 || solveTips(model, data, pre, qp, plan.coupled) > 3e-4) {
+      moved.message = "a fingertip cannot reach its contact on the moved object";
+      continue;
+    }
+    (void)inhand::forwardKinematics(model, data, q);
+    double clearance = linkClearance(model, data, there, options.link_radius);
+    (void)inhand::forwardKinematics(model, data, qp);
+    clearance = std::min(clearance, linkClearance(model, data, there, options.link_radius));
+    if (clearance < options.min_clearance) {
+      moved.message = "a link would touch the moved object";
+      continue;
+    }
+    double margin = 1;
+    for (int f : plan.fingers) {
+      const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
+      margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
+    }
+    moved.object_pose = there.pose;
+    moved.clearance = clearance;
+    moved.joint_margin = margin;
+    moved.q_contact = q;
+    moved.q_pregrasp = qp;
+    moved.carried = s;
+    moved.message.clear();
+    moved.ok = true;
+    return moved;
+  }
+  moved.contact_point = plan.contact_point;
+  moved.contact_normal = plan.contact_normal;
+  return moved;
+}
+
 Eigen::Matrix3d referenceRotation(double theta) {
   return inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), theta);
 }
@@ -422,6 +486,18 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     result.force[i] = contacts[i].in_contact ? contacts[i].normal_force : 0.0;
     all_ok = all_ok && contacts[i].in_contact && std::abs(result.force[i] - result.force_target[i]) < 0.2 * result.force_target[i];
   }
+  Eigen::Vector3d finger_sum = Eigen::Vector3d::Zero(), net = Eigen::Vector3d::Zero();
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    if (!contacts[i].in_contact) continue;
+    net += contacts[i].normal_force * contacts[i].normal;
+    if (i != th) finger_sum += contacts[i].normal;
+  }
+  if (contacts[th].in_contact) {
+    const Eigen::Vector3d& n_th = contacts[th].normal;
+    result.imbalance = (finger_sum - finger_sum.dot(n_th) * n_th).norm();
+  }
+  result.net_normal_force = net.norm();
   result.q_target = q_target;
   result.ok = all_ok;
   if (!all_ok) result.message = "grip force not reached within the squeeze time";

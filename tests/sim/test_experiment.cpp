@@ -212,4 +212,39 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
   EXPECT_LE(r.phases[1].rms_task, 1e-3);
 }
 
+// An object that is not where the grasp was planned (campaign 1's trial 55:
+// a 72 g ellipsoid 5.8 mm / 0.11 rad off): the fingers land elsewhere on it and
+// the thumb no longer opposes them (imbalance 1.41 against 0.44 planned), and
+// friction cannot carry that on top of the weight: it drops while being held.
+// The grasp carried to the object's pose (grasp_on_pose) touches it where the
+// plan did, and it is held.
+TEST(OffsetGrasp, CarryingTheGraspToTheObjectsPoseRestoresThePlannedOpposition) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
+  config.sim.object.semi_axes = Eigen::Vector3d(0.0168231, 0.0282952, 0.0301493);
+  config.sim.object.mass = 0.0717467;
+  config.sim.contact.static_friction = 0.972251;
+  config.sim.contact.dynamic_friction = 0.7778;
+  config.object_offset.translation = Eigen::Vector3d(-0.00370271, 0.00124103, -0.00437923);
+  config.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0387399, -0.0895466, 0.0519132));
+  config.task = inhand_sim::Task::kHold;
+  config.hold_time = 0.5;
+  const auto offset = inhand_sim::runExperiment(model, config);
+  EXPECT_FALSE(offset.grasp_moved);
+  EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
+  EXPECT_TRUE(offset.dropped);
+
+  config.grasp_on_pose = true;
+  const auto moved = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(moved.grasp_moved) << moved.moved_plan_message;
+  EXPECT_EQ(moved.grasp_carried, 1.0);
+  EXPECT_NEAR(moved.grasp.imbalance, moved.plan.imbalance, 0.05);
+  ASSERT_TRUE(moved.ok) << moved.message;
+  EXPECT_FALSE(moved.dropped);
+  ASSERT_EQ(moved.phases.size(), 2u);
+  EXPECT_LT(moved.phases[0].max_position, 1e-3);
+  EXPECT_LT(moved.phases[1].max_angle, 0.01);
+}
+
 }  // namespace

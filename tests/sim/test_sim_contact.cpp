@@ -137,9 +137,16 @@ TEST(ControlLoop, RunsWholePeriodsAppliesTargetsAndLogs) {
   EXPECT_EQ(h.rfind("time,phase,obj_x", 0), 0u);
   int commas = 0;
   for (char ch : h) commas += ch == ',';
-  EXPECT_EQ(commas + 1, 8 + 5 * 16 + 2 * model.nq());
+  EXPECT_EQ(commas + 1, 8 + 5 * 17 + 2 * model.nq());
+  EXPECT_NE(h.find(",f4_true_force,f4_true_tangential,"), std::string::npos);
   int lines = 0;
-  while (std::fgets(header, sizeof header, f)) ++lines;
+  char row[8192];
+  while (std::fgets(row, sizeof row, f)) {
+    int row_commas = 0;
+    for (const char* c = row; *c; ++c) row_commas += *c == ',';
+    EXPECT_EQ(row_commas, commas) << "row " << lines;
+    ++lines;
+  }
   std::fclose(f);
   EXPECT_EQ(lines, 100);
 }

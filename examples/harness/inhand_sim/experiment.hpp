@@ -84,6 +84,11 @@ struct ExperimentConfig {
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
   bool balance_moment = false;
+  /// The grasp is carried to the object's measured pose before the fingers
+  /// close (moveGraspPlan()): a pose-aware grasp, for which an offset no
+  /// longer changes where the fingertips touch the object (it falls back to
+  /// the planned postures when the moved grasp is out of reach).
+  bool grasp_on_pose = false;
   /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
@@ -124,6 +129,11 @@ struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.
   GraspPlan plan;
+  /// ExperimentConfig::grasp_on_pose: the plan was carried to the object's pose
+  /// (false: off, or out of reach — then `moved_plan_message` says why).
+  bool grasp_moved = false;
+  double grasp_carried = 0;  ///< GraspPlan::carried of the moved plan (0: not moved).
+  std::string moved_plan_message;
   GraspResult grasp;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
   bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.

@@ -56,6 +56,8 @@ struct GraspPlan {
   /// Planned for the coupled hand (GraspPlanOptions::coupled): runGrasp() then
   /// keeps its targets in the split ratio.
   bool coupled = false;
+  /// moveGraspPlan(): the fraction of the object's offset the plan was carried (0: as planned).
+  double carried = 0;
 };
 
 /// Options of planGrasp().
@@ -90,6 +92,20 @@ GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectPa
 /// (its magnitude kept) along the reference frame's -z.
 void placeForGrasp(SimConfig& config, const GraspPlan& plan);
 
+/// @p plan carried with the object to where it is (@p object's pose, e.g. the
+/// measured pose of an object that is not where the grasp was planned): the
+/// planned contact points and normals move rigidly with the object, the
+/// contact and pre-grasp postures are re-solved by the IK from the planned
+/// ones, and the links are checked for clearance again. The grasp then
+/// touches the object where it was planned to (its imbalance is the planned
+/// one). Where the whole motion is out of reach (the plans work near the
+/// joint limits), the largest of 3/4, 1/2 and 1/4 of it that is reachable is
+/// carried (GraspPlan::carried says which). ok = false, with the reason, when
+/// not even 1/4 is: a fingertip cannot reach its point or a link would hit
+/// the object.
+GraspPlan moveGraspPlan(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectParams& object,
+                        const GraspPlanOptions& options = GraspPlanOptions());
+
 /// Options of runGrasp().
 struct GraspOptions {
   double grip_force = 1.0;      ///< Desired normal force per finger [N] (the thumb balances the three).
@@ -109,6 +125,14 @@ struct GraspResult {
   std::vector<double> force;          ///< Final normal force per finger [N] (0 unused).
   std::vector<double> force_target;   ///< The squeeze loop's force per finger [N].
   Eigen::VectorXd q_target;           ///< Joint targets that hold this grip.
+  /// GraspPlan::imbalance of the contacts as they are (true normals at the end
+  /// of the squeeze): larger than planned when the object is not where the
+  /// grasp was planned (an offset) [per unit grip force].
+  double imbalance = 0;
+  /// |sum f_i n_i| of the true normal forces at the end of the squeeze [N]:
+  /// the net push of the normal forces, which friction must carry on top of
+  /// the weight once the object is released.
+  double net_normal_force = 0;
 };
 
 /// Phase 0 on a frozen object: sets the hand to the pre-grasp posture, closes
