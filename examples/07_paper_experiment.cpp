@@ -52,10 +52,14 @@ int main(int argc, char** argv) {
                 "imbalance %.2f\n",
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
                 std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
-  if (config.grasp_on_pose)
+  if (config.grasp_on_pose != inhand_sim::GraspOnPose::kOff) {
+    const std::string how = config.grasp_on_pose == inhand_sim::GraspOnPose::kReplan
+                                ? std::string("re-planned")
+                                : "carried " + std::to_string(int(100 * r.grasp_carried + 0.5)) + " % of the way";
     std::printf("grasp on the object's pose: %s\n",
-                r.grasp_moved ? ("carried " + std::to_string(int(100 * r.grasp_carried + 0.5)) + " % of the way").c_str()
+                r.grasp_moved ? (how + ", imbalance " + std::to_string(r.grasp_moved_imbalance).substr(0, 4)).c_str()
                               : ("not possible, planned postures used (" + r.moved_plan_message + ")").c_str());
+  }
   if (r.grasp.contact_time > 0) {
     std::printf("phase 0 (frozen): contact at %.3f s; forces", r.grasp.contact_time);
     for (int f : r.plan.fingers)

@@ -78,8 +78,9 @@ if(INHAND_BUILD_TESTS)
   set_tests_properties(example.07_paper_experiment_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
   add_test(NAME example.07_paper_experiment_bad_servo COMMAND 07_paper_experiment --servo 0,0.03)
   add_test(NAME example.07_paper_experiment_bad_load_gains COMMAND 07_paper_experiment --load-gains 500,-1,10)
+  add_test(NAME example.07_paper_experiment_bad_grasp_on_pose COMMAND 07_paper_experiment --grasp-on-pose again)
   set_tests_properties(example.07_paper_experiment_bad_servo example.07_paper_experiment_bad_load_gains
-    PROPERTIES LABELS example WILL_FAIL TRUE)
+    example.07_paper_experiment_bad_grasp_on_pose PROPERTIES LABELS example WILL_FAIL TRUE)
   # --visualize without a display: the run goes on and says why nothing is shown.
   add_test(NAME example.07_visualize_without_display
            COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:07_paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")

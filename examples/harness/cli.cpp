@@ -64,8 +64,9 @@ void printExperimentUsage(std::FILE* out) {
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
       "                       (default 100; the library's default 1e4 balances almost exactly)\n"
       "  --balance-moment     general planner: balance the moment of the normal forces about the object too\n"
-      "  --grasp-on-pose      the grasp is carried to the object's measured pose before the fingers close\n"
-      "                       (pose-aware grasp: an --offset no longer moves the contacts on the object)\n"
+      "  --grasp-on-pose M    a grasp for the object's measured pose before the fingers close (pose-aware,\n"
+      "                       against an --offset): carry (the plan moved with the object) or replan (a new\n"
+      "                       plan for the object where it is); default off, the plan as it is\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
@@ -116,10 +117,6 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--grip-adapt") {
       config->grip_adaptation = true;
-      continue;
-    }
-    if (arg == "--grasp-on-pose") {
-      config->grasp_on_pose = true;
       continue;
     }
     if (arg == "--balance-moment") {
@@ -231,6 +228,11 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     } else if (arg == "--planner") {
       if (value != "paper" && value != "general") return fail("--planner needs paper or general");
       config->paper_planner = value == "paper";
+    } else if (arg == "--grasp-on-pose") {
+      if (value == "carry") config->grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
+      else if (value == "replan") config->grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
+      else if (value == "off") config->grasp_on_pose = inhand_sim::GraspOnPose::kOff;
+      else return fail("--grasp-on-pose needs carry, replan or off");
     } else if (arg == "--balance-weight") {
       if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
     } else if (arg == "--load-gains") {

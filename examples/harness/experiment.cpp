@@ -127,11 +127,14 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
 
   // Phase 0: grasp the frozen object.
   GraspPlan grasp_plan = plan;
-  if (config.grasp_on_pose) {  // the object's pose is measured: carry the grasp there
-    const GraspPlan moved = moveGraspPlan(model, plan, sim_config.object, plan_options);
+  if (config.grasp_on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
+    const GraspPlan moved = config.grasp_on_pose == GraspOnPose::kCarry
+                                ? moveGraspPlan(model, plan, sim_config.object, plan_options)
+                                : replanGrasp(model, plan, sim_config.object, plan_options);
     result.grasp_moved = moved.ok;
     result.moved_plan_message = moved.message;
     result.grasp_carried = moved.ok ? moved.carried : 0.0;
+    result.grasp_moved_imbalance = moved.ok ? moved.imbalance : 0.0;
     if (moved.ok) grasp_plan = moved;
   }
   result.grasp = runGrasp(sim, loop, model, grasp_plan, config.grasp, log.get());
@@ -380,8 +383,11 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", " << r.plan.reference(i, 2) << "]";
   o << "],\n";
   o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
-  o << "  \"grasp_on_pose\": {\"enabled\": " << (config.grasp_on_pose ? "true" : "false")
-    << ", \"moved\": " << (r.grasp_moved ? "true" : "false") << ", \"carried\": " << r.grasp_carried << "},\n";
+  o << "  \"grasp_on_pose\": {\"mode\": \""
+    << (config.grasp_on_pose == GraspOnPose::kCarry    ? "carry"
+        : config.grasp_on_pose == GraspOnPose::kReplan ? "replan"
+                                                       : "off")
+    << "\", \"moved\": " << (r.grasp_moved ? "true" : "false") << ", \"carried\": " << r.grasp_carried << "},\n";
   o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance
     << ", \"net_normal_force\": " << r.grasp.net_normal_force << "},\n";
   o << "  \"phases\": [";

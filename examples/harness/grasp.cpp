@@ -244,7 +244,13 @@ double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& p
   return d;
 }
 
-GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const GraspPlanOptions& options) {
+namespace {
+
+/// planGrasp() and replanGrasp(): with @p around the object stays where
+/// object_in.pose puts it, in around's reference frame, and only the contacts
+/// are searched (the IK starting from around's postures).
+GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const GraspPlanOptions& options,
+                        const GraspPlan* around) {
   ObjectParams object = object_in;
   // The object's own axes in the reference frame: its z (the cylinder's axis,
   // the box's 21 cm edge) along x_r, its y across the grasp (y_r).
@@ -260,6 +266,7 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
   for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
     q0.segment(model.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
   q0.segment(model.fingerOffset(inhand::kShadowTH), 5) << 0.3, 1.0, 0.0, 0.3, 0.4;
+  if (around) q0 = around->q_contact;
   const inhand::Actuation<double, 5, 5> actuation(model);
   if (options.coupled) {  // J1 = J2 from the start: the actuated IK keeps it
     inhand::Actuation<double, 5, 5>::JointVector v = q0;
@@ -271,33 +278,52 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
   for (int f = 0; f < nf; ++f) knuckle_x[std::size_t(f)] = data.finger[std::size_t(f)].link[0].translation.x();
 
   // One candidate: object centre height cz, gap to the palm, grasp angle
-  // theta of the normals in the y-z plane, finger spread, thumb shift along x.
+  // theta of the normals in the y-z plane, finger spread, thumb shift along x;
+  // the rays to the fingers' contacts start ray_dz along z_r from the centre,
+  // the thumb's thumb_dz (a fixed object: cz, gap and theta are those of
+  // `around`, and these shifts find where its normals oppose).
   struct Params {
-    double cz, gap, theta, spread, thumb_dx;
+    double cz, gap, theta, spread, thumb_dx, ray_dz, thumb_dz;
   };
   const auto evaluate = [&](const Params& k, GraspPlan& plan) -> double {
     plan = GraspPlan();
-    plan.reference = referenceRotation(k.theta);
-    plan.object_pose.rotation = plan.reference * r_object;
-    const double ext_y = extentAlongY(object, plan.object_pose.rotation);
-    plan.object_pose.translation =
-        Eigen::Vector3d(knuckle_x[inhand::kShadowMF], options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+    if (around) {
+      plan.reference = around->reference;
+      plan.object_pose = object_in.pose;
+    } else {
+      plan.reference = referenceRotation(k.theta);
+      plan.object_pose.rotation = plan.reference * r_object;
+      const double ext_y = extentAlongY(object, plan.object_pose.rotation);
+      plan.object_pose.translation = Eigen::Vector3d(
+          knuckle_x[inhand::kShadowMF], options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+    }
     ObjectParams placed = object;
     placed.pose = plan.object_pose;
     const Eigen::Vector3d c = plan.object_pose.translation;
-    const Eigen::Vector3d d = plan.reference.col(1);  // from the object toward the fingers
+    // The rays to the contacts: along +-y_r of the reference from points on the
+    // object's x_r line — or, for a fixed object, of the reference carried with
+    // the object from around's pose to where it is (zero shifts and around's
+    // spread then give around's contacts carried along: moveGraspPlan()).
+    const Eigen::Matrix3d rays =
+        around ? Eigen::Matrix3d(object_in.pose.rotation * around->object_pose.rotation.transpose() * around->reference)
+               : plan.reference;
+    const Eigen::Vector3d d = rays.col(1);  // from the object toward the fingers
+    const double base_x = around ? around->object_pose.translation.x() : c.x();
     plan.fingers.assign(std::begin(kGraspFingers), std::end(kGraspFingers));
     plan.contact_point.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     plan.contact_normal.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
     double mean_x = 0;
     for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
-      mean_x += (c.x() + k.spread * (knuckle_x[std::size_t(f)] - c.x())) / 3;
+      mean_x += (base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x)) / 3;
     for (int f : kGraspFingers) {
       const bool thumb = f == inhand::kShadowTH;
-      const double x = thumb ? mean_x + k.thumb_dx : c.x() + k.spread * (knuckle_x[std::size_t(f)] - c.x());
+      const double x = thumb ? mean_x + k.thumb_dx : base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x);
+      const Eigen::Vector3d start =
+          around ? Eigen::Vector3d(c + (x - base_x) * rays.col(0) + (thumb ? k.thumb_dz : k.ray_dz) * rays.col(2))
+                 : Eigen::Vector3d(x, c.y(), c.z());
       Eigen::Vector3d p, n;
-      if (!surfacePoint(placed, Eigen::Vector3d(x, c.y(), c.z()), thumb ? Eigen::Vector3d(-d) : d, &p, &n)) return kReject;
+      if (!surfacePoint(placed, start, thumb ? Eigen::Vector3d(-d) : d, &p, &n)) return kReject;
       const double rt = model.fingers[std::size_t(f)].fingertip.radius;
       plan.contact_point[std::size_t(f)] = p;
       plan.contact_normal[std::size_t(f)] = n;
@@ -378,12 +404,25 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
       best_k = k;
     }
   };
+  if (around) {  // the object is where it is: only the contacts move
+    const double theta = std::atan2(around->reference(2, 1), around->reference(1, 1));
+    for (double spread : {1.0, 0.8, 0.6})
+      for (double thumb_dx : {-0.005, 0.0, 0.005, 0.01})
+        for (double ray_dz = -0.006; ray_dz <= 0.00601; ray_dz += 0.002)
+          for (double thumb_dz = -0.006; thumb_dz <= 0.00601; thumb_dz += 0.002)
+            consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz});
+    if (!best.ok) {
+      best = GraspPlan();
+      best.message = "no posture of the thumb and three fingers reaches the object where it is with its links clear";
+    }
+    return best;
+  }
   // Coarse grid, then a finer one around the best.
   for (double spread : {1.0, 0.6})
     for (double thumb_dx : {0.0, 0.005, 0.01})
       for (double cz = 0.06; cz <= 0.1501; cz += 0.015)
         for (double gap = 0.002; gap <= 0.0301; gap += 0.007)
-          for (double theta = -0.8; theta <= 1.4001; theta += 0.2) consider({cz, gap, theta, spread, thumb_dx});
+          for (double theta = -0.8; theta <= 1.4001; theta += 0.2) consider({cz, gap, theta, spread, thumb_dx, 0, 0});
   if (!best.ok) {
     best = GraspPlan();
     best.message = "no posture of the thumb and three fingers reaches the object with its links clear";
@@ -393,8 +432,28 @@ GraspPlan planGrasp(const Model& model, const ObjectParams& object_in, const Gra
   for (double dz = -0.0075; dz <= 0.00751; dz += 0.0025)
     for (double dg = -0.0035; dg <= 0.00351; dg += 0.00175)
       for (double dt = -0.1; dt <= 0.1001; dt += 0.05)
-        if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx});
+        if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx, 0, 0});
   return best;
+}
+
+}  // namespace
+
+GraspPlan planGrasp(const Model& model, const ObjectParams& object, const GraspPlanOptions& options) {
+  return planGraspImpl(model, object, options, nullptr);
+}
+
+GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectParams& object,
+                      const GraspPlanOptions& options) {
+  if (!plan.ok) {
+    GraspPlan none;
+    none.message = "no plan to start from";
+    return none;
+  }
+  // The object is already grasped there, so what the plan is for is its
+  // opposition: every bit of imbalance counts (planGrasp() lets 0.5 pass).
+  GraspPlanOptions strict = options;
+  strict.imbalance_tolerance = 0;
+  return planGraspImpl(model, object, strict, &plan);
 }
 
 GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,

@@ -216,9 +216,9 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
 // a 72 g ellipsoid 5.8 mm / 0.11 rad off): the fingers land elsewhere on it and
 // the thumb no longer opposes them (imbalance 1.41 against 0.44 planned), and
 // friction cannot carry that on top of the weight: it drops while being held.
-// The grasp carried to the object's pose (grasp_on_pose) touches it where the
-// plan did, and it is held.
-TEST(OffsetGrasp, CarryingTheGraspToTheObjectsPoseRestoresThePlannedOpposition) {
+// The grasp carried to the object's pose (grasp_on_pose kCarry) touches it
+// where the plan did, and it is held; so is the grasp re-planned there.
+TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
@@ -235,7 +235,7 @@ TEST(OffsetGrasp, CarryingTheGraspToTheObjectsPoseRestoresThePlannedOpposition) 
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
 
-  config.grasp_on_pose = true;
+  config.grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
   const auto moved = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(moved.grasp_moved) << moved.moved_plan_message;
   EXPECT_EQ(moved.grasp_carried, 1.0);
@@ -245,6 +245,15 @@ TEST(OffsetGrasp, CarryingTheGraspToTheObjectsPoseRestoresThePlannedOpposition) 
   ASSERT_EQ(moved.phases.size(), 2u);
   EXPECT_LT(moved.phases[0].max_position, 1e-3);
   EXPECT_LT(moved.phases[1].max_angle, 0.01);
+
+  // Re-planned for the object where it is: a grasp with more joint margin,
+  // the imbalance still halved, and held.
+  config.grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
+  const auto replanned = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(replanned.grasp_moved) << replanned.moved_plan_message;
+  EXPECT_LT(replanned.grasp.imbalance, 0.5 * offset.grasp.imbalance);
+  ASSERT_TRUE(replanned.ok) << replanned.message;
+  EXPECT_FALSE(replanned.dropped);
 }
 
 }  // namespace

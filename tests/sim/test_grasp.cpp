@@ -60,6 +60,45 @@ TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
   }
 }
 
+// A grasp re-planned for the object where it is (replanGrasp): off the
+// planned pose by an offset it touches the object with the fingertip spheres,
+// inside the limits and clear of the links, and opposes the thumb to the
+// fingers at least as well as the planner's tolerance; at the planned pose it
+// finds an opposition as good as the plan's.
+TEST_P(GraspEachObject, ReplanForTheObjectWhereItIsTouchesItAndKeepsTheThumbOpposed) {
+  const auto model = inhand::shadowHand<double>();
+  const auto object = objectOf(GetParam());
+  const auto plan = inhand_sim::planGrasp(model, object);
+  ASSERT_TRUE(plan.ok) << plan.message;
+  inhand_sim::ObjectParams placed = object;
+  placed.pose = plan.object_pose;
+  const auto same = inhand_sim::replanGrasp(model, plan, placed);
+  ASSERT_TRUE(same.ok) << same.message;
+  EXPECT_LE(same.imbalance, plan.imbalance + 0.02);
+  // 4 mm and 0.08 rad off, in the reference frame.
+  placed.pose.translation += plan.reference * Eigen::Vector3d(0.003, -0.002, 0.0025);
+  placed.pose.rotation = plan.reference * inhand::expSO3<double>(Eigen::Vector3d(0.05, -0.04, 0.05)) *
+                         plan.reference.transpose() * placed.pose.rotation;
+  const auto re = inhand_sim::replanGrasp(model, plan, placed);
+  ASSERT_TRUE(re.ok) << re.message;
+  EXPECT_EQ(re.object_pose.translation, placed.pose.translation);
+  EXPECT_TRUE(re.reference.isApprox(plan.reference, 0.0)) << "gravity stays along -z_r";
+  EXPECT_LT(re.imbalance, 0.5);
+  EXPECT_GE(re.clearance, 0.002);
+  EXPECT_TRUE(((re.q_contact - model.lowerLimits()).array() >= 0).all());
+  EXPECT_TRUE(((model.upperLimits() - re.q_contact).array() >= 0).all());
+  inhand::HandData<double, 5, 5> data(model);
+  ASSERT_EQ(inhand::forwardKinematics(model, data, re.q_contact), inhand::Status::kOk);
+  for (int f : re.fingers) {
+    const std::size_t i = std::size_t(f);
+    EXPECT_NEAR(inhand_sim::objectSignedDistance(placed, re.contact_point[i]), 0.0, 1e-9) << f;
+    const auto& tip = model.fingers[i].fingertip;
+    const Eigen::Vector3d centre = data.finger[i].link.back().act(tip.center);
+    EXPECT_LT((centre - (re.contact_point[i] + tip.radius * re.contact_normal[i])).norm(), 3e-4) << f;
+  }
+  ::testing::Test::RecordProperty("replanned_imbalance", std::to_string(re.imbalance));
+}
+
 // Phase 0 then release: each object stays within 2 mm of its release pose for
 // 2 s under constant joint targets (no inhand controller), gravity along the
 // reference frame's -z (across the contact normals: friction carries the weight).

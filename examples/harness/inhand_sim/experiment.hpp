@@ -62,6 +62,9 @@ struct FaultParams {
 };
 
 /// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
+/// ExperimentConfig::grasp_on_pose.
+enum class GraspOnPose { kOff, kCarry, kReplan };
+
 struct ExperimentConfig {
   SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
   NoiseParams noise;             ///< Sensor imperfections (default exact).
@@ -84,11 +87,12 @@ struct ExperimentConfig {
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
   bool balance_moment = false;
-  /// The grasp is carried to the object's measured pose before the fingers
-  /// close (moveGraspPlan()): a pose-aware grasp, for which an offset no
-  /// longer changes where the fingertips touch the object (it falls back to
-  /// the planned postures when the moved grasp is out of reach).
-  bool grasp_on_pose = false;
+  /// A grasp for the object's measured pose, made before the fingers close
+  /// (a pose-aware grasp: an offset object is then not touched where chance
+  /// puts the fingers): kOff, the plan as it is; kCarry, the plan carried with
+  /// the object (moveGraspPlan()); kReplan, a new plan for the object where it
+  /// is (replanGrasp()). Where that fails the planned postures are used.
+  GraspOnPose grasp_on_pose = GraspOnPose::kOff;
   /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
@@ -129,10 +133,11 @@ struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.
   GraspPlan plan;
-  /// ExperimentConfig::grasp_on_pose: the plan was carried to the object's pose
-  /// (false: off, or out of reach — then `moved_plan_message` says why).
+  /// ExperimentConfig::grasp_on_pose: the grasp was made for the object's pose
+  /// (false: off, or not possible — then `moved_plan_message` says why).
   bool grasp_moved = false;
-  double grasp_carried = 0;  ///< GraspPlan::carried of the moved plan (0: not moved).
+  double grasp_carried = 0;  ///< GraspPlan::carried of a carried plan (0: not carried).
+  double grasp_moved_imbalance = 0;  ///< GraspPlan::imbalance of the plan made for the pose.
   std::string moved_plan_message;
   GraspResult grasp;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.

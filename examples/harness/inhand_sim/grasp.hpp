@@ -92,6 +92,17 @@ GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectPa
 /// (its magnitude kept) along the reference frame's -z.
 void placeForGrasp(SimConfig& config, const GraspPlan& plan);
 
+/// A grasp planned for @p object where it is (its pose, e.g. the measured
+/// pose of an object that is not where @p plan was planned), in @p plan's
+/// reference frame (gravity stays along -z_r): planGrasp()'s search and score
+/// (joint margin, clearance, dexterity, imbalance), over the contacts only —
+/// the finger spread, the thumb's shift along x_r and where the fingers' and
+/// the thumb's rays start along z_r — with
+/// the IK starting from @p plan's postures. ok = false, with the reason, when
+/// no candidate reaches the object with its links clear.
+GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectParams& object,
+                      const GraspPlanOptions& options = GraspPlanOptions());
+
 /// @p plan carried with the object to where it is (@p object's pose, e.g. the
 /// measured pose of an object that is not where the grasp was planned): the
 /// planned contact points and normals move rigidly with the object, the
