@@ -53,12 +53,14 @@ int main(int argc, char** argv) {
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
                 std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
   if (config.grasp_on_pose != inhand_sim::GraspOnPose::kOff) {
-    const std::string how = config.grasp_on_pose == inhand_sim::GraspOnPose::kReplan
-                                ? std::string("re-planned")
-                                : "carried " + std::to_string(int(100 * r.grasp_carried + 0.5)) + " % of the way";
-    std::printf("grasp on the object's pose: %s\n",
-                r.grasp_moved ? (how + ", imbalance " + std::to_string(r.grasp_moved_imbalance).substr(0, 4)).c_str()
-                              : ("not possible, planned postures used (" + r.moved_plan_message + ")").c_str());
+    const auto& pp = r.pose_plan;
+    if (!pp.ok)
+      std::printf("grasp on the object's pose: not possible, planned postures used (%s)\n", pp.message.c_str());
+    else if (config.grasp_on_pose == inhand_sim::GraspOnPose::kReplan)
+      std::printf("grasp on the object's pose: re-planned, imbalance %.2f\n", pp.imbalance);
+    else
+      std::printf("grasp on the object's pose: carried %.0f %% of the way, imbalance %.2f\n", 100 * pp.carried,
+                  pp.imbalance);
   }
   if (r.grasp.contact_time > 0) {
     std::printf("phase 0 (frozen): contact at %.3f s; forces", r.grasp.contact_time);

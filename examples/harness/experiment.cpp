@@ -128,14 +128,10 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   // Phase 0: grasp the frozen object.
   GraspPlan grasp_plan = plan;
   if (config.grasp_on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
-    const GraspPlan moved = config.grasp_on_pose == GraspOnPose::kCarry
-                                ? moveGraspPlan(model, plan, sim_config.object, plan_options)
-                                : replanGrasp(model, plan, sim_config.object, plan_options);
-    result.grasp_moved = moved.ok;
-    result.moved_plan_message = moved.message;
-    result.grasp_carried = moved.ok ? moved.carried : 0.0;
-    result.grasp_moved_imbalance = moved.ok ? moved.imbalance : 0.0;
-    if (moved.ok) grasp_plan = moved;
+    result.pose_plan = config.grasp_on_pose == GraspOnPose::kCarry
+                           ? moveGraspPlan(model, plan, sim_config.object, plan_options)
+                           : replanGrasp(model, plan, sim_config.object, plan_options);
+    if (result.pose_plan.ok) grasp_plan = result.pose_plan;
   }
   result.grasp = runGrasp(sim, loop, model, grasp_plan, config.grasp, log.get());
   if (result.grasp.contact_time == 0) {
@@ -387,7 +383,8 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << (config.grasp_on_pose == GraspOnPose::kCarry    ? "carry"
         : config.grasp_on_pose == GraspOnPose::kReplan ? "replan"
                                                        : "off")
-    << "\", \"moved\": " << (r.grasp_moved ? "true" : "false") << ", \"carried\": " << r.grasp_carried << "},\n";
+    << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried
+    << "},\n";
   o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance
     << ", \"net_normal_force\": " << r.grasp.net_normal_force << "},\n";
   o << "  \"phases\": [";

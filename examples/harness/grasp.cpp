@@ -107,6 +107,23 @@ bool surfacePoint(const ObjectParams& o, const Eigen::Vector3d& start, const Eig
   return true;
 }
 
+/// GraspPlan::imbalance: what unit forces along finger normals summing to
+/// @p finger_sum and the best thumb force along @p n_th leave [per unit grip force].
+double oppositionImbalance(const Eigen::Vector3d& finger_sum, const Eigen::Vector3d& n_th) {
+  return (finger_sum - finger_sum.dot(n_th) * n_th).norm();
+}
+
+/// Smallest distance of @p fingers' joints in @p q to a limit [rad] (at most 1).
+double jointMargin(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& lower,
+                   const Eigen::VectorXd& upper, const std::vector<int>& fingers) {
+  double margin = 1;
+  for (int f : fingers) {
+    const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
+    margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
+  }
+  return margin;
+}
+
 /// Newton-like iterations of inhand's hand IK driving the fingertip sphere
 /// centres to @p centre. Returns the largest remaining error [m].
 double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q,
@@ -212,14 +229,9 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectP
       moved.message = "a link would touch the moved object";
       continue;
     }
-    double margin = 1;
-    for (int f : plan.fingers) {
-      const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
-      margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
-    }
     moved.object_pose = there.pose;
     moved.clearance = clearance;
-    moved.joint_margin = margin;
+    moved.joint_margin = jointMargin(model, q, lower, upper, plan.fingers);
     moved.q_contact = q;
     moved.q_pregrasp = qp;
     moved.carried = s;
@@ -340,11 +352,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     }
     const double clearance = linkClearance(model, data, placed, options.link_radius);
     if (clearance < options.min_clearance) return kReject;
-    double margin = 1;
-    for (int f : kGraspFingers) {
-      const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
-      margin = std::min(margin, std::min((q - lower).segment(o, n).minCoeff(), (upper - q).segment(o, n).minCoeff()));
-    }
+    const double margin = jointMargin(model, q, lower, upper, plan.fingers);
     // Dexterity: the smallest singular value of each finger's contact Jacobian
     // (the direction it moves worst), joints near a limit counted out.
     double sigma = 1;  // (data holds the forward kinematics at q from above)
@@ -384,8 +392,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int f : kGraspFingers)
       if (f != inhand::kShadowTH) sum += plan.contact_normal[std::size_t(f)];
-    const Eigen::Vector3d& n_th = plan.contact_normal[inhand::kShadowTH];
-    const double imbalance = (sum - sum.dot(n_th) * n_th).norm();
+    const double imbalance = oppositionImbalance(sum, plan.contact_normal[inhand::kShadowTH]);
     plan.imbalance = imbalance;
     return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
            options.tilt_penalty * std::abs(k.theta) -
@@ -449,8 +456,8 @@ GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectPar
     none.message = "no plan to start from";
     return none;
   }
-  // The object is already grasped there, so what the plan is for is its
-  // opposition: every bit of imbalance counts (planGrasp() lets 0.5 pass).
+  // The object's pose is given, so what the new plan can still improve is
+  // the opposition: every bit of imbalance counts (planGrasp() lets 0.5 pass).
   GraspPlanOptions strict = options;
   strict.imbalance_tolerance = 0;
   return planGraspImpl(model, object, strict, &plan);
@@ -540,22 +547,16 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
   }, 0, log);
   const auto contacts = sim.contacts();
   bool all_ok = true;
+  Eigen::Vector3d finger_sum = Eigen::Vector3d::Zero(), net = Eigen::Vector3d::Zero();
   for (int f : plan.fingers) {
     const std::size_t i = std::size_t(f);
     result.force[i] = contacts[i].in_contact ? contacts[i].normal_force : 0.0;
     all_ok = all_ok && contacts[i].in_contact && std::abs(result.force[i] - result.force_target[i]) < 0.2 * result.force_target[i];
-  }
-  Eigen::Vector3d finger_sum = Eigen::Vector3d::Zero(), net = Eigen::Vector3d::Zero();
-  for (int f : plan.fingers) {
-    const std::size_t i = std::size_t(f);
     if (!contacts[i].in_contact) continue;
     net += contacts[i].normal_force * contacts[i].normal;
     if (i != th) finger_sum += contacts[i].normal;
   }
-  if (contacts[th].in_contact) {
-    const Eigen::Vector3d& n_th = contacts[th].normal;
-    result.imbalance = (finger_sum - finger_sum.dot(n_th) * n_th).norm();
-  }
+  if (contacts[th].in_contact) result.imbalance = oppositionImbalance(finger_sum, contacts[th].normal);
   result.net_normal_force = net.norm();
   result.q_target = q_target;
   result.ok = all_ok;

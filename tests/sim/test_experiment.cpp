@@ -231,14 +231,14 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   config.task = inhand_sim::Task::kHold;
   config.hold_time = 0.5;
   const auto offset = inhand_sim::runExperiment(model, config);
-  EXPECT_FALSE(offset.grasp_moved);
+  EXPECT_FALSE(offset.pose_plan.ok);
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
 
   config.grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
   const auto moved = inhand_sim::runExperiment(model, config);
-  ASSERT_TRUE(moved.grasp_moved) << moved.moved_plan_message;
-  EXPECT_EQ(moved.grasp_carried, 1.0);
+  ASSERT_TRUE(moved.pose_plan.ok) << moved.pose_plan.message;
+  EXPECT_EQ(moved.pose_plan.carried, 1.0);
   EXPECT_NEAR(moved.grasp.imbalance, moved.plan.imbalance, 0.05);
   ASSERT_TRUE(moved.ok) << moved.message;
   EXPECT_FALSE(moved.dropped);
@@ -250,7 +250,7 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   // the imbalance still halved, and held.
   config.grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
   const auto replanned = inhand_sim::runExperiment(model, config);
-  ASSERT_TRUE(replanned.grasp_moved) << replanned.moved_plan_message;
+  ASSERT_TRUE(replanned.pose_plan.ok) << replanned.pose_plan.message;
   EXPECT_LT(replanned.grasp.imbalance, 0.5 * offset.grasp.imbalance);
   ASSERT_TRUE(replanned.ok) << replanned.message;
   EXPECT_FALSE(replanned.dropped);

@@ -61,10 +61,10 @@ struct FaultParams {
   }
 };
 
-/// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
 /// ExperimentConfig::grasp_on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
+/// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
 struct ExperimentConfig {
   SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
   NoiseParams noise;             ///< Sensor imperfections (default exact).
@@ -133,12 +133,10 @@ struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.
   GraspPlan plan;
-  /// ExperimentConfig::grasp_on_pose: the grasp was made for the object's pose
-  /// (false: off, or not possible — then `moved_plan_message` says why).
-  bool grasp_moved = false;
-  double grasp_carried = 0;  ///< GraspPlan::carried of a carried plan (0: not carried).
-  double grasp_moved_imbalance = 0;  ///< GraspPlan::imbalance of the plan made for the pose.
-  std::string moved_plan_message;
+  /// ExperimentConfig::grasp_on_pose: the plan made for the object's pose and
+  /// used for the grasp (ok = false: off, or not possible, `message` says why;
+  /// `carried` for kCarry).
+  GraspPlan pose_plan;
   GraspResult grasp;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
   bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.
