@@ -542,6 +542,46 @@ TEST_F(ControllerBadInput, SlipSpeedIsTheTangentialMotionOfTheObjectOverTheTips)
   for (int f : fingers) EXPECT_LT(loop.out.finger[std::size_t(f)].slip_speed, 1e-6);
 }
 
+// Noise in the measured contact point: an object turning about a contact (no
+// slip there) seen through a point e off the true one moves by w x e there, a
+// false slip. The slip is evaluated at the point low-passed in the tip's frame
+// (contact_filter), which averages the noise out; unfiltered, the same run
+// trips the 4 mm/s trigger.
+TEST_F(ControllerBadInput, SlipSpeedAtANoisyContactPointIsFilteredInTheTipFrame) {
+  const int f0 = loop.grasp.fingers.front();
+  Controller::Input probe(loop.model);
+  loop.grasp.measure(probe, loop.t);
+  const Eigen::Vector3d p0 = probe.contact[std::size_t(f0)].point, w(0, 1.0, 0);
+  auto& grip = loop.controller->config().grip;
+  const inhand::Pose<double> start = loop.grasp.object;
+  const auto peakSlip = [&](double contact_filter) {
+    grip.contact_filter = contact_filter;
+    loop.controller->reset();
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.005);  // the paper's 0.5 cm
+    const double t0 = loop.t;
+    double peak = 0;
+    for (int k = 0; k < 300; ++k) {
+      EXPECT_TRUE(inhand::isUsable(stepWith([&](auto& in) {
+        const Eigen::Matrix3d r = inhand::expSO3<double>(Eigen::Vector3d(w * (in.time - t0)));
+        in.object_pose.rotation = r * start.rotation;
+        in.object_pose.translation = p0 + r * (start.translation - p0);
+        in.contact[std::size_t(f0)].point += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      })));
+      if (k >= 100) peak = std::max(peak, loop.out.finger[std::size_t(f0)].slip_speed);
+    }
+    return peak;
+  };
+  EXPECT_EQ(grip.contact_filter, 0.02) << "on by default";
+  const double unfiltered = peakSlip(0.0);
+  const double filtered = peakSlip(0.02);
+  EXPECT_GT(unfiltered, grip.slip_speed) << "the noise alone trips the trigger unfiltered";
+  EXPECT_LT(filtered, 0.5 * grip.slip_speed) << "unfiltered " << unfiltered;
+  // Nonsense time constants act as 0 (the point as measured), no NaN.
+  EXPECT_NEAR(peakSlip(std::numeric_limits<double>::quiet_NaN()), unfiltered, 1e-12);
+  EXPECT_NEAR(peakSlip(-1.0), unfiltered, 1e-12);
+}
+
 // The slip trigger of grip adaptation: while a contact slips, the grip grows
 // at slip_rate; it stops growing when the slip stops.
 TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileAContactSlips) {

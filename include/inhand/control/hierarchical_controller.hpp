@@ -55,7 +55,11 @@ enum ControllerFlag : std::uint32_t {
 ///   material point at the contact moving over the object's, tangentially —
 ///   sliding, not rolling — from the tip and object poses of consecutive
 ///   cycles, low-pass filtered over `slip_filter`) above `slip_speed` raises
-///   the scale at `slip_rate` per second;
+///   the scale at `slip_rate` per second. The slip is evaluated at the contact
+///   point low-passed in its fingertip's frame over `contact_filter`: a point
+///   measured e off the true one turns the fingertip's rolling (angular
+///   velocity w) into a false slip w x e, and tactile noise of millimetres
+///   would trip the trigger on rolling alone;
 /// - position: the object farther than `position_error` from its target
 ///   (a slow creep, a push) raises it at `rate` per second.
 template <typename Scalar>
@@ -68,6 +72,9 @@ struct GripAdaptationOptions {
   Scalar slip_speed = Scalar(0.004);
   Scalar slip_rate = Scalar(20);          ///< Growth of the scale while a contact slips [1/s], >= 0.
   Scalar slip_filter = Scalar(0.005);     ///< Time constant of the slip-speed low-pass [s], >= 0.
+  /// Time constant of the low-pass of each contact point, in its fingertip's
+  /// frame, where the slip is evaluated [s], >= 0 (0: the point as measured).
+  Scalar contact_filter = Scalar(0.02);
   Scalar max_scale = Scalar(3);           ///< Largest scale of the desired forces, >= 1.
 };
 
@@ -502,11 +509,14 @@ class HierarchicalController {
   }
 
  private:
-  /// Per finger: the tip pose of the last cycle and the filtered slip speed.
+  /// Per finger: the tip pose of the last cycle, the filtered slip speed and
+  /// the filtered contact point (in the tip's frame).
   struct SlipState {
     Pose<Scalar> tip;
+    Vector3<Scalar> point = Vector3<Scalar>::Zero();
     Scalar speed = Scalar(0);
-    bool valid = false;  ///< tip is from an earlier cycle
+    bool valid = false;        ///< tip is from an earlier cycle
+    bool point_valid = false;  ///< point holds this contact's earlier cycles
   };
 
   /// Slip speeds (FingerOutput::slip_speed) from the tip and object poses of
@@ -514,20 +524,32 @@ class HierarchicalController {
   /// contact point p was, a cycle ago, at T_tip' T_tip^-1 p on the finger and
   /// at T_obj' T_obj^-1 p on the object: their difference's tangential part
   /// over the time between is the slip velocity (rolling moves both alike).
+  /// p is the measured point low-passed in the tip's frame (contact_filter).
   /// @return true when a contact slips faster than config_.grip.slip_speed.
   bool updateSlip(Scalar time, const Pose<Scalar>& pose, bool pose_ok, Output& out) {
     const GripAdaptationOptions<Scalar>& grip = config_.grip;
     const Scalar h = Scalar(time - slip_time_);
     const bool timed = slip_object_ok_ && pose_ok && isFinite(h) && h > Scalar(0);
-    const Scalar tau = isFinite(grip.slip_filter) && grip.slip_filter > Scalar(0) ? grip.slip_filter : Scalar(0);
+    const auto timeConstant = [](Scalar t) { return isFinite(t) && t > Scalar(0) ? t : Scalar(0); };
+    const Scalar tau = timeConstant(grip.slip_filter);
+    const Scalar tau_point = timeConstant(grip.contact_filter);
     bool slipping = false;
     for (std::size_t f = 0; f < slip_.size(); ++f) {
       SlipState& st = slip_[f];
       FingerOutput<Scalar>& fo = out.finger[f];
       const auto& fd = data_.finger[f];
-      if (fo.active && timed && st.valid) {
-        const Vector3<Scalar>& p = fd.contact_point;
-        const Vector3<Scalar> d = slip_object_.act(pose.actInverse(p)) - st.tip.act(fd.tip.actInverse(p));
+      if (fo.active) {
+        const Vector3<Scalar> local = fd.tip.actInverse(fd.contact_point);
+        const bool filtered = st.point_valid && isFinite(h) && h > Scalar(0) && allFinite(local);
+        if (filtered) st.point += (local - st.point) * (h / (h + tau_point));
+        else st.point = local;
+        st.point_valid = allFinite(st.point);
+      } else {
+        st.point_valid = false;
+      }
+      if (fo.active && timed && st.valid && st.point_valid) {
+        const Vector3<Scalar> p = fd.tip.act(st.point);
+        const Vector3<Scalar> d = slip_object_.act(pose.actInverse(p)) - st.tip.act(st.point);
         const Vector3<Scalar> tangential = d - fd.contact_normal * fd.contact_normal.dot(d);
         const Scalar v = tangential.norm() / h;
         if (isFinite(v)) st.speed += (v - st.speed) * (h / (h + tau));
