@@ -11,11 +11,11 @@
 /// scaling. See docs/inverse_kinematics.md for the schemes and their equations.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 
 #include "inhand/core/scalar.hpp"
 #include "inhand/core/status.hpp"
@@ -223,11 +223,58 @@ bool ldltSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar,
   return true;
 }
 
-// The SVD path lives in its own function: a JacobiSVD object is not free to
-// construct, and the Cholesky path, the common one, should not pay for it.
-// It uses a fully run-time-sized (bounded) matrix type: with a fixed row count
-// Eigen sizes the singular-value vector by the rows, which breaks for blocks
-// with fewer joints than rows.
+// The SVD path lives in its own function, so that the Cholesky path, the
+// common one, does not pay for it. It is a one-sided (Hestenes) Jacobi SVD of
+// the small block rather than Eigen's JacobiSVD: a JacobiSVD of a non-square
+// matrix compiles two QR preconditioners, most of the compile time of a
+// controller, and a two-sided SVD of a padded square is slower at run time.
+
+/// One-sided Jacobi SVD of B (Rows x n), in place: plane rotations J of the
+/// rows of @p m (B on entry) make them orthogonal, so that on return
+/// m = J^T B with row i = sigma_i w_i^T, and @p u = J holds the left singular
+/// vectors as columns (B = u diag(sigma) W^T). @p sigma: the row norms, in
+/// row order (not sorted). Sweeps until every pair is orthogonal to machine
+/// precision, at most 30 (converges in a handful for any input).
+template <typename Scalar, int Rows, int MaxCols>
+void hestenesSvd(BoundedColsMatrix<Scalar, Rows, MaxCols>& m, Eigen::Matrix<Scalar, Rows, Rows>& u,
+                 Eigen::Matrix<Scalar, Rows, 1>& sigma) {
+  using std::abs;
+  using std::sqrt;
+  const Scalar eps = Eigen::NumTraits<Scalar>::epsilon();
+  u.setIdentity();
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    bool rotated = false;
+    for (int p = 0; p < Rows - 1; ++p) {
+      for (int q = p + 1; q < Rows; ++q) {
+        const Scalar alpha = m.row(p).squaredNorm();
+        const Scalar beta = m.row(q).squaredNorm();
+        const Scalar gamma = m.row(p).dot(m.row(q));
+        if (!(abs(gamma) > eps * sqrt(alpha) * sqrt(beta))) continue;  // orthogonal (or not finite)
+        // The rotation that zeroes the pair's inner product (the smaller angle).
+        const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
+        const Scalar az = abs(zeta);
+        const Scalar root = az > Scalar(1) ? Scalar(az * sqrt(Scalar(1) + Scalar(1) / (az * az)))
+                                           : Scalar(sqrt(Scalar(1) + az * az));
+        const Scalar t = (zeta < Scalar(0) ? Scalar(-1) : Scalar(1)) / (az + root);
+        const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t);
+        const Scalar s = c * t;
+        for (Eigen::Index j = 0; j < m.cols(); ++j) {
+          const Scalar mp = m(p, j), mq = m(q, j);
+          m(p, j) = c * mp - s * mq;
+          m(q, j) = s * mp + c * mq;
+        }
+        for (int i = 0; i < Rows; ++i) {
+          const Scalar up = u(i, p), uq = u(i, q);
+          u(i, p) = c * up - s * uq;
+          u(i, q) = s * up + c * uq;
+        }
+        rotated = true;
+      }
+    }
+    if (!rotated) break;
+  }
+  for (int i = 0; i < Rows; ++i) sigma[i] = m.row(i).norm();
+}
 
 /// q_dot = B^T (B B^T + lambda^2 I)^-1 b through the SVD of @p b_mat, with
 /// lambda^2 = damping(singular values); undamped directions below
@@ -237,19 +284,28 @@ template <typename Scalar, int Rows, int MaxCols, typename Damping>
 Eigen::Matrix<Scalar, Rows, 1> svdSolve(const BoundedColsMatrix<Scalar, Rows, MaxCols>& b_mat,
                                         const Eigen::Matrix<Scalar, Rows, 1>& b, Damping&& damping,
                                         const Scalar& pinv_tolerance, BoundedVector<Scalar, MaxCols>& qdot) {
-  using SvdMatrix = BoundedMatrix<Scalar, Rows, MaxCols>;
-  const Eigen::JacobiSVD<SvdMatrix> svd(SvdMatrix(b_mat), Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& sv = svd.singularValues();
+  BoundedColsMatrix<Scalar, Rows, MaxCols> m = b_mat;
+  Eigen::Matrix<Scalar, Rows, Rows> u;
+  Eigen::Matrix<Scalar, Rows, 1> sigma;
+  hestenesSvd<Scalar, Rows, MaxCols>(m, u, sigma);
+  // A block of n < Rows joints has rank <= n: its other Rows - n values are
+  // zero up to rounding, and reported as zero.
+  const Eigen::Index rank_bound = m.cols() < Rows ? m.cols() : Eigen::Index(Rows);
+  Eigen::Matrix<int, Rows, 1> order;
+  for (int i = 0; i < Rows; ++i) order[i] = i;
+  std::sort(order.data(), order.data() + Rows, [&](int a, int c) { return sigma[a] > sigma[c]; });
   Eigen::Matrix<Scalar, Rows, 1> out = Eigen::Matrix<Scalar, Rows, 1>::Zero();
-  out.head(sv.size()) = sv;
+  for (Eigen::Index i = 0; i < rank_bound; ++i) out[i] = sigma[order[i]];
   const Scalar lambda2 = damping(out);
-  const Scalar cutoff = sv.size() > 0 ? Scalar(pinv_tolerance * sv[0]) : Scalar(0);
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, Rows, 1> t = svd.matrixU().transpose() * b;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) {
-    const Scalar den = sv[i] * sv[i] + lambda2;
-    t[i] = (den > cutoff * cutoff && sv[i] > cutoff) ? Scalar(t[i] * sv[i] / den) : Scalar(0);
+  const Scalar cutoff = Scalar(pinv_tolerance * out[0]);
+  // q_dot = sum_i w_i sigma_i / (sigma_i^2 + lambda^2) (u_i . b) = m^T t.
+  Eigen::Matrix<Scalar, Rows, 1> t = Eigen::Matrix<Scalar, Rows, 1>::Zero();
+  for (Eigen::Index k = 0; k < rank_bound; ++k) {
+    const int i = order[k];
+    const Scalar den = sigma[i] * sigma[i] + lambda2;
+    if (den > cutoff * cutoff && sigma[i] > cutoff) t[i] = u.col(i).dot(b) / den;
   }
-  qdot.noalias() = svd.matrixV() * t;
+  qdot.noalias() = m.transpose() * t;
   return out;
 }
 
