@@ -529,7 +529,8 @@ class HierarchicalController {
   bool updateSlip(Scalar time, const Pose<Scalar>& pose, bool pose_ok, Output& out) {
     const GripAdaptationOptions<Scalar>& grip = config_.grip;
     const Scalar h = Scalar(time - slip_time_);
-    const bool timed = slip_object_ok_ && pose_ok && isFinite(h) && h > Scalar(0);
+    const bool h_ok = isFinite(h) && h > Scalar(0);
+    const bool timed = slip_object_ok_ && pose_ok && h_ok;
     const auto timeConstant = [](Scalar t) { return isFinite(t) && t > Scalar(0) ? t : Scalar(0); };
     const Scalar tau = timeConstant(grip.slip_filter);
     const Scalar tau_point = timeConstant(grip.contact_filter);
@@ -540,14 +541,14 @@ class HierarchicalController {
       const auto& fd = data_.finger[f];
       if (fo.active) {
         const Vector3<Scalar> local = fd.tip.actInverse(fd.contact_point);
-        const bool filtered = st.point_valid && isFinite(h) && h > Scalar(0) && allFinite(local);
+        const bool filtered = st.point_valid && h_ok && allFinite(local);
         if (filtered) st.point += (local - st.point) * (h / (h + tau_point));
         else st.point = local;
         st.point_valid = allFinite(st.point);
       } else {
         st.point_valid = false;
       }
-      if (fo.active && timed && st.valid && st.point_valid) {
+      if (st.point_valid && timed && st.valid) {  // point_valid: in contact
         const Vector3<Scalar> p = fd.tip.act(st.point);
         const Vector3<Scalar> d = slip_object_.act(pose.actInverse(p)) - st.tip.act(st.point);
         const Vector3<Scalar> tangential = d - fd.contact_normal * fd.contact_normal.dot(d);
