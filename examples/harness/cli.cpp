@@ -64,6 +64,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
       "                       (default 100; the library's default 1e4 balances almost exactly)\n"
       "  --balance-moment     general planner: balance the moment of the normal forces about the object too\n"
+      "  --rigid-reject S     remove the share S in [0, 1] of the force loop's rigid object motion\n"
+      "                       (the least-squares twist of the force parts; default 0, the paper)\n"
       "  --grasp-on-pose M    a grasp for the object's measured pose before the fingers close (pose-aware,\n"
       "                       against an --offset): carry (the plan moved with the object) or replan (a new\n"
       "                       plan for the object where it is); default off, the plan as it is\n"
@@ -233,6 +235,9 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       else if (value == "replan") config->grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
       else if (value == "off") config->grasp_on_pose = inhand_sim::GraspOnPose::kOff;
       else return fail("--grasp-on-pose needs carry, replan or off");
+    } else if (arg == "--rigid-reject") {
+      if (!is_number || !(x >= 0 && x <= 1)) return fail("--rigid-reject needs a share in [0, 1]");
+      config->force_rigid_rejection = x;
     } else if (arg == "--balance-weight") {
       if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
     } else if (arg == "--load-gains") {

@@ -151,6 +151,7 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.balance_weight;
   cc.planner.balance_moment = config.balance_moment;
+  cc.force_rigid_rejection = config.force_rigid_rejection;
   cc.ik.use_couplings = config.coupled;
   cc.grip.enabled = config.grip_adaptation;
   cc.load = config.load;
@@ -353,6 +354,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"balance_weight\": " << config.balance_weight << ",\n";
   o << "  \"balance_moment\": " << (config.balance_moment ? "true" : "false") << ",\n";
+  o << "  \"force_rigid_rejection\": " << config.force_rigid_rejection << ",\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
   o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")

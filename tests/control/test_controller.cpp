@@ -31,8 +31,10 @@ struct ClosedLoop {
     config.planner.type = planner;
     controller = std::make_unique<Controller>(model, config);
   }
+  std::function<void(Controller::Input&)> corrupt;  // applied to each measurement, if set
   Status cycle() {
     grasp.measure(in, t);
+    if (corrupt) corrupt(in);
     const Status s = controller->step(in, out);
     grasp.apply(out.q_target);
     t += dt;
@@ -56,6 +58,48 @@ TEST(ControllerClosedLoop, ReachesForceTargetsAndHoldsThePose) {
   const auto& hold = loop.controller->trajectory().evaluate(loop.t);
   EXPECT_LT((loop.grasp.object.translation - hold.pose.translation).norm(), 0.2e-3);
   EXPECT_LT(inhand::logSO3<double>(loop.grasp.object.rotation * hold.pose.rotation.transpose()).norm(), 0.005);
+}
+
+// Rigid-motion rejection in the loop: a new grip (FF 1 -> 2 N), measured
+// along a normal 0.3 rad off FF's true one, makes the force loop push the
+// object along the wrong direction, off its pose and turning it, while the
+// position loop (kPp 0.3, as in the Simbody experiments) pulls it back;
+// without that push the object stays closer to its pose, and the forces still
+// reach their targets.
+TEST(ControllerClosedLoop, RigidRejectionKeepsTheObjectStillWhileTheGripChanges) {
+  double peak_position[2] = {0, 0}, peak_angle[2] = {0, 0}, force_error[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    ClosedLoop loop;
+    auto& config = loop.controller->config();
+    for (auto& g : config.gains) g.kPp = 0.3;
+    config.force_rigid_rejection = on;
+    loop.corrupt = [](Controller::Input& in) {
+      auto& n = in.contact[inhand::kShadowFF].normal;
+      n = Eigen::AngleAxisd(0.3, n.unitOrthogonal()) * n;
+    };
+    for (int k = 0; k < 500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const inhand::Pose<double> hold = loop.grasp.object;
+    config.desired_force[inhand::kShadowFF] = 2.0;
+    for (int k = 0; k < 2000; ++k) {
+      ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
+      peak_position[on] = std::max(peak_position[on], (loop.grasp.object.translation - hold.translation).norm());
+      peak_angle[on] = std::max(
+          peak_angle[on], inhand::logSO3<double>(loop.grasp.object.rotation * hold.rotation.transpose()).norm());
+    }
+    force_error[on] = loop.forceError();
+  }
+  RecordProperty("peak_position_without_um", std::to_string(1e6 * peak_position[0]));
+  RecordProperty("peak_position_with_um", std::to_string(1e6 * peak_position[1]));
+  RecordProperty("peak_angle_without_mrad", std::to_string(1e3 * peak_angle[0]));
+  RecordProperty("peak_angle_with_mrad", std::to_string(1e3 * peak_angle[1]));
+  // Measured: peak 3.9 um and 0.40 mrad without, 0.007 um and 0.010 mrad with;
+  // the forces within 0.1 % of their targets either way.
+  EXPECT_GT(peak_position[0], 1e-6) << "the push moves the object without rejection";
+  EXPECT_GT(peak_angle[0], 1e-4);
+  EXPECT_LT(peak_position[1], 0.1 * peak_position[0]);
+  EXPECT_LT(peak_angle[1], 0.1 * peak_angle[0]);
+  EXPECT_LT(force_error[0], 0.02);
+  EXPECT_LT(force_error[1], 0.02);
 }
 
 TEST(ControllerClosedLoop, FollowsThePapersTranslation) {
@@ -465,6 +509,54 @@ TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
   lc.max_force = -1;
   EXPECT_TRUE(inhand::isUsable(stepWith(low)));
   EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero());
+}
+
+// Rigid-motion rejection: the force parts keep no least-squares object twist,
+// sum u_i = 0 and sum (c_i - p) x u_i = 0; half a share halves that twist.
+TEST_F(ControllerBadInput, RigidRejectionLeavesTheForcePartsNoObjectTwist) {
+  // Forces off their targets, unequally: the force parts push and turn the object.
+  const auto uneven = [](auto& in) {
+    in.contact[inhand::kShadowFF].force *= 0.4;
+    in.contact[inhand::kShadowRF].force *= 1.5;
+  };
+  struct Twist {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  };
+  const auto twistOf = [&]() {
+    Twist t;
+    const Eigen::Vector3d p = loop.in.object_pose.translation;
+    for (int f : loop.grasp.fingers) {
+      const auto& fo = loop.out.finger[std::size_t(f)];
+      EXPECT_TRUE(fo.active);
+      EXPECT_LT((fo.velocity.total - fo.velocity.position_part - fo.velocity.force_part).norm(), 1e-15);
+      t.force += fo.velocity.force_part;
+      t.moment += (loop.in.contact[std::size_t(f)].point - p).cross(fo.velocity.force_part);
+    }
+    return t;
+  };
+  auto& config = loop.controller->config();
+  std::vector<Twist> twist;
+  std::vector<double> force_norm;
+  for (double share : {0.0, 1.0, 0.5, kNaN, 7.0}) {
+    config.force_rigid_rejection = share;
+    loop.controller->reset();
+    for (int k = 0; k < 20; ++k) EXPECT_TRUE(inhand::isUsable(stepWith(uneven)));
+    twist.push_back(twistOf());
+    double norm = 0;
+    for (int f : loop.grasp.fingers) norm += loop.out.finger[std::size_t(f)].velocity.force_part.norm();
+    force_norm.push_back(norm);
+  }
+  const Twist& off = twist[0];
+  EXPECT_GT(off.force.norm(), 1e-3) << "the uneven forces move the object without rejection";
+  EXPECT_GT(off.moment.norm(), 1e-6);
+  EXPECT_LT(twist[1].force.norm(), 1e-6 * off.force.norm());
+  EXPECT_LT(twist[1].moment.norm(), 1e-6 * off.moment.norm());
+  EXPECT_GT(force_norm[1], 0.1 * force_norm[0]) << "the squeeze stays";
+  // The force parts are linear in the share (the integrals run the same way).
+  EXPECT_LT((twist[2].force - 0.5 * off.force).norm(), 1e-6 * off.force.norm());
+  EXPECT_LT((twist[2].moment - 0.5 * off.moment).norm(), 1e-6 * off.moment.norm());
+  EXPECT_EQ(twist[3].force, off.force) << "NaN acts as 0";
+  EXPECT_LT(twist[4].force.norm(), 1e-6 * off.force.norm()) << "clamped to 1";
 }
 
 // Slip: the object's material point at a contact moving over the fingertip's,

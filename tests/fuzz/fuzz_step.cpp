@@ -105,6 +105,7 @@ void run(ByteReader& in, bool general_planner) {
   typename Controller::Config config(model);
   if (general_planner) config.planner.type = inhand::ForcePlannerType::kGeneral;
   config.load.enabled = general_planner;  // load compensation: the planner's resultant from fuzzed poses
+  config.force_rigid_rejection = general_planner ? Scalar(1) : Scalar(0);  // the twist fit on fuzzed contacts
   Controller controller(model, config);
   typename Controller::Input input(model);
   typename Controller::Output output(model);

@@ -87,6 +87,9 @@ struct ExperimentConfig {
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
   bool balance_moment = false;
+  /// inhand::ControllerConfig::force_rigid_rejection: share of the force
+  /// loop's rigid object motion removed (0: the paper).
+  double force_rigid_rejection = 0;
   /// A grasp for the object's measured pose, made before the fingers close
   /// (a pose-aware grasp: an offset object is then not touched where chance
   /// puts the fingers): kOff, the plan as it is; kCarry, the plan carried with

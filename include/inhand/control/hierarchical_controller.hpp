@@ -139,6 +139,16 @@ struct ControllerConfig {
   /// Joint commands are kept within this of the measured angles [rad]: bounds
   /// the force a blocked finger can build through its servo.
   Scalar max_command_lead = Scalar(0.35);
+  /// Share of the force loop's rigid object motion removed, in [0, 1] (an
+  /// extension of the paper's method; 0: the paper). The force parts
+  /// n_i (kPf e_i + kIf I_i) of the contacts, taken together, also move the
+  /// object: where the measured normals are off the true ones, or the forces
+  /// are unequal, the force loop pushes and turns the object while the
+  /// position loop pulls it back. With rejection the least-squares object
+  /// twist (v, w) of the force parts, u_i ~ v + w x (c_i - p_o), is subtracted
+  /// from them (this share of it): the force loop squeezes, and only the
+  /// position loop moves the object. Values outside [0, 1] are clamped; NaN is 0.
+  Scalar force_rigid_rejection = Scalar(0);
 
   /// Defaults for @p model: 1 N per finger, the last finger opposes the others.
   explicit ControllerConfig(const Model& model) : ik(model) {
@@ -456,8 +466,10 @@ class HierarchicalController {
         fo.velocity = ContactVelocity<Scalar>();
         state_[fu].reset();
       }
-      u_.template segment<3>(3 * f) = fo.velocity.total;
     }
+    rejectRigidForceMotion(out, pose_ok ? Vector3<Scalar>(pose.translation) : centroid);
+    for (int f = 0; f < nf; ++f)
+      if (out.finger[std::size_t(f)].active) u_.template segment<3>(3 * f) = out.finger[std::size_t(f)].velocity.total;
 
     // Inverse kinematics from the previous command (the servo target carries the
     // contact preload), then bounds: lead over the measurement, joint limits.
@@ -611,6 +623,57 @@ class HierarchicalController {
     out.grip_scale = config_.grip.enabled ? grip_scale_ : Scalar(1);
     out.status = s;
     return s;
+  }
+
+  // ControllerConfig::force_rigid_rejection: subtracts (a share of) the
+  // least-squares object twist (v, w) of the active contacts' force parts u_i.
+  // Normal equations: sum J_i^T J_i (v, w) = sum J_i^T u_i, J_i = [I, -[r_i]x],
+  // with the lever arms r_i = c_i - p scaled by their RMS length (the 6x6
+  // matrix is then of order one); a small damping keeps the rotation about
+  // the line of two contacts (unobservable) at zero. Nothing changes when the
+  // fit is not finite.
+  void rejectRigidForceMotion(Output& out, const Vector3<Scalar>& p) const {
+    using std::sqrt;
+    Scalar share = config_.force_rigid_rejection;
+    if (!(share > Scalar(0))) return;  // also NaN
+    if (share > Scalar(1)) share = Scalar(1);
+    const std::size_t nf = out.finger.size();
+    int n = 0;
+    Scalar length2 = Scalar(0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!out.finger[f].active) continue;
+      length2 += (data_.finger[f].contact_point - p).squaredNorm();
+      ++n;
+    }
+    if (n < 2) return;
+    const Scalar length = sqrt(length2 / Scalar(n));
+    if (!(length > Scalar(0)) || !isFinite(length)) return;
+    const Scalar inv_length = Scalar(1) / length;
+    Eigen::Matrix<Scalar, 6, 6> a = Eigen::Matrix<Scalar, 6, 6>::Zero();
+    Eigen::Matrix<Scalar, 6, 1> b = Eigen::Matrix<Scalar, 6, 1>::Zero();
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!out.finger[f].active) continue;
+      const Matrix3<Scalar> k = skew(Vector3<Scalar>((data_.finger[f].contact_point - p) * inv_length));
+      const Vector3<Scalar>& u = out.finger[f].velocity.force_part;
+      a.template topLeftCorner<3, 3>() += Matrix3<Scalar>::Identity();
+      a.template topRightCorner<3, 3>() -= k;
+      a.template bottomLeftCorner<3, 3>() += k;
+      a.template bottomRightCorner<3, 3>() -= k * k;
+      b.template head<3>() += u;
+      b.template tail<3>() += k * u;
+    }
+    for (int i = 0; i < 6; ++i) a(i, i) += Scalar(1e-9) * Scalar(n);
+    Eigen::Matrix<Scalar, 6, 1> twist;
+    Scalar det;
+    if (!detail::ldltSolve<Scalar, 6>(a, b, twist, det) || !allFinite(twist)) return;
+    const Vector3<Scalar> v = twist.template head<3>(), w = twist.template tail<3>();  // w scaled by length
+    for (std::size_t f = 0; f < nf; ++f) {
+      FingerOutput<Scalar>& fo = out.finger[f];
+      if (!fo.active) continue;
+      const Vector3<Scalar> r = (data_.finger[f].contact_point - p) * inv_length;
+      fo.velocity.force_part -= share * (v + w.cross(r));
+      fo.velocity.total = fo.velocity.position_part + fo.velocity.force_part;
+    }
   }
 
   const Model& model_;
