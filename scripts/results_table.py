@@ -11,6 +11,10 @@ angles [rad], position [mm]; force RMS over the fingers in contact during the
 translation [N]; settle (peak position deviation during stabilisation) [mm];
 drop; real-time factor.
 
+With --settle: object, sensing; during stabilisation, peak and final
+position deviation from the release pose [mm], peak and final orientation
+deviation [rad].
+
 With --pose (the hold and waypoints tasks, tracked as a whole pose): object,
 sensing, task; position error RMS / max [mm]; orientation error RMS / max
 [rad]; force RMS over the fingers in contact [N]; settle [mm]; drop; real-time
@@ -63,6 +67,18 @@ def pose_row(directory):
     return finish(s, ph.get("stabilise"), cells)
 
 
+def settle_row(directory):
+    s = load(directory)
+    st = next((p for p in s["phases"] if p["name"] == "stabilise"), None)
+    cells = [s["object"], sensing(s)]
+    if st:
+        cells += ["%.2f / %.2f" % (1e3 * st["max_position"], 1e3 * st["final_position"]),
+                  "%.4f / %.4f" % (st["max_angle"], st["final_angle"])]
+    else:
+        cells += ["—"] * 2
+    return "| " + " | ".join(cells) + " |"
+
+
 def row(directory):
     s = load(directory)
     ph = {p["name"]: p for p in s["phases"]}
@@ -86,9 +102,10 @@ def main(argv):
     if len(argv) < 2:
         sys.stderr.write(__doc__)
         return 2
-    pose = argv[1] == "--pose"
-    for d in argv[2:] if pose else argv[1:]:
-        print(pose_row(d) if pose else row(d))
+    mode = argv[1] if argv[1] in ("--pose", "--settle") else None
+    make = {"--pose": pose_row, "--settle": settle_row, None: row}[mode]
+    for d in argv[2:] if mode else argv[1:]:
+        print(make(d))
     return 0
 
 

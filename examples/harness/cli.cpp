@@ -58,7 +58,7 @@ void printExperimentUsage(std::FILE* out) {
       "  --tactile            contact points from a 34-taxel fingertip array\n"
       "  --seed N             noise seed (default 1)\n"
       "controller:\n"
-      "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0.2)\n"
+      "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"

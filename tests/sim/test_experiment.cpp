@@ -39,6 +39,11 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   EXPECT_LE(r.phases[1].rms_task, 0.5e-3) << "the issue's y RMS target";
   EXPECT_LT(r.phases[1].max_position, 3e-3);
   EXPECT_LT(r.phases[2].max_position, 1e-3);
+  // Settled after the release (0.004 rad; 0.13 with the force integral, kIf 0.2),
+  // and the turn during the translation (0.036 rad; 0.13 with kIf 0.2) is a
+  // regression bound: the issue's 0.01 is not met for the cylinder.
+  EXPECT_LE(r.phases[0].final_angle, 0.01) << "settled orientation [rad]";
+  EXPECT_LT(r.phases[1].max_angle, 0.06) << "orientation during the translation [rad]";
 }
 
 // The experiments issue's translate targets, where this version meets them
@@ -90,6 +95,9 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
       // Settling after release, position part of the target (the controller
       // starts from the squeeze's servo targets: setStartCommand).
       EXPECT_LE(r.phases[0].max_position, 1e-3) << "settle";
+      // The orientation part: settled at the end of stabilisation (the peak,
+      // in the first 50 ms after the release, is docs/results.md's).
+      EXPECT_LE(r.phases[0].final_angle, 0.01) << "settled orientation [rad]";
       EXPECT_LE(forceRms(t), 0.05) << "contact-force RMS [N]";
       break;
     case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
@@ -215,7 +223,9 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
 // An object that is not where the grasp was planned (campaign 1's trial 55:
 // a 72 g ellipsoid 5.8 mm / 0.11 rad off): the fingers land elsewhere on it and
 // the thumb no longer opposes them (imbalance 1.41 against 0.44 planned), and
-// friction cannot carry that on top of the weight: it drops while being held.
+// friction cannot carry that on top of the weight: with the paper's PI force
+// loop (kIf 0.2) it drops while being held. (With the experiments' kIf 0 it is
+// held through this 0.5 s and drops later in the campaign's waypoints task.)
 // The grasp carried to the object's pose (grasp_on_pose kCarry) touches it
 // where the plan did, and it is held; so is the grasp re-planned there.
 TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
@@ -230,10 +240,12 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   config.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0387399, -0.0895466, 0.0519132));
   config.task = inhand_sim::Task::kHold;
   config.hold_time = 0.5;
+  config.kIf = 0.2;
   const auto offset = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(offset.pose_plan.ok);
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
+  config.kIf = inhand_sim::ExperimentConfig().kIf;
 
   config.grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
   const auto moved = inhand_sim::runExperiment(model, config);

@@ -78,7 +78,11 @@ struct ExperimentConfig {
   double hold_time = 2.0;        ///< Phase 2 of the hold task [s].
   std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints.
   // Controller.
-  double kPp = 0.3, kPf = 0.02, kIf = 0.2;  ///< Composite controller gains (see docs/results.md).
+  /// Composite controller gains (docs/results.md). kIf 0, not the library's
+  /// 0.2: the IK integrates the force loop's velocity into the servo target, so
+  /// kPf alone already integrates the force error; the integral on top kept
+  /// pushing after the release and dropped objects (docs/reliability.md).
+  double kPp = 0.3, kPf = 0.02, kIf = 0.0;
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
   /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
   /// the library's 1e4: exact balance of measured (quantised, noisy) normals
