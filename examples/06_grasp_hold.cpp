@@ -32,6 +32,8 @@ void usage(std::FILE* out) {
                "  --grip F            desired normal force per finger [N] (default 1)\n"
                "  --hold T            hold time after release [s] (default 2)\n"
                "  --no-gravity        switch gravity off (default: 9.81 m/s^2 along the reference frame's -z)\n"
+               "  --uniform-squeeze   every finger --grip and the thumb their balance (the paper; default: shares\n"
+               "                      that also balance the contacts' moment)\n"
                "  --csv PATH          per-cycle CSV log (default: none)\n"
                "  --help              this text\n");
 }
@@ -71,6 +73,9 @@ int main(int argc, char** argv) {
       return 0;
     } else if (arg == "--no-gravity") {
       config.gravity = false;
+      continue;
+    } else if (arg == "--uniform-squeeze") {
+      grasp_options.balance_moment = false;
       continue;
     } else if (!has_value) {
       return fail("unknown option or missing value: " + arg);

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
               1e3 * config.noise.position_sigma, config.noise.force_sigma, config.noise.tactile_array ? ", tactile array" : "",
               config.paper_planner ? "paper" : "general");
   if (config.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
+  for (const auto& o : config.joint_limits)
+    std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);
   const auto r = inhand_sim::runExperiment(model, config);
   if (r.plan.ok)
     std::printf("grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r; "

@@ -79,8 +79,10 @@ if(INHAND_BUILD_TESTS)
   add_test(NAME example.07_paper_experiment_bad_servo COMMAND 07_paper_experiment --servo 0,0.03)
   add_test(NAME example.07_paper_experiment_bad_load_gains COMMAND 07_paper_experiment --load-gains 500,-1,10)
   add_test(NAME example.07_paper_experiment_bad_grasp_on_pose COMMAND 07_paper_experiment --grasp-on-pose again)
+  add_test(NAME example.07_paper_experiment_bad_joint_limit COMMAND 07_paper_experiment --joint-limit THJ5=1.5,-1)
   set_tests_properties(example.07_paper_experiment_bad_servo example.07_paper_experiment_bad_load_gains
-    example.07_paper_experiment_bad_grasp_on_pose PROPERTIES LABELS example WILL_FAIL TRUE)
+    example.07_paper_experiment_bad_grasp_on_pose example.07_paper_experiment_bad_joint_limit
+    PROPERTIES LABELS example WILL_FAIL TRUE)
   # --visualize without a display: the run goes on and says why nothing is shown.
   add_test(NAME example.07_visualize_without_display
            COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:07_paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")

@@ -71,6 +71,10 @@ void printExperimentUsage(std::FILE* out) {
       "                       plan for the object where it is); default off, the plan as it is\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
+      "  --joint-limit J=LO,HI  change finger joint J's limits [rad] for this run (repeatable; what-if runs,\n"
+      "                       e.g. THJ5=-1.0472,1.5 for a thumb with more range)\n"
+      "  --uniform-squeeze    squeeze every finger to --grip and the thumb to their balance, and hold those\n"
+      "                       (the paper; default: shares that also balance the contacts' moment)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
       "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
       "                       (an extension of the paper's method)\n"
@@ -115,6 +119,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--cold-start") {
       config->cold_start = true;
+      continue;
+    }
+    if (arg == "--uniform-squeeze") {
+      config->grasp.balance_moment = false;
       continue;
     }
     if (arg == "--grip-adapt") {
@@ -235,6 +243,15 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       else if (value == "replan") config->grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
       else if (value == "off") config->grasp_on_pose = inhand_sim::GraspOnPose::kOff;
       else return fail("--grasp-on-pose needs carry, replan or off");
+    } else if (arg == "--joint-limit") {
+      const std::size_t eq = value.find('=');
+      const std::string name = eq == std::string::npos ? std::string() : value.substr(0, eq);
+      bool known = false;
+      for (const auto& chain : inhand::shadowHand<double>().fingers)
+        for (const auto& joint : chain.joints) known = known || joint.name == name;
+      if (!known || !numbers(value.substr(eq + 1), &v, 2) || !(v[0] < v[1]))
+        return fail("--joint-limit needs J=LO,HI with J a finger joint of the hand (e.g. THJ5) and LO < HI");
+      config->joint_limits.push_back({name, v[0], v[1]});
     } else if (arg == "--rigid-reject") {
       if (!is_number || !(x >= 0 && x <= 1)) return fail("--rigid-reject needs a share in [0, 1]");
       config->force_rigid_rejection = x;

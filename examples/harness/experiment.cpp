@@ -86,8 +86,26 @@ const char* toString(Task t) {
   return "unknown";
 }
 
-ExperimentResult runExperiment(const Model& model, const ExperimentConfig& config) {
+ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig& config) {
   ExperimentResult result;
+  // ExperimentConfig::joint_limits: a copy of the model with those limits.
+  std::unique_ptr<Model> changed;
+  for (const JointLimitOverride& o : config.joint_limits) {
+    if (!changed) changed = std::make_unique<Model>(given_model);
+    bool found = false;
+    for (auto& chain : changed->fingers)
+      for (auto& joint : chain.joints)
+        if (joint.name == o.joint) {
+          joint.lower = o.lower;
+          joint.upper = o.upper;
+          found = true;
+        }
+    if (!found || !(o.lower < o.upper)) {
+      result.message = "joint limits: no finger joint " + o.joint + " or lower >= upper";
+      return result;
+    }
+  }
+  const Model& model = changed ? *changed : given_model;
   GraspPlanOptions plan_options;
   plan_options.coupled = config.coupled;
   result.plan = planGrasp(model, config.sim.object, plan_options);
@@ -148,6 +166,8 @@ ExperimentResult runExperiment(const Model& model, const ExperimentConfig& confi
     g.kIf = config.kIf;
   }
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
+  if (config.grasp.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
+    for (int f : plan.fingers) cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)];
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.balance_weight;
   cc.planner.balance_moment = config.balance_moment;

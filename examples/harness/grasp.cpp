@@ -6,6 +6,8 @@
 
 #include <Eigen/SVD>
 
+#include "inhand/control/force_planner.hpp"
+
 namespace inhand_sim {
 
 namespace {
@@ -507,7 +509,8 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
 
   // Squeezing: force shares from the planned normals. Force of finger f on
   // the object: -F_f n_f. Fingers F_f = grip force, the thumb balances their
-  // sum along its normal (the thumb sits at the fingers' mean x: no moment).
+  // sum along its normal. That leaves a moment where the thumb is not at the
+  // fingers' mean x (the cylinder's plan: 1 cm off), hence balance_moment.
   const std::size_t th = inhand::kShadowTH;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int f : plan.fingers) {
@@ -516,6 +519,39 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     sum += options.grip_force * plan.contact_normal[std::size_t(f)];
   }
   result.force_target[th] = std::max(options.grip_force, -sum.dot(plan.contact_normal[th]));
+  if (options.balance_moment) {  // shares that balance the moment as well, close to those
+    // On the contacts as the fingers touched them (the object may not be where it was planned).
+    const auto touched = sim.contacts();
+    inhand::ForcePlan<double, 5> shares;
+    for (int f : plan.fingers) {
+      const std::size_t i = std::size_t(f);
+      shares.active[i] = touched[i].in_contact;
+      shares.normal[i] = touched[i].normal;  // finger into object
+      shares.point[i] = touched[i].point;
+      shares.desired[i] = result.force_target[i];
+    }
+    shares.reference_point = sim.objectPose().translation;
+    inhand::ForcePlannerOptions<double> o;
+    o.type = inhand::ForcePlannerType::kGeneral;
+    o.balance_moment = true;
+    o.min_force_ratio = options.min_share;
+    bool all_touch = true;  // (a finger that bounced off keeps the uniform share)
+    for (int f : plan.fingers) all_touch = all_touch && touched[std::size_t(f)].in_contact;
+    if (all_touch && inhand::planContactForces(o, shares) == inhand::Status::kOk) {
+      // Balance is homogeneous in the forces: scale the shares so that the
+      // fingers grip with grip_force on average (the least-squares fit alone
+      // also shrinks the whole grip where a moment is left).
+      double finger_sum = 0;
+      int fingers = 0;
+      for (int f : plan.fingers)
+        if (std::size_t(f) != th) {
+          finger_sum += shares.target[std::size_t(f)];
+          ++fingers;
+        }
+      const double scale = finger_sum > 0 ? fingers * options.grip_force / finger_sum : 1.0;
+      for (int f : plan.fingers) result.force_target[std::size_t(f)] = scale * shares.target[std::size_t(f)];
+    }
+  }
 
   Data data(model);
   loop.runUntil(sim.time() + options.squeeze_time, [&](Cycle& c) {

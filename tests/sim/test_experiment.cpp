@@ -30,6 +30,8 @@ TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
   EXPECT_GE(r.worst_status, 0) << "no failure status after the grasp";
 }
 
+double forceRms(const inhand_sim::PhaseMetrics& p);
+
 TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   const auto model = inhand::shadowHand<double>();
   const inhand_sim::ExperimentConfig config;  // the paper's default
@@ -39,11 +41,40 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   EXPECT_LE(r.phases[1].rms_task, 0.5e-3) << "the issue's y RMS target";
   EXPECT_LT(r.phases[1].max_position, 3e-3);
   EXPECT_LT(r.phases[2].max_position, 1e-3);
-  // Settled after the release (0.004 rad; 0.13 with the force integral, kIf 0.2),
-  // and the turn during the translation (0.036 rad; 0.13 with kIf 0.2) is a
-  // regression bound: the 0.01 is not met for the cylinder.
+  // Settled after the release (0.002 rad; 0.13 with the force integral, kIf 0.2).
+  // Regression bounds where the 0.01 rad is not met for the cylinder:
+  // the turn right after the release (0.024 rad; 0.098 with the paper's
+  // uniform squeeze, GraspOptions::balance_moment) and during the translation
+  // (0.029 rad, THJ5 at its limit: see CylinderWithMoreThumbRange... below).
   EXPECT_LE(r.phases[0].final_angle, 0.01) << "settled orientation [rad]";
-  EXPECT_LT(r.phases[1].max_angle, 0.06) << "orientation during the translation [rad]";
+  EXPECT_LE(r.phases[0].max_position, 1e-3) << "settling [m]";
+  EXPECT_LT(r.phases[0].max_angle, 0.035) << "turn after the release [rad]";
+  EXPECT_LT(r.phases[1].max_angle, 0.04) << "orientation during the translation [rad]";
+}
+
+// Why the cylinder misses the translate targets: 5 mm out along y_r the
+// thumb's THJ5 comes within 0.09 rad of its 1.047 rad limit, its joint-limit
+// weight and then the IK's damping hold it back, and the object tilts (0.029
+// rad) with the forces off (0.090 N RMS). The same grasp on a thumb with more
+// THJ5 range (1.5 rad; ExperimentConfig::joint_limits) meets them.
+TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  config.task = inhand_sim::Task::kTranslate;
+  config.joint_limits.push_back({"THJ5", -1.0472, 1.5});
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_FALSE(r.dropped);
+  EXPECT_LE(r.phases[1].rms_task, 0.5e-3);
+  EXPECT_LE(r.phases[1].max_off_axis, 1e-3);
+  EXPECT_LE(r.phases[1].max_angle, 0.01) << "orientation during the translation [rad]";
+  EXPECT_LE(forceRms(r.phases[1]), 0.05) << "contact-force RMS [N]";
+  // A joint the hand does not have is refused before anything runs.
+  config.joint_limits = {{"THJ9", 0, 1}};
+  const auto bad = inhand_sim::runExperiment(model, config);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("THJ9"), std::string::npos) << bad.message;
 }
 
 // The experiments issue's translate targets, where this version meets them
@@ -223,11 +254,12 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
 // An object that is not where the grasp was planned (campaign 1's trial 55:
 // a 72 g ellipsoid 5.8 mm / 0.11 rad off): the fingers land elsewhere on it and
 // the thumb no longer opposes them (imbalance 1.41 against 0.44 planned), and
-// friction cannot carry that on top of the weight: with the paper's PI force
-// loop (kIf 0.2) it drops while being held. (With the experiments' kIf 0 it is
-// held through this 0.5 s and drops later in the campaign's waypoints task.)
-// The grasp carried to the object's pose (grasp_on_pose kCarry) touches it
-// where the plan did, and it is held; so is the grasp re-planned there.
+// friction cannot carry that on top of the weight: with the paper's squeeze
+// (every finger 1 N, the thumb their balance) and its PI force loop (kIf 0.2)
+// it drops while being held. Squeezed to shares that balance the contacts'
+// moment as well (GraspOptions::balance_moment, the default) it is held, with
+// kIf 0.2 too. The grasp carried to the object's pose (grasp_on_pose kCarry)
+// touches it where the plan did, and it is held; so is the grasp re-planned there.
 TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
@@ -241,10 +273,15 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   config.task = inhand_sim::Task::kHold;
   config.hold_time = 0.5;
   config.kIf = 0.2;
+  config.grasp.balance_moment = false;
   const auto offset = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(offset.pose_plan.ok);
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
+  config.grasp.balance_moment = true;
+  const auto balanced = inhand_sim::runExperiment(model, config);
+  EXPECT_FALSE(balanced.dropped);
+  EXPECT_LT(balanced.phases.back().max_position, 2e-3);
   config.kIf = inhand_sim::ExperimentConfig().kIf;
 
   config.grasp_on_pose = inhand_sim::GraspOnPose::kCarry;

@@ -116,13 +116,16 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   ASSERT_TRUE(grasp.ok) << grasp.message;
   EXPECT_TRUE(sim.objectFrozen());
   EXPECT_EQ((sim.objectPose().translation - plan.object_pose.translation).norm(), 0.0) << "frozen while grasping";
+  double finger_sum = 0;
   for (int f : plan.fingers) {
     const std::size_t i = std::size_t(f);
     EXPECT_NEAR(grasp.force[i], grasp.force_target[i], 0.2 * grasp.force_target[i]) << f;
     if (f != inhand::kShadowTH) {
-      EXPECT_NEAR(grasp.force_target[i], 1.0, 1e-12);
+      EXPECT_GE(grasp.force_target[i], 0.25 - 1e-12) << f;  // GraspOptions::min_share
+      finger_sum += grasp.force_target[i];
     }
   }
+  EXPECT_NEAR(finger_sum / 3, 1.0, 1e-9) << "the fingers grip with 1 N on average";
   EXPECT_GT(grasp.force_target[inhand::kShadowTH], 2.0) << "the thumb balances three fingers";
   EXPECT_GT(grasp.contact_time, 0.0);
 
@@ -140,6 +143,45 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   // The fingers carry the weight: the summed contact force balances gravity.
   EXPECT_LT((sim.totalContactForce() + config.object.mass * config.gravity_vector).norm(), 0.05);
   ::testing::Test::RecordProperty("drift_mm", std::to_string(worst * 1e3));
+}
+
+// The squeeze's shares (GraspOptions::balance_moment) balance the moment of
+// the normal forces about the object's centre as well as their net force. The
+// cylinder's plan puts the thumb 1 cm off the fingers' mean along x_r: the
+// paper's squeeze (every finger 1 N) then leaves a moment that the frozen
+// object carries; the shares leave a fraction of it, the fingers still grip
+// with 1 N on average, and the net force stays as small.
+TEST(GraspSqueeze, BalancedSharesLeaveTheCylinderLessMomentThanUniformOnes) {
+  const auto model = inhand::shadowHand<double>();
+  double moment[2] = {0, 0}, net[2] = {0, 0};
+  for (int balanced : {0, 1}) {
+    inhand_sim::SimConfig config;
+    config.object = objectOf(ObjectShape::kCylinder);
+    const auto plan = inhand_sim::planGrasp(model, config.object);
+    ASSERT_TRUE(plan.ok) << plan.message;
+    inhand_sim::placeForGrasp(config, plan);
+    inhand_sim::HandSimulation sim(model, config);
+    inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+    inhand_sim::ControlLoop loop(sim, sensors);
+    inhand_sim::GraspOptions options;
+    options.balance_moment = balanced == 1;
+    const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan, options);
+    ASSERT_TRUE(grasp.ok) << grasp.message;
+    const Eigen::Vector3d centre = sim.objectPose().translation;
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (const auto& c : sim.contacts())
+      if (c.in_contact) m += (c.point - centre).cross(c.normal_force * c.normal);
+    moment[balanced] = m.norm();
+    net[balanced] = grasp.net_normal_force;
+    if (!balanced) {
+      for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
+        EXPECT_NEAR(grasp.force_target[std::size_t(f)], 1.0, 1e-12) << f;
+    }
+  }
+  ::testing::Test::RecordProperty("moment_uniform_mNm", std::to_string(moment[0] * 1e3));
+  ::testing::Test::RecordProperty("moment_balanced_mNm", std::to_string(moment[1] * 1e3));
+  EXPECT_LT(moment[1], 0.5 * moment[0]) << moment[0] << " -> " << moment[1] << " N m";
+  EXPECT_LT(net[1], net[0] + 0.15) << net[0] << " -> " << net[1] << " N";
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, GraspEachObject,

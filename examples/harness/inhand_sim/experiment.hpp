@@ -64,6 +64,13 @@ struct FaultParams {
 /// ExperimentConfig::grasp_on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
+/// A joint's limits changed for a run (ExperimentConfig::joint_limits).
+struct JointLimitOverride {
+  std::string joint;  ///< Joint name, e.g. "THJ5".
+  double lower = 0;   ///< [rad].
+  double upper = 0;   ///< [rad], > lower.
+};
+
 /// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
 struct ExperimentConfig {
   SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
@@ -77,6 +84,10 @@ struct ExperimentConfig {
   double stabilise_time = 1.0;   ///< Phase 1 [s].
   double hold_time = 2.0;        ///< Phase 2 of the hold task [s].
   std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints.
+  /// Joint limits to change in the hand model for this run (planner,
+  /// simulation and controller alike): what-if runs, e.g. the Shadow thumb's
+  /// THJ5 with more range (docs/results.md). Empty: the model as given.
+  std::vector<JointLimitOverride> joint_limits;
   // Controller.
   /// Composite controller gains (docs/results.md). kIf 0, not the library's
   /// 0.2: the IK integrates the force loop's velocity into the servo target, so

@@ -126,6 +126,18 @@ struct GraspOptions {
   /// force_gain times the relative force error [m/s].
   double force_gain = 0.05;
   double max_close_time = 1.0;  ///< Give up closing after this [s].
+  /// Squeeze to shares that balance the net moment of the normal forces about
+  /// the object's centre as well as their net force: inhand's general force
+  /// planner with moments over the contacts as the fingers touched (true
+  /// points and normals), then scaled so that the fingers' mean is
+  /// grip_force. The experiment's controller then holds these shares as its
+  /// desired forces. A thumb off the fingers' mean (the cylinder's plan: 1 cm
+  /// along x_r) otherwise leaves a moment that the frozen object carries and
+  /// the released one turns under until the forces find it (docs/results.md).
+  /// false: every finger grip_force and the thumb their balance (the paper).
+  bool balance_moment = true;
+  /// With balance_moment: no share below this fraction of grip_force.
+  double min_share = 0.25;
 };
 
 /// Result of runGrasp().
