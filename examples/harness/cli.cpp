@@ -246,10 +246,8 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     } else if (arg == "--joint-limit") {
       const std::size_t eq = value.find('=');
       const std::string name = eq == std::string::npos ? std::string() : value.substr(0, eq);
-      bool known = false;
-      for (const auto& chain : inhand::shadowHand<double>().fingers)
-        for (const auto& joint : chain.joints) known = known || joint.name == name;
-      if (!known || !numbers(value.substr(eq + 1), &v, 2) || !(v[0] < v[1]))
+      const auto hand = inhand::shadowHand<double>();
+      if (hand.fingerOfJoint(hand.jointIndex(name)) < 0 || !numbers(value.substr(eq + 1), &v, 2) || !(v[0] < v[1]))
         return fail("--joint-limit needs J=LO,HI with J a finger joint of the hand (e.g. THJ5) and LO < HI");
       config->joint_limits.push_back({name, v[0], v[1]});
     } else if (arg == "--rigid-reject") {

@@ -92,18 +92,14 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   std::unique_ptr<Model> changed;
   for (const JointLimitOverride& o : config.joint_limits) {
     if (!changed) changed = std::make_unique<Model>(given_model);
-    bool found = false;
-    for (auto& chain : changed->fingers)
-      for (auto& joint : chain.joints)
-        if (joint.name == o.joint) {
-          joint.lower = o.lower;
-          joint.upper = o.upper;
-          found = true;
-        }
-    if (!found || !(o.lower < o.upper)) {
+    const int q = changed->jointIndex(o.joint), f = changed->fingerOfJoint(q);
+    if (f < 0 || !(o.lower < o.upper)) {
       result.message = "joint limits: no finger joint " + o.joint + " or lower >= upper";
       return result;
     }
+    auto& joint = changed->fingers[std::size_t(f)].joints[std::size_t(q - changed->fingerOffset(f))];
+    joint.lower = o.lower;
+    joint.upper = o.upper;
   }
   const Model& model = changed ? *changed : given_model;
   GraspPlanOptions plan_options;

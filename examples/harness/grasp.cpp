@@ -523,9 +523,11 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     // On the contacts as the fingers touched them (the object may not be where it was planned).
     const auto touched = sim.contacts();
     inhand::ForcePlan<double, 5> shares;
+    bool all_touch = true;  // (a finger that bounced off: every finger keeps the uniform share)
     for (int f : plan.fingers) {
       const std::size_t i = std::size_t(f);
-      shares.active[i] = touched[i].in_contact;
+      all_touch = all_touch && touched[i].in_contact;
+      shares.active[i] = true;
       shares.normal[i] = touched[i].normal;  // finger into object
       shares.point[i] = touched[i].point;
       shares.desired[i] = result.force_target[i];
@@ -535,8 +537,6 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     o.type = inhand::ForcePlannerType::kGeneral;
     o.balance_moment = true;
     o.min_force_ratio = options.min_share;
-    bool all_touch = true;  // (a finger that bounced off keeps the uniform share)
-    for (int f : plan.fingers) all_touch = all_touch && touched[std::size_t(f)].in_contact;
     if (all_touch && inhand::planContactForces(o, shares) == inhand::Status::kOk) {
       // Balance is homogeneous in the forces: scale the shares so that the
       // fingers grip with grip_force on average (the least-squares fit alone
