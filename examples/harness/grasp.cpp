@@ -129,19 +129,19 @@ double jointMargin(const Model& model, const Eigen::VectorXd& q, const Eigen::Ve
 /// Newton-like iterations of inhand's hand IK driving the fingertip sphere
 /// centres to @p centre. Returns the largest remaining error [m].
 double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q,
-                 bool coupled) {
+                 bool coupled, const std::vector<int>& fingers = {std::begin(kGraspFingers), std::end(kGraspFingers)}) {
   inhand::HandIkParameters<double, 5, 5> params(model);
   params.options.velocity_limits = false;
   params.use_couplings = coupled;
   for (int f = 0; f < model.numFingers(); ++f) params.enabled[std::size_t(f)] = false;
-  for (int f : kGraspFingers) params.enabled[std::size_t(f)] = true;
+  for (int f : fingers) params.enabled[std::size_t(f)] = true;
   inhand::HandIkResult<double, 5, 5> result(model);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * model.numFingers());
   double worst = 1;
   for (int it = 0; it < 150; ++it) {
     if (inhand::forwardKinematics(model, data, q) != inhand::Status::kOk) return 1;
     worst = 0;
-    for (int f : kGraspFingers) {
+    for (int f : fingers) {
       const Eigen::Vector3d now = data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
       (void)inhand::setContact(model, data, f, now);
       Eigen::Vector3d e = centre[std::size_t(f)] - now;
@@ -155,6 +155,36 @@ double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector
     q = result.q_target;
   }
   return worst;
+}
+
+/// GraspPlan::q_through of @p plan: the joint-space line pre-grasp -> contact
+/// continued as far again (what closing did before) for each finger that stays
+/// inside its limits there; a finger whose line leaves them (the thin
+/// cylinder's thumb ran into THJ5's and THJ1's stops 3 mm short of the object)
+/// instead gets the posture, by the IK from q_contact, with its fingertip
+/// `approach` past the contact along the normal (as near as the limits allow:
+/// solveHandIk clamps). An IK posture for every finger was worse:
+/// its redundancy drifted from the closing synergy (RF straightened to the
+/// stops of J1 and J2 on a box) and campaign 1 lost 10 trials to gain 6.
+Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  Eigen::VectorXd q = plan.q_contact + (plan.q_contact - plan.q_pregrasp);
+  std::vector<int> outside;
+  std::vector<Eigen::Vector3d> tip(std::size_t(model.numFingers()), Eigen::Vector3d::Zero());
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
+    const auto seg = q.segment(o, n);
+    if (((seg - lower.segment(o, n)).array() >= 0).all() && ((upper.segment(o, n) - seg).array() >= 0).all()) continue;
+    q.segment(o, n) = plan.q_contact.segment(o, n);  // (from the line's clamped end, the IK barely moved off the stops)
+    tip[i] = plan.contact_point[i] + (model.fingers[i].fingertip.radius - plan.approach) * plan.contact_normal[i];
+    outside.push_back(f);
+  }
+  if (!outside.empty()) {
+    Data data(model);
+    (void)solveTips(model, data, tip, q, plan.coupled, outside);
+  }
+  return q;
 }
 
 /// Smallest clearance of the hand's links (fingertip pads excepted) from the object.
@@ -239,6 +269,7 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectP
     moved.carried = s;
     moved.message.clear();
     moved.ok = true;
+    moved.q_through = throughPosture(model, moved);
     return moved;
   }
   moved.contact_point = plan.contact_point;
@@ -423,15 +454,24 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     if (!best.ok) {
       best = GraspPlan();
       best.message = "no posture of the thumb and three fingers reaches the object where it is with its links clear";
+    } else {
+      best.q_through = throughPosture(model, best);
     }
     return best;
   }
-  // Coarse grid, then a finer one around the best.
-  for (double spread : {1.0, 0.6})
-    for (double thumb_dx : {0.0, 0.005, 0.01})
-      for (double cz = 0.06; cz <= 0.1501; cz += 0.015)
-        for (double gap = 0.002; gap <= 0.0301; gap += 0.007)
-          for (double theta = -0.8; theta <= 1.4001; theta += 0.2) consider({cz, gap, theta, spread, thumb_dx, 0, 0});
+  // Coarse grid, then a finer one around the best. The feasible postures of a
+  // thin object lie in a narrow band of the gap and the angle (the campaign's
+  // cylinders of radius 11.2 and 12.6 mm fell between the coarse steps): if
+  // the coarse grid finds none, the same box with half the steps.
+  const auto grid = [&](double h) {
+    for (double spread : {1.0, 0.6})
+      for (double thumb_dx : {0.0, 0.005, 0.01})
+        for (double cz = 0.06; cz <= 0.1501; cz += 0.015 * h)
+          for (double gap = 0.002; gap <= 0.0301; gap += 0.007 * h)
+            for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h) consider({cz, gap, theta, spread, thumb_dx, 0, 0});
+  };
+  grid(1.0);
+  if (!best.ok) grid(0.5);
   if (!best.ok) {
     best = GraspPlan();
     best.message = "no posture of the thumb and three fingers reaches the object with its links clear";
@@ -442,6 +482,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     for (double dg = -0.0035; dg <= 0.00351; dg += 0.00175)
       for (double dt = -0.1; dt <= 0.1001; dt += 0.05)
         if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx, 0, 0});
+  best.q_through = throughPosture(model, best);
   return best;
 }
 
@@ -478,8 +519,9 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
   sim.setJointAngles(plan.q_pregrasp);
   if (!sim.objectFrozen()) sim.freezeObject();
 
-  // Closing: each finger's targets move from the pre-grasp posture toward
-  // (and past) the contact posture until that finger senses contact.
+  // Closing: each finger's targets move from the pre-grasp posture to the
+  // contact posture and on to the plan's q_through (the tip `approach` past
+  // the contact) until that finger senses contact.
   std::vector<double> s(std::size_t(nf), 0.0);
   std::vector<bool> touching(std::size_t(nf), false);
   Eigen::VectorXd q_target = plan.q_pregrasp;
@@ -494,7 +536,10 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
       if (!touching[i]) s[i] = std::min(2.0, s[i] + rate * loop.period());
       all = all && touching[i];
       const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
-      q_target.segment(o, n) = plan.q_pregrasp.segment(o, n) + s[i] * (plan.q_contact - plan.q_pregrasp).segment(o, n);
+      if (s[i] <= 1 || plan.q_through.size() != plan.q_contact.size())
+        q_target.segment(o, n) = plan.q_pregrasp.segment(o, n) + s[i] * (plan.q_contact - plan.q_pregrasp).segment(o, n);
+      else  // past the planned contact: on toward q_through
+        q_target.segment(o, n) = plan.q_contact.segment(o, n) + (s[i] - 1) * (plan.q_through - plan.q_contact).segment(o, n);
     }
     c.q_target = q_target;
     if (all && result.contact_time == 0) result.contact_time = c.time;

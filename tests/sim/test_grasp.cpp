@@ -58,6 +58,63 @@ TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
     const Eigen::Vector3d centre = data.finger[std::size_t(f)].link.back().act(tip.center);
     EXPECT_NEAR(inhand_sim::objectSignedDistance(placed, centre) - tip.radius, plan.approach, 1e-3) << f;
   }
+  // Where closing ends (q_through): inside the limits; for a finger whose
+  // joint-space line pre-grasp -> contact, continued as far again, stays inside
+  // them, that line's end.
+  ASSERT_EQ(plan.q_through.size(), plan.q_contact.size());
+  EXPECT_TRUE(((plan.q_through - model.lowerLimits()).array() >= 0).all());
+  EXPECT_TRUE(((model.upperLimits() - plan.q_through).array() >= 0).all());
+  const Eigen::VectorXd line = 2 * plan.q_contact - plan.q_pregrasp;
+  for (int f : plan.fingers) {
+    const int o = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
+    const auto seg = line.segment(o, n);
+    if (((seg - model.lowerLimits().segment(o, n)).array() >= 0).all() &&
+        ((model.upperLimits().segment(o, n) - seg).array() >= 0).all()) {
+      EXPECT_TRUE(plan.q_through.segment(o, n).isApprox(seg, 1e-12)) << f;
+    }
+  }
+}
+
+// The planner's coarse grid misses the narrow band of feasible postures of
+// some thin cylinders (these two radii of the campaign failed with "no
+// posture"); the half-step grid it then searches finds them.
+TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
+  const auto model = inhand::shadowHand<double>();
+  for (double radius : {0.0112, 0.0126}) {
+    inhand_sim::ObjectParams object = objectOf(ObjectShape::kCylinder);
+    object.radius = radius;
+    const auto plan = inhand_sim::planGrasp(model, object);
+    ASSERT_TRUE(plan.ok) << radius << ": " << plan.message;
+    EXPECT_GE(plan.clearance, 0.002) << radius;
+    EXPECT_GT(plan.joint_margin, 0.02) << radius;
+  }
+}
+
+// A thin cylinder 3 mm off toward the fingers (campaign 1's trial 8): closing
+// past the planned contact in joint space ran the thumb into THJ5's and
+// THJ1's limits short of the object; closing on to q_through reaches it.
+TEST(GraspClosing, AThumbClosingPastItsContactReachesAnOffsetThinCylinder) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::SimConfig config;
+  config.object = objectOf(ObjectShape::kCylinder);
+  config.object.radius = 0.0117354;
+  config.object.height = 0.077806;
+  const auto plan = inhand_sim::planGrasp(model, config.object);
+  ASSERT_TRUE(plan.ok) << plan.message;
+  inhand_sim::placeForGrasp(config, plan);
+  config.object.pose.translation += plan.reference * Eigen::Vector3d(-0.00120352, 0.00284241, -0.00246293);
+  config.object.pose.rotation = plan.reference *
+                                inhand::expSO3<double>(Eigen::Vector3d(-0.0207614, -0.0441223, -0.0575444)) *
+                                plan.reference.transpose() * config.object.pose.rotation;
+  inhand_sim::HandSimulation sim(model, config);
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::ControlLoop loop(sim, sensors);
+  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  ASSERT_TRUE(grasp.ok) << grasp.message;
+  EXPECT_GT(grasp.contact_time, 0.0);
+  const auto q = sim.jointAngles();
+  EXPECT_TRUE(((q - model.lowerLimits()).array() >= -0.005).all()) << "no finger pressed into a joint stop";
+  EXPECT_TRUE(((model.upperLimits() - q).array() >= -0.005).all()) << "no finger pressed into a joint stop";
 }
 
 // A grasp re-planned for the object where it is (replanGrasp): off the

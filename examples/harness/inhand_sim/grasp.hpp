@@ -43,6 +43,11 @@ struct GraspPlan {
   std::vector<Eigen::Vector3d> contact_normal;  ///< Outward object normal there (unit; 0 unused).
   Eigen::VectorXd q_pregrasp;           ///< Fingertips `approach` away from the surface, along the normals.
   Eigen::VectorXd q_contact;            ///< Fingertip spheres touching the surface.
+  /// Where closing ends for a finger that has not touched yet: its fingertip
+  /// centre `approach` past the contact along the normal, by the IK from
+  /// q_contact and within the joint limits (as near as they allow). Empty:
+  /// runGrasp() extrapolates q_pregrasp -> q_contact instead.
+  Eigen::VectorXd q_through;
   double joint_margin = 0;              ///< Smallest distance of q_contact to a joint limit [rad].
   double clearance = 0;                 ///< Smallest distance of a non-fingertip link to the object [m].
   double approach = 0;                  ///< Pre-grasp distance of the fingertips from the surface [m].
