@@ -46,28 +46,9 @@ void check(bool ok, const char* what) {
 }
 
 std::string flagNames(std::uint32_t flags) {
-  static const struct {
-    std::uint32_t bit;
-    const char* name;
-  } kFlags[] = {{inhand::kFlagNonFiniteJoints, "NonFiniteJoints"},
-                {inhand::kFlagJointsOutOfLimits, "JointsOutOfLimits"},
-                {inhand::kFlagInvalidTimeStep, "InvalidTimeStep"},
-                {inhand::kFlagInvalidObjectPose, "InvalidObjectPose"},
-                {inhand::kFlagContactLost, "ContactLost"},
-                {inhand::kFlagContactAcquired, "ContactAcquired"},
-                {inhand::kFlagInvalidContact, "InvalidContact"},
-                {inhand::kFlagNonUnitNormal, "NonUnitNormal"},
-                {inhand::kFlagNegativeForce, "NegativeForce"},
-                {inhand::kFlagNoGrasp, "NoGrasp"},
-                {inhand::kFlagIkDegraded, "IkDegraded"},
-                {inhand::kFlagIkFailure, "IkFailure"},
-                {inhand::kFlagMotionClipped, "MotionClipped"},
-                {inhand::kFlagLimitNear, "LimitNear"},
-                {inhand::kFlagCommandLeadLimited, "CommandLeadLimited"},
-                {inhand::kFlagForcePlanner, "ForcePlanner"}};
   std::string out;
-  for (const auto& f : kFlags)
-    if (flags & f.bit) out += (out.empty() ? "" : "|") + std::string(f.name);
+  for (int i = 0; i < inhand::kControllerFlagCount; ++i)
+    if (flags & (1u << i)) out += (out.empty() ? "" : "|") + std::string(inhand::toString(inhand::ControllerFlag(1u << i)));
   return out.empty() ? "-" : out;
 }
 

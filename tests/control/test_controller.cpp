@@ -7,6 +7,8 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <set>
+#include <string>
 
 #include "spring_grasp.hpp"
 #include "test_support.hpp"
@@ -49,6 +51,23 @@ struct ClosedLoop {
     return worst;
   }
 };
+
+// Each ControllerFlag bit has its own name, and kControllerFlagCount covers
+// them all: the bit above it, no bit and a combination are "unknown flag".
+TEST(ControllerFlags, EveryBitHasItsOwnName) {
+  std::set<std::string> names;
+  for (int i = 0; i < inhand::kControllerFlagCount; ++i) {
+    const std::string name = inhand::toString(inhand::ControllerFlag(1u << i));
+    EXPECT_NE(name, "unknown flag") << i;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), std::size_t(inhand::kControllerFlagCount));
+  EXPECT_STREQ(inhand::toString(inhand::ControllerFlag(1u << inhand::kControllerFlagCount)), "unknown flag");
+  EXPECT_STREQ(inhand::toString(inhand::ControllerFlag(0)), "unknown flag");
+  EXPECT_STREQ(inhand::toString(inhand::ControllerFlag(inhand::kFlagSlip | inhand::kFlagNoGrasp)), "unknown flag");
+  EXPECT_STREQ(inhand::toString(inhand::kFlagStaleInput), "stale input");
+  static_assert(inhand::toString(inhand::kFlagContactLost)[0] == 'c', "usable at compile time");
+}
 
 TEST(ControllerClosedLoop, ReachesForceTargetsAndHoldsThePose) {
   ClosedLoop loop;

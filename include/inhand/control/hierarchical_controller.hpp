@@ -45,6 +45,38 @@ enum ControllerFlag : std::uint32_t {
   kFlagSlip = 1u << 18,               ///< A contact slides faster than GripAdaptationOptions::slip_speed.
 };
 
+/// Number of ControllerFlag bits: the flags are 1u << i for 0 <= i < this.
+constexpr int kControllerFlagCount = 19;
+
+/// Name of one ControllerFlag bit (static string, never null); "unknown flag"
+/// for 0, a combination of bits or an unused bit. To name every flag of
+/// ControllerOutput::flags, test each ControllerFlag(1u << i), i <
+/// kControllerFlagCount.
+constexpr const char* toString(ControllerFlag f) {
+  switch (f) {
+    case kFlagNonFiniteJoints: return "non-finite joints";
+    case kFlagJointsOutOfLimits: return "joints out of limits";
+    case kFlagInvalidTimeStep: return "invalid time step";
+    case kFlagInvalidObjectPose: return "invalid object pose";
+    case kFlagContactLost: return "contact lost";
+    case kFlagContactAcquired: return "contact acquired";
+    case kFlagInvalidContact: return "invalid contact";
+    case kFlagNonUnitNormal: return "non-unit normal";
+    case kFlagNegativeForce: return "negative force";
+    case kFlagNoGrasp: return "no grasp";
+    case kFlagIkDegraded: return "IK degraded";
+    case kFlagIkFailure: return "IK failure";
+    case kFlagMotionClipped: return "motion clipped";
+    case kFlagLimitNear: return "limit near";
+    case kFlagCommandLeadLimited: return "command lead limited";
+    case kFlagForcePlanner: return "force planner";
+    case kFlagStaleInput: return "stale input";
+    case kFlagGripRaised: return "grip raised";
+    case kFlagSlip: return "slip";
+  }
+  return "unknown flag";
+}
+
 /// Grip adaptation (an extension of the paper's method, off by default): the
 /// object's mass and friction are unknown, so a fixed desired grip lets a heavy
 /// or slippery object slide out. The paper (sec. VI-A) leaves the internal
