@@ -111,13 +111,8 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
-  placeForGrasp(sim_config, plan);
+  placeForGrasp(sim_config, plan, config.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.coupled;
-  {  // a grasp that is not where it was planned: the offset in the reference frame
-    inhand::Pose<double>& pose = sim_config.object.pose;
-    pose.translation += plan.reference * config.object_offset.translation;
-    pose.rotation = plan.reference * config.object_offset.rotation * plan.reference.transpose() * pose.rotation;
-  }
   HandSimulation sim(model, sim_config);
   result.visualizer = sim.visualizerStatus();
   SensorModel sensors(model, config.noise);

@@ -212,8 +212,10 @@ double linkClearance(const Model& model, const Data& data, const ObjectParams& o
 
 }  // namespace
 
-void placeForGrasp(SimConfig& config, const GraspPlan& plan) {
+void placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
   config.object.pose = plan.object_pose;
+  config.object.pose.translation += plan.reference * offset.translation;
+  config.object.pose.rotation = plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
 }
 

@@ -3,6 +3,8 @@
 // palm's collision face; the contact force's convergence in the mesh size.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "inhand_sim/grasp.hpp"
 #include "test_support.hpp"
 
@@ -15,6 +17,26 @@ inhand_sim::ObjectParams objectOf(ObjectShape shape) {
   o.shape = shape;
   return o;
 }
+
+// The simulated hand with the object placed for @p plan (@p offset off its
+// planned pose, reference frame), exact sensing, the default control period.
+struct GraspRig {
+  GraspRig(const inhand::ShadowHandModel<double>& model, inhand_sim::SimConfig c, const inhand_sim::GraspPlan& plan,
+           const inhand::Pose<double>& offset = {})
+      : config(placed(std::move(c), plan, offset)),
+        sim(model, config),
+        sensors(model, inhand_sim::NoiseParams{}),
+        loop(sim, sensors) {}
+  static inhand_sim::SimConfig placed(inhand_sim::SimConfig c, const inhand_sim::GraspPlan& plan,
+                                      const inhand::Pose<double>& offset) {
+    inhand_sim::placeForGrasp(c, plan, offset);
+    return c;
+  }
+  inhand_sim::SimConfig config;
+  inhand_sim::HandSimulation sim;
+  inhand_sim::SensorModel sensors;
+  inhand_sim::ControlLoop loop;
+};
 
 class GraspEachObject : public ::testing::TestWithParam<ObjectShape> {};
 
@@ -101,15 +123,12 @@ TEST(GraspClosing, AThumbClosingPastItsContactReachesAnOffsetThinCylinder) {
   config.object.height = 0.077806;
   const auto plan = inhand_sim::planGrasp(model, config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
-  inhand_sim::placeForGrasp(config, plan);
-  config.object.pose.translation += plan.reference * Eigen::Vector3d(-0.00120352, 0.00284241, -0.00246293);
-  config.object.pose.rotation = plan.reference *
-                                inhand::expSO3<double>(Eigen::Vector3d(-0.0207614, -0.0441223, -0.0575444)) *
-                                plan.reference.transpose() * config.object.pose.rotation;
-  inhand_sim::HandSimulation sim(model, config);
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
-  inhand_sim::ControlLoop loop(sim, sensors);
-  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  inhand::Pose<double> offset;
+  offset.translation = Eigen::Vector3d(-0.00120352, 0.00284241, -0.00246293);
+  offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0207614, -0.0441223, -0.0575444));
+  GraspRig rig(model, config, plan, offset);
+  auto& sim = rig.sim;
+  const auto grasp = inhand_sim::runGrasp(sim, rig.loop, model, plan);
   ASSERT_TRUE(grasp.ok) << grasp.message;
   EXPECT_GT(grasp.contact_time, 0.0);
   const auto q = sim.jointAngles();
@@ -165,10 +184,9 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   config.object = objectOf(GetParam());
   const auto plan = inhand_sim::planGrasp(model, config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
-  inhand_sim::placeForGrasp(config, plan);
-  inhand_sim::HandSimulation sim(model, config);
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
-  inhand_sim::ControlLoop loop(sim, sensors);
+  GraspRig rig(model, config, plan);
+  auto& sim = rig.sim;
+  auto& loop = rig.loop;
   const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
   ASSERT_TRUE(grasp.ok) << grasp.message;
   EXPECT_TRUE(sim.objectFrozen());
@@ -198,7 +216,7 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   const auto contacts = sim.contacts();
   for (int f : plan.fingers) EXPECT_TRUE(contacts[std::size_t(f)].in_contact) << f;
   // The fingers carry the weight: the summed contact force balances gravity.
-  EXPECT_LT((sim.totalContactForce() + config.object.mass * config.gravity_vector).norm(), 0.05);
+  EXPECT_LT((sim.totalContactForce() + config.object.mass * rig.config.gravity_vector).norm(), 0.05);
   ::testing::Test::RecordProperty("drift_mm", std::to_string(worst * 1e3));
 }
 
@@ -216,13 +234,11 @@ TEST(GraspSqueeze, BalancedSharesLeaveTheCylinderLessMomentThanUniformOnes) {
     config.object = objectOf(ObjectShape::kCylinder);
     const auto plan = inhand_sim::planGrasp(model, config.object);
     ASSERT_TRUE(plan.ok) << plan.message;
-    inhand_sim::placeForGrasp(config, plan);
-    inhand_sim::HandSimulation sim(model, config);
-    inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
-    inhand_sim::ControlLoop loop(sim, sensors);
+    GraspRig rig(model, config, plan);
+    auto& sim = rig.sim;
     inhand_sim::GraspOptions options;
     options.balance_moment = balanced == 1;
-    const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan, options);
+    const auto grasp = inhand_sim::runGrasp(sim, rig.loop, model, plan, options);
     ASSERT_TRUE(grasp.ok) << grasp.message;
     const Eigen::Vector3d centre = sim.objectPose().translation;
     Eigen::Vector3d m = Eigen::Vector3d::Zero();

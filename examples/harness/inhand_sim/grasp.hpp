@@ -93,9 +93,10 @@ struct GraspPlanOptions {
 GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectParams& object,
                     const GraspPlanOptions& options = GraspPlanOptions());
 
-/// Prepares @p config for @p plan: the object at the plan's pose, gravity
-/// (its magnitude kept) along the reference frame's -z.
-void placeForGrasp(SimConfig& config, const GraspPlan& plan);
+/// Prepares @p config for @p plan: the object at the plan's pose, or @p offset
+/// (in the plan's reference frame) off it, gravity (its magnitude kept) along
+/// the reference frame's -z.
+void placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
 
 /// A grasp planned for @p object where it is (its pose, e.g. the measured
 /// pose of an object that is not where @p plan was planned), in @p plan's
