@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
                 "imbalance %.2f\n",
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
                 std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
+  if (r.plan.ok && config.task_aware_grasp)
+    std::printf("grasp with room for the task: joint margin %.3f rad, %.3f rad over the task, fingertips %.1f mm "
+                "short of it (rigid carry)\n",
+                r.plan.joint_margin, r.plan.task_margin, 1e3 * r.plan.task_shortfall);
   if (config.grasp_on_pose != inhand_sim::GraspOnPose::kOff) {
     const auto& pp = r.pose_plan;
     if (!pp.ok)

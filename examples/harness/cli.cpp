@@ -69,6 +69,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --grasp-on-pose M    a grasp for the object's measured pose before the fingers close (pose-aware,\n"
       "                       against an --offset): carry (the plan moved with the object) or replan (a new\n"
       "                       plan for the object where it is); default off, the plan as it is\n"
+      "  --task-grasp         plan the grasp with room for the task: the postures with the fingertips carried\n"
+      "                       to the task's extremes count in the planner's joint margin\n"
       "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
       "                       (drops the grip's preload at the hand-over; for comparison)\n"
       "  --joint-limit J=LO,HI  change finger joint J's limits [rad] for this run (repeatable; what-if runs,\n"
@@ -115,6 +117,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--coupled") {
       config->coupled = true;
+      continue;
+    }
+    if (arg == "--task-grasp") {
+      config->task_aware_grasp = true;
       continue;
     }
     if (arg == "--cold-start") {

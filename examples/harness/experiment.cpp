@@ -86,6 +86,38 @@ const char* toString(Task t) {
   return "unknown";
 }
 
+std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config) {
+  std::vector<inhand::Pose<double>> moves;
+  const auto translation = [&] {
+    inhand::Pose<double> m;
+    m.translation = config.translation * Eigen::Vector3d::UnitY();
+    moves.push_back(m);
+  };
+  const auto rotation = [&] {
+    inhand::Pose<double> m;
+    m.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), config.rotation);
+    moves.push_back(m);
+  };
+  switch (config.task) {
+    case Task::kTranslate: translation(); break;
+    case Task::kRotate: rotation(); break;
+    case Task::kTranslateAndRotate:
+      translation();
+      rotation();
+      break;
+    case Task::kHold: break;
+    case Task::kWaypoints:
+      for (std::size_t k = 0; k < std::min<std::size_t>(config.waypoints.size(), 15); ++k) {
+        inhand::Pose<double> m;
+        m.rotation = inhand::expSO3<double>(config.waypoints[k].rotation);
+        m.translation = config.waypoints[k].translation;
+        moves.push_back(m);
+      }
+      break;
+  }
+  return moves;
+}
+
 ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig& config) {
   ExperimentResult result;
   // ExperimentConfig::joint_limits: a copy of the model with those limits.
@@ -104,6 +136,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   const Model& model = changed ? *changed : given_model;
   GraspPlanOptions plan_options;
   plan_options.coupled = config.coupled;
+  if (config.task_aware_grasp) plan_options.task = taskDisplacements(config);
   result.plan = planGrasp(model, config.sim.object, plan_options);
   if (!result.plan.ok) {
     result.message = "grasp planning failed: " + result.plan.message;
@@ -398,6 +431,9 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
                                                        : "off")
     << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried
     << "},\n";
+  o << "  \"task_aware_grasp\": {\"on\": " << (config.task_aware_grasp ? "true" : "false")
+    << ", \"joint_margin\": " << r.plan.joint_margin << ", \"task_margin\": " << r.plan.task_margin
+    << ", \"task_shortfall\": " << r.plan.task_shortfall << "},\n";
   o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance
     << ", \"net_normal_force\": " << r.grasp.net_normal_force << "},\n";
   o << "  \"phases\": [";

@@ -187,6 +187,33 @@ Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
   return q;
 }
 
+/// taskReach() with the caller's Data (@p plan's q_contact, contacts and
+/// joint_margin set).
+GraspTaskReach taskReachImpl(const Model& model, Data& data, const GraspPlan& plan,
+                             const std::vector<inhand::Pose<double>>& task) {
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  GraspTaskReach reach;
+  reach.margin = plan.joint_margin;
+  // The fingertips carried rigidly with the object to each displacement, and
+  // the IK's posture there: rolling is not modelled.
+  const Eigen::Vector3d c = plan.object_pose.translation;
+  std::vector<Eigen::Vector3d> tip(std::size_t(model.numFingers()), Eigen::Vector3d::Zero());
+  for (int f : plan.fingers) {
+    const std::size_t i = std::size_t(f);
+    tip[i] = plan.contact_point[i] + model.fingers[i].fingertip.radius * plan.contact_normal[i];
+  }
+  for (const inhand::Pose<double>& move : task) {
+    const Eigen::Matrix3d r = plan.reference * move.rotation * plan.reference.transpose();
+    const Eigen::Vector3d t = plan.reference * move.translation;
+    std::vector<Eigen::Vector3d> carried = tip;
+    for (int f : plan.fingers) carried[std::size_t(f)] = c + t + r * (tip[std::size_t(f)] - c);
+    Eigen::VectorXd q = plan.q_contact;
+    reach.shortfall = std::max(reach.shortfall, solveTips(model, data, carried, q, plan.coupled, plan.fingers));
+    reach.margin = std::min(reach.margin, jointMargin(model, q, lower, upper, plan.fingers));
+  }
+  return reach;
+}
+
 /// Smallest clearance of the hand's links (fingertip pads excepted) from the object.
 double linkClearance(const Model& model, const Data& data, const ObjectParams& o, double link_radius) {
   double worst = 1;
@@ -416,6 +443,9 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     plan.q_contact = q;
     plan.q_pregrasp = qp;
     plan.joint_margin = margin;
+    const GraspTaskReach reach = taskReachImpl(model, data, plan, options.task);
+    plan.task_margin = reach.margin;
+    plan.task_shortfall = reach.shortfall;
     plan.clearance = clearance;
     plan.approach = options.approach;
     // Margin from the joint limits and clearance, normals near y.
@@ -429,7 +459,8 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
       if (f != inhand::kShadowTH) sum += plan.contact_normal[std::size_t(f)];
     const double imbalance = oppositionImbalance(sum, plan.contact_normal[inhand::kShadowTH]);
     plan.imbalance = imbalance;
-    return std::min(margin, 0.25) + 0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
+    return std::min(reach.margin, 0.25) - options.task_shortfall_penalty * reach.shortfall +
+           0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
            options.tilt_penalty * std::abs(k.theta) -
            0.1 * misalignment - 10 * std::abs(k.thumb_dx) -
            options.imbalance_penalty * std::max(0.0, imbalance - options.imbalance_tolerance);
@@ -489,6 +520,12 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
 }
 
 }  // namespace
+
+GraspTaskReach taskReach(const Model& model, const GraspPlan& plan, const std::vector<inhand::Pose<double>>& task) {
+  if (!plan.ok) return {};
+  Data data(model);
+  return taskReachImpl(model, data, plan, task);
+}
 
 GraspPlan planGrasp(const Model& model, const ObjectParams& object, const GraspPlanOptions& options) {
   return planGraspImpl(model, object, options, nullptr);

@@ -3,7 +3,9 @@
 // palm's collision face; the contact force's convergence in the mesh size.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <utility>
+#include <vector>
 
 #include "inhand_sim/grasp.hpp"
 #include "test_support.hpp"
@@ -110,6 +112,42 @@ TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
     EXPECT_GE(plan.clearance, 0.002) << radius;
     EXPECT_GT(plan.joint_margin, 0.02) << radius;
   }
+}
+
+// The planner's task check (GraspPlanOptions::task) on campaign 1's trial 14,
+// a box to be turned by -0.2 rad about x_r, which lagged (0.028 rad RMS) with
+// the plan made without it and followed within 0.011 rad with the plan made
+// for it (examples/07_paper_experiment --task-grasp).
+TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ObjectParams box = objectOf(ObjectShape::kBox);
+  box.box_size = Eigen::Vector3d(0.065677, 0.0427288, 0.235148);
+  inhand::Pose<double> turn;
+  turn.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), -0.2);
+  const std::vector<inhand::Pose<double>> task{turn};
+  const auto plain = inhand_sim::planGrasp(model, box);
+  inhand_sim::GraspPlanOptions options;
+  options.task = task;
+  const auto aware = inhand_sim::planGrasp(model, box, options);
+  ASSERT_TRUE(plain.ok) << plain.message;
+  ASSERT_TRUE(aware.ok) << aware.message;
+  // Without a task there is nothing to fall short of.
+  EXPECT_EQ(plain.task_margin, plain.joint_margin);
+  EXPECT_EQ(plain.task_shortfall, 0.0);
+  // The plan's numbers are taskReach()'s for its own postures.
+  const auto reach_plain = inhand_sim::taskReach(model, plain, task);
+  const auto reach_aware = inhand_sim::taskReach(model, aware, task);
+  EXPECT_NEAR(aware.task_margin, reach_aware.margin, 1e-12);
+  EXPECT_NEAR(aware.task_shortfall, reach_aware.shortfall, 1e-12);
+  EXPECT_LE(reach_aware.margin, aware.joint_margin);
+  // Carried rigidly to -0.2 rad, the plain plan's fingertips fall 3.7 mm short
+  // and the task-aware one's 1.2 mm, with more of the joints' range left.
+  std::printf("joint margin %.4f / %.4f rad, over the task %.4f / %.4f rad, shortfall %.2f / %.2f mm (plain / aware)\n",
+              plain.joint_margin, aware.joint_margin, reach_plain.margin, reach_aware.margin,
+              1e3 * reach_plain.shortfall, 1e3 * reach_aware.shortfall);
+  EXPECT_GT(reach_plain.shortfall, 0.003);
+  EXPECT_LT(reach_aware.shortfall, reach_plain.shortfall - 0.002);
+  EXPECT_GE(reach_aware.margin, reach_plain.margin);
 }
 
 // A thin cylinder 3 mm off toward the fingers (campaign 1's trial 8): closing

@@ -111,6 +111,10 @@ struct ExperimentConfig {
   /// the object (moveGraspPlan()); kReplan, a new plan for the object where it
   /// is (replanGrasp()). Where that fails the planned postures are used.
   GraspOnPose grasp_on_pose = GraspOnPose::kOff;
+  /// Plan the grasp with room for the task (GraspPlanOptions::task, from
+  /// taskDisplacements()): the postures with the fingertips carried to the
+  /// task's extremes count in the planner's joint margin.
+  bool task_aware_grasp = false;
   /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
@@ -177,6 +181,11 @@ struct ExperimentResult {
 };
 
 /// Runs the experiment (deterministic for a given config and seed).
+/// The object displacements @p config's task asks for, from the pose it starts
+/// from, in the plan's reference frame (GraspPlanOptions::task): the
+/// translation's and the rotation's far ends, or each waypoint; none for a hold.
+std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config);
+
 ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentConfig& config);
 
 /// The result (and the config's main settings) as a JSON document.

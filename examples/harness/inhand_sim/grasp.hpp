@@ -63,6 +63,11 @@ struct GraspPlan {
   bool coupled = false;
   /// moveGraspPlan(): the fraction of the object's offset the plan was carried (0: as planned).
   double carried = 0;
+  /// With GraspPlanOptions::task: the smallest joint margin over q_contact and
+  /// the task's postures [rad], and the farthest a fingertip falls short of
+  /// its carried target in them [m] (0 and joint_margin without a task).
+  double task_margin = 0;
+  double task_shortfall = 0;
 };
 
 /// Options of planGrasp().
@@ -81,6 +86,15 @@ struct GraspPlanOptions {
   /// Plan for the coupled hand: postures with the coupled joints in their
   /// split ratio (Shadow J1 = J2), found by the IK in actuated coordinates.
   bool coupled = false;
+  /// The object displacements the task will ask for, relative to the planned
+  /// pose and in the plan's reference frame (rotation about the object's
+  /// centre). Each candidate's fingertips are carried with the object to each
+  /// of them and the IK (within the limits) finds the posture there: the score
+  /// then counts the smallest joint margin over q_contact and these postures in
+  /// place of q_contact's alone, and task_shortfall_penalty per metre that a
+  /// fingertip falls short. Empty (the default): the grasp ignores the task.
+  std::vector<inhand::Pose<double>> task;
+  double task_shortfall_penalty = 20;  ///< Score cost per metre of shortfall in the task's postures.
 };
 
 /// Chooses an object pose and the thumb-opposing-three-fingers postures for
@@ -92,6 +106,18 @@ struct GraspPlanOptions {
 /// from their limits. Deterministic.
 GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectParams& object,
                     const GraspPlanOptions& options = GraspPlanOptions());
+
+/// How much of the joints' range a plan keeps through a task (GraspPlan::task_margin, task_shortfall).
+struct GraspTaskReach {
+  double margin = 0;     ///< Smallest joint margin over q_contact and the task's postures [rad].
+  double shortfall = 0;  ///< Farthest a fingertip falls short of its carried target [m].
+};
+
+/// @p plan's fingertips carried rigidly with the object to each displacement
+/// of @p task (GraspPlanOptions::task), the IK's posture there from q_contact
+/// within the limits, and what that leaves (the planner's task check, for any plan).
+GraspTaskReach taskReach(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan,
+                         const std::vector<inhand::Pose<double>>& task);
 
 /// Prepares @p config for @p plan: the object at the plan's pose, or @p offset
 /// (in the plan's reference frame) off it, gravity (its magnitude kept) along
