@@ -210,7 +210,13 @@ std::string quoted(const std::vector<std::string>& args) {
 const char* kHeader =
     "trial,seed,object,task,noise,tactile,dropouts,fault,success,reason,dropped,metric,bound,max_position_mm,"
     "max_angle_rad,stale_injected,stale_reported,hidden_contacts,contact_lost_flag,bad_outputs,worst_status,"
-    "grasp_imbalance,net_normal_force,wall_s,args";
+    "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,wall_s,args";
+constexpr int kColumns = 27;
+
+/// A tracking failure whose object was already this far off its held pose at
+/// the end of the stabilisation (it moved at the release and was not brought
+/// back) is counted apart from one that lagged the task [m, rad].
+constexpr double kSettledPosition = 3e-3, kSettledAngle = 0.1;
 
 /// Runs one trial (in a child process) and returns its CSV row.
 std::string runTrial(const Trial& t) {
@@ -226,10 +232,14 @@ std::string runTrial(const Trial& t) {
     const auto model = inhand::shadowHand<double>();
     r = inhand_sim::runExperiment(model, config);
   }
-  double metric = 0, bound = 0, max_pos = 0, max_angle = 0;
+  double metric = 0, bound = 0, max_pos = 0, max_angle = 0, settled_pos = 0, settled_angle = 0;
   bool success = parsed.ok && r.ok && r.bad_outputs == 0 && r.phases.size() == 2;
   if (parsed.ok && !r.ok) reason = r.dropped ? "dropped" : r.message;
   if (r.bad_outputs > 0) reason = "non-finite or out-of-limit command";
+  if (!r.phases.empty()) {
+    settled_pos = r.phases[0].final_position;
+    settled_angle = r.phases[0].final_angle;
+  }
   if (r.phases.size() == 2) {
     const auto& p = r.phases[1];
     max_pos = p.max_position;
@@ -260,7 +270,8 @@ std::string runTrial(const Trial& t) {
       << fmt(1e3 * max_pos) << "," << fmt(max_angle) << "," << r.stale_cycles_injected << ","
       << r.stale_cycles_reported << "," << r.hidden_contacts << ","
       << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status
-      << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
+      << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
+      << fmt(settled_angle) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
   return row.str();
 }
 
@@ -270,6 +281,7 @@ struct Row {
   bool success = false, crashed = false;
   std::string reason;
   double metric = 0, bound = 0;
+  double settled_position = 0, settled_angle = 0;  ///< [m, rad]
   int stale_injected = 0, stale_reported = 0, hidden_contacts = 0, bad_outputs = 0;
   bool contact_lost = false;
 };
@@ -291,7 +303,7 @@ Row parseRow(const Trial& t, const std::string& line) {
     }
   }
   c.push_back(cell);
-  if (c.size() < 25) {
+  if (c.size() < std::size_t(kColumns)) {
     r.crashed = true;
     r.reason = "no result";
     return r;
@@ -305,6 +317,8 @@ Row parseRow(const Trial& t, const std::string& line) {
   r.hidden_contacts = std::atoi(c[17].c_str());
   r.contact_lost = c[18] == "1";
   r.bad_outputs = std::atoi(c[19].c_str());
+  r.settled_position = 1e-3 * std::atof(c[23].c_str());
+  r.settled_angle = std::atof(c[24].c_str());
   return r;
 }
 
@@ -465,7 +479,8 @@ int main(int argc, char** argv) {
       r.reason = "crashed (exit " + std::to_string(exit_code[i]) + ")";
       csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task
           << "," << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
-          << trials[i].fault << ",0," << r.reason << ",,,,,,,,,,,,,\"" << quoted(trials[i].args) << "\"\n";
+          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 10, ',') << "\""
+          << quoted(trials[i].args) << "\"\n";
     }
     rows.push_back(r);
   }
@@ -504,7 +519,27 @@ int main(int argc, char** argv) {
      << stale_named << " / " << stale_expected << "\n";
   md << "- trials with a contact unreported after the grasp (dropouts) that raised kFlagContactLost: "
      << lost_named << " / " << lost_expected << "\n";
-  md << "- wall time " << fmt(wall, "%.0f") << " s on " << o.jobs << " processes\n\n";
+  md << "- wall time " << fmt(wall, "%.0f") << " s on " << o.jobs << " processes\n";
+  {
+    int dropped = 0, tracking = 0, unsettled = 0, other = 0;
+    for (const auto& r : rows) {
+      if (r.success) continue;
+      if (r.reason == "dropped") {
+        ++dropped;
+      } else if (r.reason == "tracking") {
+        ++tracking;
+        unsettled += r.settled_position > kSettledPosition || r.settled_angle > kSettledAngle;
+      } else {
+        ++other;
+      }
+    }
+    md << "- failures: " << dropped << " dropped; " << tracking << " tracking, of which " << unsettled
+       << " had the object more than " << fmt(1e3 * kSettledPosition, "%.0f") << " mm or "
+       << fmt(kSettledAngle, "%.1f")
+       << " rad off its held pose at the end of the stabilisation (moved at the release and not brought "
+          "back); "
+       << other << " other\n\n";
+  }
   const auto table = [&](const char* title, auto key_a, const std::vector<std::string>& as, auto key_b,
                          const std::vector<std::string>& bs) {
     md << "### " << title << "\n\n| |";
