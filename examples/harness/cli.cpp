@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 namespace inhand_sim {
 
@@ -215,7 +216,8 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
         if (semi == std::string::npos) break;
         start = semi + 1;
       }
-      if (config->waypoints.empty() || config->waypoints.size() > 15) return fail("--waypoints needs 1 to 15 items");
+      if (config->waypoints.empty() || config->waypoints.size() > kMaxWaypoints)
+        return fail("--waypoints needs 1 to " + std::to_string(kMaxWaypoints) + " items");
     } else if (arg == "--noise") {
       if (value == "none") {
         config->noise.position_sigma = config->noise.force_sigma = 0;

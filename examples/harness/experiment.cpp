@@ -107,7 +107,7 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
       break;
     case Task::kHold: break;
     case Task::kWaypoints:
-      for (std::size_t k = 0; k < std::min<std::size_t>(config.waypoints.size(), 15); ++k) {
+      for (std::size_t k = 0; k < std::min(config.waypoints.size(), kMaxWaypoints); ++k) {
         inhand::Pose<double> m;
         m.rotation = inhand::expSO3<double>(config.waypoints[k].rotation);
         m.translation = config.waypoints[k].translation;
@@ -360,7 +360,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
     }
     case Task::kWaypoints: {
       Trajectory t(p0, sim.time());
-      const std::size_t n = std::min<std::size_t>(config.waypoints.size(), 15);
+      const std::size_t n = std::min(config.waypoints.size(), kMaxWaypoints);
       for (std::size_t k = 0; k < n; ++k) {
         const Waypoint& w = config.waypoints[k];
         inhand::Pose<double> target;

@@ -194,6 +194,7 @@ GraspTaskReach taskReachImpl(const Model& model, Data& data, const GraspPlan& pl
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
   GraspTaskReach reach;
   reach.margin = plan.joint_margin;
+  if (task.empty()) return reach;
   // The fingertips carried rigidly with the object to each displacement, and
   // the IK's posture there: rolling is not modelled.
   const Eigen::Vector3d c = plan.object_pose.translation;

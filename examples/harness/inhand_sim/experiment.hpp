@@ -6,6 +6,7 @@
 /// reference frame, hold, or waypoints), with per-phase tracking metrics.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ enum class Task {
 
 /// Name of a task ("translate", "rotate", "translate+rotate", "hold", "waypoints").
 const char* toString(Task t);
+
+/// The most waypoints a task follows (the object trajectory's segments).
+constexpr std::size_t kMaxWaypoints = 15;
 
 /// One waypoint: an offset from the release pose, in the reference frame.
 struct Waypoint {
@@ -83,7 +87,7 @@ struct ExperimentConfig {
   double pause = 0.5;            ///< Pause after each move [s].
   double stabilise_time = 1.0;   ///< Phase 1 [s].
   double hold_time = 2.0;        ///< Phase 2 of the hold task [s].
-  std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints.
+  std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints (the first kMaxWaypoints of them).
   /// Joint limits to change in the hand model for this run (planner,
   /// simulation and controller alike): what-if runs, e.g. the Shadow thumb's
   /// THJ5 with more range (docs/results.md). Empty: the model as given.
@@ -180,12 +184,12 @@ struct ExperimentResult {
   long visualizer_frames = 0;
 };
 
-/// Runs the experiment (deterministic for a given config and seed).
 /// The object displacements @p config's task asks for, from the pose it starts
 /// from, in the plan's reference frame (GraspPlanOptions::task): the
 /// translation's and the rotation's far ends, or each waypoint; none for a hold.
 std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config);
 
+/// Runs the experiment (deterministic for a given config and seed).
 ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentConfig& config);
 
 /// The result (and the config's main settings) as a JSON document.
