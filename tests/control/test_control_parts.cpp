@@ -347,6 +347,25 @@ TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
   }
 }
 
+// A feed-forward velocity is added to the position part at gain 1 (kPp acts
+// on the target's offset only); the force part and the integral do not see it.
+TYPED_TEST(ControlParts, CompositeControllerAddsTheFeedForwardToThePositionPart) {
+  using S = TypeParam;
+  inhand::CompositeGains<S> g;
+  g.kPp = S(0.3);
+  const inhand::Vector3<S> c(S(0), S(0), S(0)), ct(S(1e-5), S(0), S(0)), n(S(0), S(1), S(0));
+  const inhand::Vector3<S> ff(S(0.002), S(-0.001), S(0.004));
+  const S dt = S(0.001);
+  inhand::CompositeState<S> st0, st1;
+  const auto without = inhand::compositeControl<S>(g, c, ct, n, S(1.0), S(0.5), dt, st0);
+  const auto with = inhand::compositeControl<S>(g, c, ct, n, S(1.0), S(0.5), dt, st1, ff);
+  EXPECT_NEAR(double(without.position_part.x()), 0.3 * 0.01, 1e-6);
+  EXPECT_LT(toDouble(with.position_part - without.position_part - ff).norm(), 1e-6);
+  EXPECT_LT(toDouble(with.force_part - without.force_part).norm(), 1e-9);
+  EXPECT_EQ(double(st1.integral), double(st0.integral));
+  EXPECT_LT(toDouble(with.total - with.position_part - with.force_part).norm(), 1e-9);
+}
+
 TYPED_TEST(ControlParts, CompositeControllerSumsPartsAndLimitsItsIntegral) {
   using S = TypeParam;
   inhand::CompositeGains<S> g;

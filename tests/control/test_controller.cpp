@@ -160,6 +160,69 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   EXPECT_LT(loop.forceError(), 0.02);
 }
 
+// Velocity feed-forward (ControllerConfig::velocity_feedforward) on the
+// paper's rotation with a low position gain: the paper's law asks each cycle
+// for kPp of the step to the plan at t + dt and lags behind a moving plan;
+// with feed-forward the plan's own motion moves the contacts at gain 1 and the
+// lag is gone. With it off, planned_step stays zero (the paper's law exactly).
+TEST(ControllerClosedLoop, FeedForwardRemovesTheLagOfALowPositionGain) {
+  double worst[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    ClosedLoop loop;
+    auto& config = loop.controller->config();
+    for (auto& g : config.gains) g.kPp = 0.01;
+    config.velocity_feedforward = on;
+    for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const inhand::Pose<double> start = loop.grasp.object;
+    const auto traj = inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation,
+                                                      -0.2, 1.0, 0.5);
+    loop.controller->setTrajectory(traj);
+    double planned = 0;
+    while (loop.t < traj.startTime() + traj.duration() + 0.5) {
+      ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+      const auto want = traj.evaluate(loop.t);
+      worst[on] = std::max(
+          worst[on], inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+      planned = std::max(planned, loop.out.planned_step.rotation.norm());
+    }
+    if (on) {
+      // The plan's peak speed, 1.875 * 0.2 rad/s (quintic), over one cycle.
+      EXPECT_NEAR(planned, 1.875 * 0.2 * loop.dt, 0.05 * 1.875 * 0.2 * loop.dt);
+    } else {
+      EXPECT_EQ(planned, 0.0);
+    }
+    EXPECT_LT(loop.forceError(), 0.02);
+  }
+  RecordProperty("worst_angle_without_mrad", std::to_string(1e3 * worst[0]));
+  RecordProperty("worst_angle_with_mrad", std::to_string(1e3 * worst[1]));
+  EXPECT_GT(worst[0], 0.02) << "kPp 0.01 lags the plan";
+  EXPECT_LT(worst[1], 0.2 * worst[0]);
+  EXPECT_LT(worst[1], 0.005);
+}
+
+// The plan's motion is clipped to the speed limits too: a rotation planned
+// faster than max_angular_speed raises kFlagMotionClipped and moves the
+// contacts no faster than the limit allows.
+TEST(ControllerClosedLoop, FeedForwardIsClippedToTheSpeedLimits) {
+  ClosedLoop loop;
+  auto& config = loop.controller->config();
+  config.velocity_feedforward = true;
+  config.motion.max_angular_speed = 0.1;  // the plan peaks at 0.375 rad/s
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  const inhand::Pose<double> start = loop.grasp.object;
+  loop.controller->setTrajectory(inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(),
+                                                                 start.translation, -0.2, 1.0, 0.5));
+  bool clipped = false;
+  double planned = 0;
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    clipped = clipped || (loop.out.flags & inhand::kFlagMotionClipped);
+    planned = std::max(planned, loop.out.planned_step.rotation.norm());
+  }
+  EXPECT_TRUE(clipped);
+  EXPECT_NEAR(planned, 0.1 * loop.dt, 1e-9);
+}
+
 // The coupled Shadow hand (one actuator per J1 + J2, rigid split J1 = J2):
 // the IK in actuated coordinates tracks the paper's translation and rotation on
 // the spring grasp as well as the uncoupled hand, and commands the coupled

@@ -35,7 +35,8 @@ struct CompositeState {
 /// The velocity command of one contact, split as the paper's Fig. 8 plots it.
 template <typename Scalar>
 struct ContactVelocity {
-  Vector3<Scalar> position_part = Vector3<Scalar>::Zero();  ///< kPp (c* - c) / dt [m/s].
+  /// kPp (c* - c) / dt, plus the feed-forward velocity when one is given [m/s].
+  Vector3<Scalar> position_part = Vector3<Scalar>::Zero();
   Vector3<Scalar> force_part = Vector3<Scalar>::Zero();     ///< n (kPf e + kIf I) [m/s].
   Vector3<Scalar> total = Vector3<Scalar>::Zero();          ///< Their sum [m/s].
   Scalar force_error = Scalar(0);                           ///< e = f^t - f [N].
@@ -50,15 +51,19 @@ struct ContactVelocity {
 ///                       the object: a force deficit (e > 0) moves the contact along +n.
 /// @param target_force   f^t [N];  @param force  measured f [N];  @param dt  [s] > 0.
 /// @param state          the contact's force integral, updated in place.
+/// @param feedforward    velocity the contact has anyway [m/s], in R: the
+///                       planned object motion carried to the contact (added
+///                       to the position part at gain 1; zero: the paper's law).
 /// @return the contact velocity u and its parts [m/s].
 template <typename Scalar>
 ContactVelocity<Scalar> compositeControl(const CompositeGains<Scalar>& g, const Vector3<Scalar>& contact,
                                          const Vector3<Scalar>& target, const Vector3<Scalar>& normal,
                                          const Scalar& target_force, const Scalar& force, const Scalar& dt,
-                                         CompositeState<Scalar>& state) {
+                                         CompositeState<Scalar>& state,
+                                         const Vector3<Scalar>& feedforward = Vector3<Scalar>::Zero()) {
   using std::abs;
   ContactVelocity<Scalar> out;
-  out.position_part = g.kPp * (target - contact) / dt;
+  out.position_part = feedforward + g.kPp * (target - contact) / dt;
   const Scalar e = target_force - force;
   out.force_error = e;
   const Scalar vmax = g.max_force_speed;

@@ -181,6 +181,15 @@ struct ControllerConfig {
   /// from them (this share of it): the force loop squeezes, and only the
   /// position loop moves the object. Values outside [0, 1] are clamped; NaN is 0.
   Scalar force_rigid_rejection = Scalar(0);
+  /// Velocity feed-forward (an extension of the paper's method; false: the
+  /// paper). The paper's finger motion asks, per cycle, for the share kPp of
+  /// the step from the measured pose to the trajectory at t + dt, so with
+  /// kPp < 1 a moving plan is followed with a lag, and the step's clip
+  /// (FingerMotionOptions) bounds the speed at kPp times its limits. With
+  /// feed-forward the plan's own motion from t to t + dt moves the contacts
+  /// at gain 1 (ControllerOutput::planned_step, clipped to the speed limits)
+  /// and kPp acts on the error to the trajectory at t alone.
+  bool velocity_feedforward = false;
 
   /// Defaults for @p model: 1 N per finger, the last finger opposes the others.
   explicit ControllerConfig(const Model& model) : ik(model) {
@@ -244,6 +253,10 @@ struct ControllerOutput {
   TrajectorySample<Scalar> desired;     ///< Desired object pose/twist used (at t + dt).
   PoseError<Scalar> object_error;       ///< Desired minus measured object pose.
   ObjectStep<Scalar> object_step;       ///< The (clipped) correction requested this cycle.
+  /// The plan's own motion over this cycle, from the trajectory at t to t + dt
+  /// (clipped to the speed limits), carried to the contacts at gain 1
+  /// (ControllerConfig::velocity_feedforward; zero when off).
+  ObjectStep<Scalar> planned_step;
   Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n minus load_force [N].
   /// The resultant asked of the planner (LoadCompensationOptions; 0 when off) [N].
   Vector3<Scalar> load_force = Vector3<Scalar>::Zero();
@@ -442,7 +455,16 @@ class HierarchicalController {
     // Desired object motion (feed-forward: the trajectory at t + dt).
     if (!has_trajectory_ && pose_ok) holdPose(pose);
     out.desired = trajectory_.evaluate(in.time + dt);
-    if (pose_ok && has_trajectory_) {
+    out.planned_step = ObjectStep<Scalar>();
+    if (pose_ok && has_trajectory_ && config_.velocity_feedforward) {
+      // The plan's own motion over this cycle passes at gain 1; the gains act
+      // on the error to where the plan is now.
+      const TrajectorySample<Scalar> now = trajectory_.evaluate(in.time);
+      out.planned_step = objectStep(out.desired.pose, now.pose, dt, config_.motion);
+      out.object_error = poseError(now.pose, pose);
+      out.object_step = objectStep(now.pose, pose, dt, config_.motion);
+      if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
+    } else if (pose_ok && has_trajectory_) {
       out.object_error = poseError(out.desired.pose, pose);
       out.object_step = objectStep(out.desired.pose, pose, dt, config_.motion);
       if (out.object_step.clipped) out.flags |= kFlagMotionClipped;
@@ -491,8 +513,12 @@ class HierarchicalController {
       const auto& fd = data_.finger[fu];
       fo.contact_target = pose_ok ? contactTarget(fd.contact_point, pose, out.object_step) : fd.contact_point;
       fo.force_target = plan_.target[fu];
+      const Vector3<Scalar> feedforward =
+          pose_ok && config_.velocity_feedforward
+              ? Vector3<Scalar>((contactTarget(fd.contact_point, pose, out.planned_step) - fd.contact_point) / dt)
+              : Vector3<Scalar>::Zero();
       fo.velocity = compositeControl(config_.gains[fu], fd.contact_point, fo.contact_target, fd.contact_normal,
-                                     fo.force_target, fo.force_measured, dt, state_[fu]);
+                                     fo.force_target, fo.force_measured, dt, state_[fu], feedforward);
       fo.force_integral = state_[fu].integral;
       if (!allFinite(fo.velocity.total)) {  // only reachable through non-finite gains
         fo.velocity = ContactVelocity<Scalar>();
