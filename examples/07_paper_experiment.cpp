@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
               1e3 * config.noise.position_sigma, config.noise.force_sigma, config.noise.tactile_array ? ", tactile array" : "",
               config.paper_planner ? "paper" : "general");
   if (config.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
+  if (config.velocity_feedforward)
+    std::printf("velocity feed-forward: the plan's motion at gain 1, kPp %.2f on the error (clipped to %.3f m/s, "
+                "%.2f rad/s of error per cycle)\n",
+                config.kPp, config.motion.max_linear_speed, config.motion.max_angular_speed);
   for (const auto& o : config.joint_limits)
     std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);
   const auto r = inhand_sim::runExperiment(model, config);

@@ -60,6 +60,10 @@ void printExperimentUsage(std::FILE* out) {
       "  --seed N             noise seed (default 1)\n"
       "controller:\n"
       "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0)\n"
+      "  --feedforward        velocity feed-forward: the planned object motion moves the contacts at\n"
+      "                       gain 1, kPp acts on the tracking error alone (default off, the paper)\n"
+      "  --max-speed V,W      object correction limits: pose error per cycle at most V*dt [m], W*dt [rad]\n"
+      "                       (default 0.05,1; the fingers move kPp of it per cycle)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
@@ -122,6 +126,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--task-grasp") {
       config->task_aware_grasp = true;
+      continue;
+    }
+    if (arg == "--feedforward") {
+      config->velocity_feedforward = true;
       continue;
     }
     if (arg == "--cold-start") {
@@ -238,6 +246,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     } else if (arg == "--seed") {
       if (!is_number || x < 0) return fail("--seed needs a non-negative integer");
       config->noise.seed = std::uint64_t(x);
+    } else if (arg == "--max-speed") {
+      if (!numbers(value, &v, 2) || !(v[0] > 0) || !(v[1] > 0)) return fail("--max-speed needs V,W > 0");
+      config->motion.max_linear_speed = v[0];
+      config->motion.max_angular_speed = v[1];
     } else if (arg == "--kpp" || arg == "--kpf" || arg == "--kif") {
       if (!is_number || x < 0) return fail(arg + " needs a non-negative number");
       (arg == "--kpp" ? config->kPp : arg == "--kpf" ? config->kPf : config->kIf) = x;

@@ -198,6 +198,8 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   cc.force_rigid_rejection = config.force_rigid_rejection;
   cc.ik.use_couplings = config.coupled;
   cc.grip.enabled = config.grip_adaptation;
+  cc.motion = config.motion;
+  cc.velocity_feedforward = config.velocity_feedforward;
   cc.load = config.load;
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
@@ -399,6 +401,8 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"balance_weight\": " << config.balance_weight << ",\n";
   o << "  \"balance_moment\": " << (config.balance_moment ? "true" : "false") << ",\n";
   o << "  \"force_rigid_rejection\": " << config.force_rigid_rejection << ",\n";
+  o << "  \"velocity_feedforward\": " << (config.velocity_feedforward ? "true" : "false") << ",\n";
+  o << "  \"max_speed\": [" << config.motion.max_linear_speed << ", " << config.motion.max_angular_speed << "],\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
   o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")

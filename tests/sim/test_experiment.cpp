@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "inhand_sim/cli.hpp"
 #include "inhand_sim/experiment.hpp"
 
 namespace {
@@ -173,6 +174,39 @@ INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
                          ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kBox,
                                            inhand_sim::ObjectShape::kEllipsoid),
                          rotateCaseName);
+
+// Velocity feed-forward (ControllerConfig::velocity_feedforward) in the
+// Simbody hand: campaign trial 129 (seed 1; a 167 g sphere, the paper's noise
+// and the tactile array, 1.5 N grip). The paper's law (kPp 0.3) asks for at
+// most kPp times the 1 rad/s clip, 0.3 rad/s, below the rotation's 0.375 rad/s
+// peak, and lags 0.058 rad behind it (RMS 0.021 rad, past the campaign's
+// bound 0.02); with the plan's motion fed forward it keeps within 0.011 rad
+// (RMS 0.004 rad; docs/reliability.md, "Velocity feed-forward").
+TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
+  const auto model = inhand::shadowHand<double>();
+  double rms[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    inhand_sim::ExperimentConfig config;
+    std::vector<std::string> args{"--object", "sphere", "--radius", "0.027044", "--mass", "0.167258",
+                                  "--friction", "0.438419,0.350735", "--offset",
+                                  "-0.00448262,-0.00318702,-0.00193807,0.0737406,0.0336154,0.055894", "--task",
+                                  "rotate", "--noise", "0.005,0.3", "--tactile", "--seed", "1000132", "--grip", "1.5"};
+    if (on) args.push_back("--feedforward");
+    const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+    ASSERT_TRUE(parsed.ok) << parsed.error;
+    EXPECT_EQ(config.velocity_feedforward, bool(on));
+    const auto r = inhand_sim::runExperiment(model, config);
+    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_EQ(r.phases.size(), 2u);
+    EXPECT_EQ(r.bad_outputs, 0);
+    rms[on] = r.phases[1].rms_task;
+  }
+  RecordProperty("rms_without_mrad", std::to_string(1e3 * rms[0]));
+  RecordProperty("rms_with_mrad", std::to_string(1e3 * rms[1]));
+  EXPECT_GT(rms[0], 0.015) << "the paper's law lags the rotation";
+  EXPECT_LT(rms[1], 0.01);
+  EXPECT_LT(rms[1], 0.5 * rms[0]);
+}
 
 // The coupled hand (one actuator per J1 + J2, rigid split J1 = J2; issue 9):
 // the same targets as the uncoupled hand where that one meets them — sphere

@@ -135,6 +135,12 @@ struct ExperimentConfig {
   /// the hand-over (kept for comparison, docs/results.md).
   bool cold_start = false;
   double period = 1e-3;          ///< Control period [s].
+  /// inhand::ControllerConfig::velocity_feedforward: the plan's own motion
+  /// moves the contacts at gain 1, kPp acts on the error alone (false: the paper).
+  bool velocity_feedforward = false;
+  /// Speed limits of the object correction (inhand::FingerMotionOptions;
+  /// the library's defaults, 0.05 m/s and 1 rad/s of pose error per cycle).
+  inhand::FingerMotionOptions<double> motion;
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.
   inhand::Pose<double> object_offset;
