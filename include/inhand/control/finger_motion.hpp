@@ -12,10 +12,14 @@ namespace inhand {
 /// Limits of the object correction requested in one cycle.
 template <typename Scalar>
 struct FingerMotionOptions {
-  /// Largest object translation speed requested [m/s] (the pose error is
-  /// clipped to max_linear_speed * dt per cycle). +inf disables.
+  /// Largest object translation per cycle, as a speed [m/s]: the pose error
+  /// is clipped to max_linear_speed * dt. The composite controller moves the
+  /// contacts kPp of the clipped step, so the speed asked for is at most
+  /// kPp * max_linear_speed (plus the plan's own, with
+  /// ControllerConfig::velocity_feedforward). +inf disables.
   Scalar max_linear_speed = Scalar(0.05);
-  /// Largest object rotation speed requested [rad/s]. +inf disables.
+  /// Largest object rotation per cycle, as a speed [rad/s] (as above: at
+  /// most kPp times it is asked for). +inf disables.
   Scalar max_angular_speed = Scalar(1.0);
 };
 
