@@ -251,7 +251,9 @@ struct ControllerOutput {
   typename Model::JointVector actuator_target;
   FixedOrDynamicArray<FingerOutput<Scalar>, Fingers> finger{};  ///< Per finger.
   TrajectorySample<Scalar> desired;     ///< Desired object pose/twist used (at t + dt).
-  PoseError<Scalar> object_error;       ///< Desired minus measured object pose.
+  /// Desired minus measured object pose (the desired pose at t + dt; at t
+  /// with ControllerConfig::velocity_feedforward).
+  PoseError<Scalar> object_error;
   ObjectStep<Scalar> object_step;       ///< The (clipped) correction requested this cycle.
   /// The plan's own motion over this cycle, from the trajectory at t to t + dt
   /// (clipped to the speed limits), carried to the contacts at gain 1
@@ -456,18 +458,18 @@ class HierarchicalController {
     if (!has_trajectory_ && pose_ok) holdPose(pose);
     out.desired = trajectory_.evaluate(in.time + dt);
     out.planned_step = ObjectStep<Scalar>();
-    if (pose_ok && has_trajectory_ && config_.velocity_feedforward) {
-      // The plan's own motion over this cycle passes at gain 1; the gains act
+    if (pose_ok && has_trajectory_) {
+      // The paper: the error to the plan at t + dt. With feed-forward the
+      // plan's own motion over this cycle passes at gain 1, and the gains act
       // on the error to where the plan is now.
-      const TrajectorySample<Scalar> now = trajectory_.evaluate(in.time);
-      out.planned_step = objectStep(out.desired.pose, now.pose, dt, config_.motion);
-      out.object_error = poseError(now.pose, pose);
-      out.object_step = objectStep(now.pose, pose, dt, config_.motion);
+      Pose<Scalar> goal = out.desired.pose;
+      if (config_.velocity_feedforward) {
+        goal = trajectory_.evaluate(in.time).pose;
+        out.planned_step = objectStep(out.desired.pose, goal, dt, config_.motion);
+      }
+      out.object_error = poseError(goal, pose);
+      out.object_step = objectStep(goal, pose, dt, config_.motion);
       if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
-    } else if (pose_ok && has_trajectory_) {
-      out.object_error = poseError(out.desired.pose, pose);
-      out.object_step = objectStep(out.desired.pose, pose, dt, config_.motion);
-      if (out.object_step.clipped) out.flags |= kFlagMotionClipped;
     } else {
       out.object_error = PoseError<Scalar>();
       out.object_step = ObjectStep<Scalar>();
