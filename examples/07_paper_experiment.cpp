@@ -47,8 +47,12 @@ int main(int argc, char** argv) {
               config.paper_planner ? "paper" : "general");
   if (config.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
   if (config.velocity_feedforward)
-    std::printf("velocity feed-forward: the plan's motion at gain 1, kPp %.2f on the error (clipped to %.3f m/s, "
-                "%.2f rad/s of error per cycle)\n",
+    std::printf("position law: velocity feed-forward, the plan's motion at gain 1, kPp %.2f on the error (clipped to "
+                "%.3f m/s, %.2f rad/s of error per cycle)\n",
+                config.kPp, config.motion.max_linear_speed, config.motion.max_angular_speed);
+  else
+    std::printf("position law: the paper's, kPp %.2f of the step to the plan at t + dt (clipped to %.3f m/s, "
+                "%.2f rad/s per cycle)\n",
                 config.kPp, config.motion.max_linear_speed, config.motion.max_angular_speed);
   for (const auto& o : config.joint_limits)
     std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);

@@ -59,11 +59,13 @@ void printExperimentUsage(std::FILE* out) {
       "  --tactile            contact points from a 34-taxel fingertip array\n"
       "  --seed N             noise seed (default 1)\n"
       "controller:\n"
-      "  --kpp K --kpf K --kif K   composite controller gains (default 0.3, 0.02, 0)\n"
-      "  --feedforward        velocity feed-forward: the planned object motion moves the contacts at\n"
-      "                       gain 1, kPp acts on the tracking error alone (default off, the paper)\n"
+      "  --kpp K --kpf K --kif K   composite controller gains (default 0.1, 0.02, 0)\n"
+      "  --feedforward        velocity feed-forward (default on): the planned object motion moves the\n"
+      "                       contacts at gain 1, kPp acts on the tracking error alone\n"
       "  --max-speed V,W      object correction limits: pose error per cycle at most V*dt [m], W*dt [rad]\n"
-      "                       (default 0.05,1; the fingers move kPp of it per cycle)\n"
+      "                       (default 0.05,3; the fingers move kPp of it per cycle)\n"
+      "  --paper-law          the paper's position law: kPp 0.3 of the step to the plan at t + dt, no\n"
+      "                       feed-forward, --max-speed 0.05,1 (later options override it)\n"
       "  --grip F             desired grip force per finger [N] (default 1)\n"
       "  --planner NAME       general | paper (default general)\n"
       "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
@@ -126,6 +128,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--task-grasp") {
       config->task_aware_grasp = true;
+      continue;
+    }
+    if (arg == "--paper-law") {
+      usePaperLaw(config);
       continue;
     }
     if (arg == "--feedforward") {

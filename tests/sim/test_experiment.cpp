@@ -35,28 +35,32 @@ double forceRms(const inhand_sim::PhaseMetrics& p);
 
 TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   const auto model = inhand::shadowHand<double>();
-  const inhand_sim::ExperimentConfig config;  // the paper's default
+  const inhand_sim::ExperimentConfig config;  // the demo's default
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_LE(r.phases[1].rms_task, 0.5e-3) << "the issue's y RMS target";
   EXPECT_LT(r.phases[1].max_position, 3e-3);
   EXPECT_LT(r.phases[2].max_position, 1e-3);
-  // Settled after the release (0.002 rad; 0.13 with the force integral, kIf 0.2).
+  // The rotation with the velocity feed-forward (below 0.001 rad RMS; 0.003
+  // with the paper's law, --paper-law).
+  EXPECT_LE(r.phases[2].rms_task, 0.002) << "rotation RMS [rad]";
+  // Settled after the release (0.0001 rad; 0.13 with the force integral, kIf 0.2).
   // Regression bounds where the 0.01 rad is not met for the cylinder:
   // the turn right after the release (0.024 rad; 0.098 with the paper's
   // uniform squeeze, GraspOptions::balance_moment) and during the translation
-  // (0.029 rad, THJ5 at its limit: see CylinderWithMoreThumbRange... below).
+  // (0.016 rad, 0.025 with the paper's law; THJ5 at its limit: see
+  // CylinderWithMoreThumbRange... below).
   EXPECT_LE(r.phases[0].final_angle, 0.01) << "settled orientation [rad]";
   EXPECT_LE(r.phases[0].max_position, 1e-3) << "settling [m]";
   EXPECT_LT(r.phases[0].max_angle, 0.035) << "turn after the release [rad]";
-  EXPECT_LT(r.phases[1].max_angle, 0.04) << "orientation during the translation [rad]";
+  EXPECT_LT(r.phases[1].max_angle, 0.025) << "orientation during the translation [rad]";
 }
 
 // Why the cylinder misses the translate targets: 5 mm out along y_r the
 // thumb's THJ5 comes within 0.09 rad of its 1.047 rad limit, its joint-limit
-// weight and then the IK's damping hold it back, and the object tilts (0.029
-// rad) with the forces off (0.090 N RMS). The same grasp on a thumb with more
+// weight and then the IK's damping hold it back, and the object tilts (0.016
+// rad) with the forces off (0.086 N RMS). The same grasp on a thumb with more
 // THJ5 range (1.5 rad; ExperimentConfig::joint_limits) meets them.
 TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
   const auto model = inhand::shadowHand<double>();
@@ -175,6 +179,25 @@ INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
                                            inhand_sim::ObjectShape::kEllipsoid),
                          rotateCaseName);
 
+// The experiments' position law: the feed-forward with kPp 0.1 and the 3 rad/s
+// clip by default; --paper-law restores the paper's, and later options win.
+TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) {
+  inhand_sim::ExperimentConfig config;
+  EXPECT_TRUE(config.velocity_feedforward);
+  EXPECT_EQ(config.kPp, 0.1);
+  EXPECT_EQ(config.motion.max_linear_speed, 0.05);
+  EXPECT_EQ(config.motion.max_angular_speed, 3.0);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law"}, &config).ok);
+  EXPECT_FALSE(config.velocity_feedforward);
+  EXPECT_EQ(config.kPp, 0.3);
+  EXPECT_EQ(config.motion.max_angular_speed, inhand::FingerMotionOptions<double>{}.max_angular_speed);
+  inhand_sim::ExperimentConfig later;
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law", "--kpp", "0.2", "--feedforward"}, &later).ok);
+  EXPECT_TRUE(later.velocity_feedforward);
+  EXPECT_EQ(later.kPp, 0.2);
+  EXPECT_EQ(later.motion.max_angular_speed, 1.0);
+}
+
 // Velocity feed-forward (ControllerConfig::velocity_feedforward) in the
 // Simbody hand: campaign trial 129 (seed 1; a 167 g sphere, the paper's noise
 // and the tactile array, 1.5 N grip). The paper's law (kPp 0.3) asks for at
@@ -191,10 +214,15 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
                                   "--friction", "0.438419,0.350735", "--offset",
                                   "-0.00448262,-0.00318702,-0.00193807,0.0737406,0.0336154,0.055894", "--task",
                                   "rotate", "--noise", "0.005,0.3", "--tactile", "--seed", "1000132", "--grip", "1.5"};
+    // The paper's law (kPp 0.3, the 1 rad/s clip), with the feed-forward
+    // added or not: the experiments' defaults also lower kPp (docs/reliability.md).
+    args.push_back("--paper-law");
     if (on) args.push_back("--feedforward");
     const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
     ASSERT_TRUE(parsed.ok) << parsed.error;
     EXPECT_EQ(config.velocity_feedforward, bool(on));
+    EXPECT_EQ(config.kPp, 0.3);
+    EXPECT_EQ(config.motion.max_angular_speed, 1.0);
     const auto r = inhand_sim::runExperiment(model, config);
     ASSERT_TRUE(r.ok) << r.message;
     ASSERT_EQ(r.phases.size(), 2u);

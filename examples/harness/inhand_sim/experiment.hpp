@@ -97,7 +97,9 @@ struct ExperimentConfig {
   /// 0.2: the IK integrates the force loop's velocity into the servo target, so
   /// kPf alone already integrates the force error; the integral on top kept
   /// pushing after the release and dropped objects (docs/reliability.md).
-  double kPp = 0.3, kPf = 0.02, kIf = 0.0;
+  /// kPp 0.1 with the velocity feed-forward below; the paper's law without it
+  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/reliability.md).
+  double kPp = 0.1, kPf = 0.02, kIf = 0.0;
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
   /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
   /// the library's 1e4: exact balance of measured (quantised, noisy) normals
@@ -136,17 +138,28 @@ struct ExperimentConfig {
   bool cold_start = false;
   double period = 1e-3;          ///< Control period [s].
   /// inhand::ControllerConfig::velocity_feedforward: the plan's own motion
-  /// moves the contacts at gain 1, kPp acts on the error alone (false: the paper).
-  bool velocity_feedforward = false;
-  /// Speed limits of the object correction (inhand::FingerMotionOptions;
-  /// the library's defaults, 0.05 m/s and 1 rad/s of pose error per cycle).
-  inhand::FingerMotionOptions<double> motion;
+  /// moves the contacts at gain 1, kPp acts on the error alone (false: the
+  /// paper's law, which asks for kPp of the step to the plan at t + dt).
+  bool velocity_feedforward = true;
+  /// Speed limits of the object correction (inhand::FingerMotionOptions):
+  /// 0.05 m/s, as the library, and 3 rad/s, not the library's 1 rad/s, of
+  /// pose error per cycle (docs/reliability.md, feed-forward section).
+  inhand::FingerMotionOptions<double> motion{0.05, 3.0};
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.
   inhand::Pose<double> object_offset;
   FaultParams faults;            ///< Faults injected in phase 2.
   std::string csv_path;          ///< Per-cycle CSV log (empty: none).
 };
+
+/// The paper's position law as published: kPp 0.3 of the step to the plan at
+/// t + dt, no velocity feed-forward, the library's 1 rad/s clip (the
+/// experiments' defaults before the feed-forward; docs/reliability.md).
+inline void usePaperLaw(ExperimentConfig* config) {
+  config->kPp = 0.3;
+  config->velocity_feedforward = false;
+  config->motion = inhand::FingerMotionOptions<double>{};
+}
 
 /// Tracking during one phase (or task segment).
 struct PhaseMetrics {
