@@ -84,6 +84,8 @@ void printExperimentUsage(std::FILE* out) {
       "                       e.g. THJ5=-1.0472,1.5 for a thumb with more range)\n"
       "  --uniform-squeeze    squeeze every finger to --grip and the thumb to their balance, and hold those\n"
       "                       (the paper; default: shares that also balance the contacts' moment)\n"
+      "  --squeeze-ends R     with the balanced squeeze: the two outer fingers along x_r start from\n"
+      "                       (1 + R) of the grip, the ones between from less (same sum; default 0)\n"
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
       "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
       "                       (an extension of the paper's method)\n"
@@ -259,6 +261,9 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     } else if (arg == "--kpp" || arg == "--kpf" || arg == "--kif") {
       if (!is_number || x < 0) return fail(arg + " needs a non-negative number");
       (arg == "--kpp" ? config->kPp : arg == "--kpf" ? config->kPf : config->kIf) = x;
+    } else if (arg == "--squeeze-ends") {
+      if (!is_number || !(x >= 0 && x <= 1)) return fail("--squeeze-ends needs a number in [0, 1]");
+      config->grasp.end_share = x;
     } else if (arg == "--grip") {
       if (!positive(&config->grasp.grip_force)) return fail("--grip needs a positive number");
     } else if (arg == "--planner") {

@@ -400,6 +400,9 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"balance_weight\": " << config.balance_weight << ",\n";
   o << "  \"balance_moment\": " << (config.balance_moment ? "true" : "false") << ",\n";
+  o << "  \"squeeze\": {\"grip_force\": " << config.grasp.grip_force
+    << ", \"balance_moment\": " << (config.grasp.balance_moment ? "true" : "false")
+    << ", \"end_share\": " << config.grasp.end_share << "},\n";
   o << "  \"force_rigid_rejection\": " << config.force_rigid_rejection << ",\n";
   o << "  \"velocity_feedforward\": " << (config.velocity_feedforward ? "true" : "false") << ",\n";
   o << "  \"max_speed\": [" << config.motion.max_linear_speed << ", " << config.motion.max_angular_speed << "],\n";

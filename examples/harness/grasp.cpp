@@ -618,6 +618,28 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
       shares.desired[i] = result.force_target[i];
     }
     shares.reference_point = sim.objectPose().translation;
+    if (options.end_share != 0 && all_touch) {
+      // The fingers' desired shares: more at the two ends along x_r, less
+      // between them (same sum; no share below min_share of the grip).
+      int lo = -1, hi = -1, inner = 0;
+      double xlo = 0, xhi = 0;
+      for (int f : plan.fingers) {
+        if (std::size_t(f) == th) continue;
+        const double x = plan.reference.col(0).dot(touched[std::size_t(f)].point);
+        if (lo < 0 || x < xlo) lo = f, xlo = x;
+        if (hi < 0 || x > xhi) hi = f, xhi = x;
+      }
+      for (int f : plan.fingers)
+        if (std::size_t(f) != th && f != lo && f != hi) ++inner;
+      if (lo >= 0 && hi >= 0 && lo != hi && inner > 0) {
+        const double up = options.end_share * options.grip_force;
+        const double down = std::min(2 * up / inner, (1 - options.min_share) * options.grip_force);
+        for (int f : plan.fingers) {
+          if (std::size_t(f) == th) continue;
+          shares.desired[std::size_t(f)] = options.grip_force + ((f == lo || f == hi) ? down * inner / 2 : -down);
+        }
+      }
+    }
     inhand::ForcePlannerOptions<double> o;
     o.type = inhand::ForcePlannerType::kGeneral;
     o.balance_moment = true;

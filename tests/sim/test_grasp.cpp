@@ -295,6 +295,39 @@ TEST(GraspSqueeze, BalancedSharesLeaveTheCylinderLessMomentThanUniformOnes) {
   EXPECT_LT(net[1], net[0] + 0.15) << net[0] << " -> " << net[1] << " N";
 }
 
+// GraspOptions::end_share: the balance starts from more force on the two
+// outer fingers along x_r (FF and RF) and less between them (MF), whose
+// friction then resists a turn about the grasp axis with the longest lever.
+// The fingers still grip with 1 N on average, and the moment stays balanced.
+TEST(GraspSqueeze, EndSharesRaiseTheOuterFingersAndKeepTheMeanAndTheBalance) {
+  const auto model = inhand::shadowHand<double>();
+  double mf[2] = {0, 0}, ends[2] = {0, 0}, moment[2] = {0, 0};
+  for (int raised : {0, 1}) {
+    inhand_sim::SimConfig config;
+    config.object = objectOf(ObjectShape::kCylinder);
+    const auto plan = inhand_sim::planGrasp(model, config.object);
+    ASSERT_TRUE(plan.ok) << plan.message;
+    GraspRig rig(model, config, plan);
+    inhand_sim::GraspOptions options;
+    options.end_share = raised ? 0.3 : 0.0;
+    const auto grasp = inhand_sim::runGrasp(rig.sim, rig.loop, model, plan, options);
+    ASSERT_TRUE(grasp.ok) << grasp.message;
+    const auto& t = grasp.force_target;
+    EXPECT_NEAR((t[inhand::kShadowFF] + t[inhand::kShadowMF] + t[inhand::kShadowRF]) / 3, 1.0, 1e-9);
+    mf[raised] = t[inhand::kShadowMF];
+    ends[raised] = std::min(t[inhand::kShadowFF], t[inhand::kShadowRF]);
+    const Eigen::Vector3d centre = rig.sim.objectPose().translation;
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (const auto& c : rig.sim.contacts())
+      if (c.in_contact) m += (c.point - centre).cross(c.normal_force * c.normal);
+    moment[raised] = m.norm();
+  }
+  ::testing::Test::RecordProperty("mf_N", std::to_string(mf[0]) + " -> " + std::to_string(mf[1]));
+  EXPECT_LT(mf[1], mf[0] - 0.15) << "less on the middle finger";
+  EXPECT_GT(ends[1], ends[0] + 0.15) << "more on the weaker end finger";
+  EXPECT_LT(moment[1], 0.02) << "the moment stays balanced [N m]";
+}
+
 INSTANTIATE_TEST_SUITE_P(Objects, GraspEachObject,
                          ::testing::Values(ObjectShape::kSphere, ObjectShape::kCylinder, ObjectShape::kBox,
                                            ObjectShape::kEllipsoid),

@@ -170,6 +170,11 @@ struct GraspOptions {
   bool balance_moment = true;
   /// With balance_moment: no share below this fraction of grip_force.
   double min_share = 0.25;
+  /// With balance_moment: the shares the balance starts from give the two
+  /// outermost fingers along x_r (FF and RF) (1 + end_share) grip_force and
+  /// the ones between them less, the same sum (0: grip_force each). Friction
+  /// at the ends resists a turn about the grasp axis y_r with the longest lever.
+  double end_share = 0.0;
 };
 
 /// Result of runGrasp().
