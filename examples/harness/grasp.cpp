@@ -621,17 +621,23 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     if (options.end_share != 0 && all_touch) {
       // The fingers' desired shares: more at the two ends along x_r, less
       // between them (same sum; no share below min_share of the grip).
-      int lo = -1, hi = -1, inner = 0;
+      int lo = -1, hi = -1, fingers = 0;
       double xlo = 0, xhi = 0;
       for (int f : plan.fingers) {
         if (std::size_t(f) == th) continue;
+        ++fingers;
         const double x = plan.reference.col(0).dot(touched[std::size_t(f)].point);
-        if (lo < 0 || x < xlo) lo = f, xlo = x;
-        if (hi < 0 || x > xhi) hi = f, xhi = x;
+        if (lo < 0 || x < xlo) {
+          lo = f;
+          xlo = x;
+        }
+        if (hi < 0 || x > xhi) {
+          hi = f;
+          xhi = x;
+        }
       }
-      for (int f : plan.fingers)
-        if (std::size_t(f) != th && f != lo && f != hi) ++inner;
-      if (lo >= 0 && hi >= 0 && lo != hi && inner > 0) {
+      const int inner = fingers - 2;  // between the two ends
+      if (inner > 0 && lo != hi) {
         const double up = options.end_share * options.grip_force;
         const double down = std::min(2 * up / inner, (1 - options.min_share) * options.grip_force);
         for (int f : plan.fingers) {

@@ -264,25 +264,42 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
 // paper's squeeze (every finger 1 N) then leaves a moment that the frozen
 // object carries; the shares leave a fraction of it, the fingers still grip
 // with 1 N on average, and the net force stays as small.
+// The default cylinder's planned grasp squeezed on the frozen object with
+// @p options: the grasp, and the moment of the true normal forces about the
+// object's centre at the end of the squeeze [N m].
+struct SqueezedCylinder {
+  inhand_sim::GraspResult grasp;
+  double moment = 0;
+};
+SqueezedCylinder squeezeCylinder(const inhand::ShadowHandModel<double>& model, const inhand_sim::GraspOptions& options) {
+  SqueezedCylinder out;
+  inhand_sim::SimConfig config;
+  config.object = objectOf(ObjectShape::kCylinder);
+  const auto plan = inhand_sim::planGrasp(model, config.object);
+  if (!plan.ok) {
+    out.grasp.message = "no plan: " + plan.message;
+    return out;
+  }
+  GraspRig rig(model, config, plan);
+  out.grasp = inhand_sim::runGrasp(rig.sim, rig.loop, model, plan, options);
+  const Eigen::Vector3d centre = rig.sim.objectPose().translation;
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (const auto& c : rig.sim.contacts())
+    if (c.in_contact) m += (c.point - centre).cross(c.normal_force * c.normal);
+  out.moment = m.norm();
+  return out;
+}
+
 TEST(GraspSqueeze, BalancedSharesLeaveTheCylinderLessMomentThanUniformOnes) {
   const auto model = inhand::shadowHand<double>();
   double moment[2] = {0, 0}, net[2] = {0, 0};
   for (int balanced : {0, 1}) {
-    inhand_sim::SimConfig config;
-    config.object = objectOf(ObjectShape::kCylinder);
-    const auto plan = inhand_sim::planGrasp(model, config.object);
-    ASSERT_TRUE(plan.ok) << plan.message;
-    GraspRig rig(model, config, plan);
-    auto& sim = rig.sim;
     inhand_sim::GraspOptions options;
     options.balance_moment = balanced == 1;
-    const auto grasp = inhand_sim::runGrasp(sim, rig.loop, model, plan, options);
+    const auto squeezed = squeezeCylinder(model, options);
+    const auto& grasp = squeezed.grasp;
     ASSERT_TRUE(grasp.ok) << grasp.message;
-    const Eigen::Vector3d centre = sim.objectPose().translation;
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (const auto& c : sim.contacts())
-      if (c.in_contact) m += (c.point - centre).cross(c.normal_force * c.normal);
-    moment[balanced] = m.norm();
+    moment[balanced] = squeezed.moment;
     net[balanced] = grasp.net_normal_force;
     if (!balanced) {
       for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
@@ -303,24 +320,15 @@ TEST(GraspSqueeze, EndSharesRaiseTheOuterFingersAndKeepTheMeanAndTheBalance) {
   const auto model = inhand::shadowHand<double>();
   double mf[2] = {0, 0}, ends[2] = {0, 0}, moment[2] = {0, 0};
   for (int raised : {0, 1}) {
-    inhand_sim::SimConfig config;
-    config.object = objectOf(ObjectShape::kCylinder);
-    const auto plan = inhand_sim::planGrasp(model, config.object);
-    ASSERT_TRUE(plan.ok) << plan.message;
-    GraspRig rig(model, config, plan);
     inhand_sim::GraspOptions options;
     options.end_share = raised ? 0.3 : 0.0;
-    const auto grasp = inhand_sim::runGrasp(rig.sim, rig.loop, model, plan, options);
-    ASSERT_TRUE(grasp.ok) << grasp.message;
-    const auto& t = grasp.force_target;
+    const auto squeezed = squeezeCylinder(model, options);
+    ASSERT_TRUE(squeezed.grasp.ok) << squeezed.grasp.message;
+    const auto& t = squeezed.grasp.force_target;
     EXPECT_NEAR((t[inhand::kShadowFF] + t[inhand::kShadowMF] + t[inhand::kShadowRF]) / 3, 1.0, 1e-9);
     mf[raised] = t[inhand::kShadowMF];
     ends[raised] = std::min(t[inhand::kShadowFF], t[inhand::kShadowRF]);
-    const Eigen::Vector3d centre = rig.sim.objectPose().translation;
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (const auto& c : rig.sim.contacts())
-      if (c.in_contact) m += (c.point - centre).cross(c.normal_force * c.normal);
-    moment[raised] = m.norm();
+    moment[raised] = squeezed.moment;
   }
   ::testing::Test::RecordProperty("mf_N", std::to_string(mf[0]) + " -> " + std::to_string(mf[1]));
   EXPECT_LT(mf[1], mf[0] - 0.15) << "less on the middle finger";
