@@ -533,6 +533,61 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
   EXPECT_EQ(loop.out.grip_scale, 1.0);
 }
 
+// Relaxation: the scale starts at start_scale, falls toward 1 at relax_rate
+// once no trigger has fired for relax_delay, and a trigger raises it and
+// restarts the delay.
+TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
+  const auto off_target = [](auto& in) { in.object_pose.translation.z() -= 0.005; };
+  const auto on_target = [](auto&) {};
+  auto& grip = loop.controller->config().grip;
+  grip.enabled = true;
+  grip.slip_speed = std::numeric_limits<double>::infinity();  // the position trigger alone (as above)
+  grip.rate = 2.0;
+  grip.max_scale = 3.0;
+  grip.start_scale = 2.0;
+  grip.relax_delay = 0.1;
+  grip.relax_rate = 2.0;
+  grip.relax_once = false;  // relax_once below
+  loop.controller->reset();
+  const double dt = loop.dt;
+  ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, 2.0) << "starts firm";
+  for (int k = 1; k < 100; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_NEAR(loop.out.grip_scale, 2.0, 2 * grip.relax_rate * dt) << "held for relax_delay";
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_NEAR(loop.out.grip_scale, 2.0 - 2.0 * 0.05, 2 * grip.relax_rate * dt) << "then falls at relax_rate";
+  EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised);
+  // A trigger raises it again and restarts the delay.
+  const double before = loop.out.grip_scale;
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_NEAR(loop.out.grip_scale, before + 2.0 * 10 * dt, 1e-9);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagGripRaised);
+  const double raised = loop.out.grip_scale;
+  for (int k = 0; k < 90; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, raised) << "within relax_delay of the trigger";
+  // Down to the desired forces, never below.
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, 1.0);
+  // relax_once: a trigger during the fall ends it; the scale then only grows.
+  grip.relax_once = true;
+  loop.controller->reset();
+  for (int k = 0; k < 150; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(off_target)));
+  const double held = loop.out.grip_scale;
+  EXPECT_LT(held, 2.0);
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, held);
+  // The start scale is clamped into [1, max_scale]; NaN is 1.
+  grip.start_scale = 5.0;
+  loop.controller->reset();
+  ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, 3.0);
+  grip.start_scale = std::numeric_limits<double>::quiet_NaN();
+  loop.controller->reset();
+  ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, 1.0);
+}
+
 // Load compensation, open loop (stepWith does not apply the command): the
 // resultant asked of the planner is stiffness e + integral_gain int e dt,
 // bounded by max_force, held while the data are stale, and forgotten with the

@@ -81,8 +81,8 @@ constexpr const char* toString(ControllerFlag f) {
 /// object's mass and friction are unknown, so a fixed desired grip lets a heavy
 /// or slippery object slide out. The paper (sec. VI-A) leaves the internal
 /// forces to a slip detector; this is one. Two triggers scale the desired
-/// forces up, and the scale never shrinks until reset() (a grip that once
-/// slipped stays firm), up to `max_scale`:
+/// forces up, up to `max_scale`, and by default the scale never shrinks until
+/// reset() (a grip that once slipped stays firm; relaxation, below, lets it):
 /// - slip: a contact's slip speed (FingerOutput::slip_speed: the fingertip's
 ///   material point at the contact moving over the object's, tangentially —
 ///   sliding, not rolling — from the tip and object poses of consecutive
@@ -94,6 +94,13 @@ constexpr const char* toString(ControllerFlag f) {
 ///   would trip the trigger on rolling alone;
 /// - position: the object farther than `position_error` from its target
 ///   (a slow creep, a push) raises it at `rate` per second.
+///
+/// Relaxation (off by default): the scale starts at `start_scale` instead of 1
+/// (a firm grip for the moment an object of unknown weight is handed to the
+/// fingers, before any trigger could act), and once neither trigger has fired
+/// for `relax_delay` seconds it falls toward 1 at `relax_rate` per second; a
+/// trigger stops the fall and restarts the delay. A light object then ends at
+/// the desired forces, a heavy or slippery one where it stops slipping.
 template <typename Scalar>
 struct GripAdaptationOptions {
   bool enabled = false;                   ///< Off: the desired forces are used as given (the paper).
@@ -108,6 +115,15 @@ struct GripAdaptationOptions {
   /// frame, where the slip is evaluated [s], >= 0 (0: the point as measured).
   Scalar contact_filter = Scalar(0.02);
   Scalar max_scale = Scalar(3);           ///< Largest scale of the desired forces, >= 1.
+  /// Scale after reset(), in [1, max_scale] (outside: clamped; NaN: 1).
+  Scalar start_scale = Scalar(1);
+  /// Time without a trigger before the scale falls [s], >= 0; infinity (the
+  /// default) or NaN: it never falls.
+  Scalar relax_delay = std::numeric_limits<Scalar>::infinity();
+  Scalar relax_rate = Scalar(1);          ///< Fall of the scale toward 1 [1/s], >= 0.
+  /// A trigger once the fall has begun ends the relaxation until reset(): the
+  /// scale then only grows (false: each quiet spell of relax_delay falls again).
+  bool relax_once = true;
 };
 
 /// Load compensation (an extension of the paper's method, off by default):
@@ -309,7 +325,9 @@ class HierarchicalController {
   void reset() {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
-    grip_scale_ = Scalar(1);
+    grip_scale_ = startScale(config_.grip);
+    grip_quiet_ = Scalar(0);
+    grip_falling_ = grip_relaxed_ = false;
     load_integral_.setZero();
     for (auto& s : slip_) s = SlipState();
     slip_object_ok_ = false;
@@ -476,17 +494,28 @@ class HierarchicalController {
     }
 
     // Grip adaptation: a contact slips, or the object is off its target ->
-    // grip harder (never softer).
+    // grip harder; neither for relax_delay -> relax toward the desired forces.
     const GripAdaptationOptions<Scalar>& grip = config_.grip;
     if (grip.enabled && isFinite(grip.max_scale) && grip.max_scale >= Scalar(1)) {
       Scalar rate = Scalar(0);
-      if ((out.flags & kFlagSlip) && isFinite(grip.slip_rate) && grip.slip_rate >= Scalar(0)) rate = grip.slip_rate;
+      bool triggered = false;
+      if ((out.flags & kFlagSlip) && isFinite(grip.slip_rate) && grip.slip_rate >= Scalar(0)) {
+        rate = grip.slip_rate;
+        triggered = true;
+      }
       if (pose_ok && has_trajectory_ && out.object_error.translation.norm() > grip.position_error &&
-          isFinite(grip.rate) && grip.rate > rate)
-        rate = grip.rate;
-      const Scalar raised = clamp(Scalar(grip_scale_ + rate * dt), Scalar(1), grip.max_scale);
-      if (raised > grip_scale_) out.flags |= kFlagGripRaised;
-      grip_scale_ = raised;
+          isFinite(grip.rate) && grip.rate >= Scalar(0)) {
+        if (grip.rate > rate) rate = grip.rate;
+        triggered = true;
+      }
+      if (triggered && grip_falling_ && grip.relax_once) grip_relaxed_ = true;
+      grip_quiet_ = triggered ? Scalar(0) : Scalar(grip_quiet_ + dt);
+      grip_falling_ = !triggered && !grip_relaxed_ && grip_quiet_ > grip.relax_delay &&
+                      isFinite(grip.relax_rate) && grip.relax_rate > Scalar(0) && grip_scale_ > Scalar(1);
+      if (grip_falling_) rate = -grip.relax_rate;
+      const Scalar scaled = clamp(Scalar(grip_scale_ + rate * dt), Scalar(1), grip.max_scale);
+      if (scaled > grip_scale_) out.flags |= kFlagGripRaised;
+      grip_scale_ = scaled;
     }
     out.grip_scale = grip.enabled ? grip_scale_ : Scalar(1);
 
@@ -640,6 +669,13 @@ class HierarchicalController {
     return slipping;
   }
 
+  /// GripAdaptationOptions::start_scale, clamped into [1, max_scale] (NaN: 1).
+  static Scalar startScale(const GripAdaptationOptions<Scalar>& grip) {
+    if (!isFinite(grip.start_scale) || !(grip.start_scale > Scalar(1))) return Scalar(1);
+    if (!isFinite(grip.max_scale) || !(grip.max_scale > Scalar(1))) return Scalar(1);
+    return grip.start_scale < grip.max_scale ? grip.start_scale : grip.max_scale;
+  }
+
   /// The load compensation's resultant for this cycle (and its integral).
   Vector3<Scalar> updateLoad(bool feedback, const Vector3<Scalar>& error, Scalar dt) {
     const LoadCompensationOptions<Scalar>& lc = config_.load;
@@ -753,6 +789,9 @@ class HierarchicalController {
   Trajectory trajectory_;
   Scalar last_time_ = Scalar(0);
   Scalar grip_scale_ = Scalar(1);
+  Scalar grip_quiet_ = Scalar(0);  // time since a grip trigger last fired [s]
+  bool grip_falling_ = false;       // the scale fell in the last cycle (relaxation)
+  bool grip_relaxed_ = false;       // a trigger ended the relaxation (relax_once)
   Vector3<Scalar> load_integral_ = Vector3<Scalar>::Zero();
   bool initialized_ = false;
   bool has_trajectory_ = false;
