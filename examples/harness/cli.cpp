@@ -89,6 +89,12 @@ void printExperimentUsage(std::FILE* out) {
       "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
       "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
       "                       (an extension of the paper's method)\n"
+      "  --release-grip S[,DELAY,RATE]  a firm grip at the release: squeeze with S x --grip, then (no slip\n"
+      "                       for DELAY s) relax to --grip at RATE x per second; a slip raises it as\n"
+      "                       --grip-adapt does (with --grip-adapt a stray too; default off; 1,0.25 when\n"
+      "                       only S is given)\n"
+      "  --relax-repeat       with --release-grip: relax again after each quiet DELAY (default: a slip\n"
+      "                       once the grip falls ends the relaxation)\n"
       "  --load-comp          load compensation: the planned forces push the object back toward its target\n"
       "                       (a PI law on its position error; carries an unknown weight on the normal forces)\n"
       "  --load-gains KP,KI,MAX  its gains [N/m, N/(m s), N] (default 100,1000,5; implies --load-comp)\n"
@@ -146,6 +152,10 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
     }
     if (arg == "--uniform-squeeze") {
       config->grasp.balance_moment = false;
+      continue;
+    }
+    if (arg == "--relax-repeat") {
+      config->relax_once = false;
       continue;
     }
     if (arg == "--grip-adapt") {
@@ -286,6 +296,16 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       config->force_rigid_rejection = x;
     } else if (arg == "--balance-weight") {
       if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
+    } else if (arg == "--release-grip") {
+      const bool three = numbers(value, &v, 3);
+      if ((!three && !numbers(value, &v, 1)) || !(v[0] >= 1) || !std::isfinite(v[0]) ||
+          (three && (!(v[1] >= 0) || !(v[2] > 0) || !std::isfinite(v[2]))))
+        return fail("--release-grip needs S[,DELAY,RATE]: S >= 1, DELAY >= 0 [s], RATE > 0 [1/s]");
+      config->release_scale = v[0];
+      if (three) {
+        config->relax_delay = v[1];
+        config->relax_rate = v[2];
+      }
     } else if (arg == "--load-gains") {
       if (!numbers(value, &v, 3) || v[0] < 0 || v[1] < 0 || v[2] < 0)
         return fail("--load-gains needs KP,KI,MAX, all >= 0");

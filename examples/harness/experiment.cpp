@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -175,7 +176,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
                            : replanGrasp(model, plan, sim_config.object, plan_options);
     if (result.pose_plan.ok) grasp_plan = result.pose_plan;
   }
-  result.grasp = runGrasp(sim, loop, model, grasp_plan, config.grasp, log.get());
+  const double release_scale = config.release_scale > 1 ? config.release_scale : 1.0;
+  GraspOptions squeeze = config.grasp;
+  squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
+  result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
   if (result.grasp.contact_time == 0) {
     result.message = "grasp failed: " + result.grasp.message;
     return result;
@@ -191,13 +195,23 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   for (auto& f : cc.desired_force) f = config.grasp.grip_force;
   if (config.grasp.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
-    for (int f : plan.fingers) cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)];
+    for (int f : plan.fingers) cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)] / release_scale;
   cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.balance_weight;
   cc.planner.balance_moment = config.balance_moment;
   cc.force_rigid_rejection = config.force_rigid_rejection;
   cc.ik.use_couplings = config.coupled;
-  cc.grip.enabled = config.grip_adaptation;
+  cc.grip.enabled = config.grip_adaptation || release_scale > 1;
+  if (release_scale > 1) {
+    cc.grip.start_scale = release_scale;
+    cc.grip.relax_delay = config.relax_delay;
+    cc.grip.relax_rate = config.relax_rate;
+    cc.grip.relax_once = config.relax_once;
+    if (cc.grip.max_scale < release_scale) cc.grip.max_scale = release_scale;
+    // The slip trigger alone unless --grip-adapt asks for both: the object
+    // settling at the release is the position loop's to correct.
+    if (!config.grip_adaptation) cc.grip.position_error = std::numeric_limits<double>::infinity();
+  }
   cc.motion = config.motion;
   cc.velocity_feedforward = config.velocity_feedforward;
   cc.load = config.load;
@@ -408,6 +422,9 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"max_speed\": [" << config.motion.max_linear_speed << ", " << config.motion.max_angular_speed << "],\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
+  o << "  \"release_grip\": {\"scale\": " << (config.release_scale > 1 ? config.release_scale : 1.0)
+    << ", \"relax_delay\": " << config.relax_delay << ", \"relax_rate\": " << config.relax_rate
+    << ", \"relax_once\": " << (config.relax_once ? "true" : "false") << "},\n";
   o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")
     << ", \"stiffness\": " << config.load.stiffness << ", \"integral_gain\": " << config.load.integral_gain
     << ", \"max_force\": " << config.load.max_force << "},\n";

@@ -198,6 +198,25 @@ TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) 
   EXPECT_EQ(later.motion.max_angular_speed, 1.0);
 }
 
+// --release-grip S[,DELAY,RATE]: off by default; S alone keeps the delay and
+// rate; nonsense is refused.
+TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
+  inhand_sim::ExperimentConfig config;
+  EXPECT_EQ(config.release_scale, 1.0);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "2"}, &config).ok);
+  EXPECT_EQ(config.release_scale, 2.0);
+  EXPECT_EQ(config.relax_delay, inhand_sim::ExperimentConfig{}.relax_delay);
+  EXPECT_EQ(config.relax_rate, inhand_sim::ExperimentConfig{}.relax_rate);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "1.5,0.5,0.25"}, &config).ok);
+  EXPECT_EQ(config.release_scale, 1.5);
+  EXPECT_EQ(config.relax_delay, 0.5);
+  EXPECT_EQ(config.relax_rate, 0.25);
+  for (const char* bad : {"0.5", "2,1", "2,-1,0.25", "2,1,0", "nan", "2,1,inf"}) {
+    inhand_sim::ExperimentConfig c;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--release-grip", bad}, &c).ok) << bad;
+  }
+}
+
 // Velocity feed-forward (ControllerConfig::velocity_feedforward) in the
 // Simbody hand: campaign trial 129 (seed 1; a 167 g sphere, the paper's noise
 // and the tactile array, 1.5 N grip). The paper's law (kPp 0.3) asks for at
@@ -234,6 +253,39 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
   EXPECT_GT(rms[0], 0.015) << "the paper's law lags the rotation";
   EXPECT_LT(rms[1], 0.01);
   EXPECT_LT(rms[1], 0.5 * rms[0]);
+}
+
+// --release-grip (grip adaptation's relaxation from a start scale) in the
+// Simbody hand: campaign trial 4 (seed 1; a 168 g ellipsoid at μs 0.45,
+// waypoints, the paper's noise). At the paper's 1 N it slides out; squeezed
+// at 2 N and relaxed from 1 s after the release at 0.25 per second, it is
+// held through its 2 s of waypoints (the grip still about 1.6 N at the end;
+// docs/reliability.md, "A firm grip at the release").
+TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
+  const auto model = inhand::shadowHand<double>();
+  const std::vector<std::string> trial{
+      "--object", "ellipsoid", "--semi-axes", "0.0188365,0.0201847,0.0320986", "--mass", "0.167977",
+      "--friction", "0.452591,0.362073", "--offset",
+      "-0.0028252,8.69165e-06,0.0039794,0.0188855,-0.00749732,-0.0861439", "--task", "waypoints", "--waypoints",
+      "-0.00275242,0.000621327,-0.00103395,-0.0458213,0.0171461,-0.0561945,1;"
+      "-3.30127e-05,0.00147849,0.0009752,-0.0898124,-0.0984677,-0.0569985,1",
+      "--noise", "0.005,0.3", "--seed", "1000007"};
+  inhand_sim::ExperimentResult r[2];
+  for (int on = 0; on < 2; ++on) {
+    inhand_sim::ExperimentConfig config;
+    std::vector<std::string> args = trial;
+    if (on) args.insert(args.end(), {"--release-grip", "2,1,0.25"});
+    const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+    ASSERT_TRUE(parsed.ok) << parsed.error;
+    r[on] = inhand_sim::runExperiment(model, config);
+    EXPECT_EQ(r[on].bad_outputs, 0);
+  }
+  EXPECT_TRUE(r[0].dropped) << "1 N: " << r[0].message;
+  ASSERT_TRUE(r[1].ok) << r[1].message;
+  EXPECT_FALSE(r[1].dropped);
+  ASSERT_EQ(r[1].phases.size(), 2u);
+  EXPECT_LT(r[1].phases[1].max_position, 1e-3);
+  EXPECT_LT(r[1].phases[1].rms_angle, 0.02);
 }
 
 // The coupled hand (one actuator per J1 + J2, rigid split J1 = J2; issue 9):

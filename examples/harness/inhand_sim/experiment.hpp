@@ -128,6 +128,17 @@ struct ExperimentConfig {
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
   /// desired forces while a contact slips or the object is more than 2 mm off its target.
   bool grip_adaptation = false;
+  /// A firm grip at the release (grip adaptation with relaxation,
+  /// inhand::GripAdaptationOptions::start_scale): the squeeze grips with
+  /// release_scale times the grip, the controller starts at that scale and,
+  /// once no trigger has fired for relax_delay [s], falls to the grip at
+  /// relax_rate [1/s]; a slip raises it again (and a stray, with
+  /// grip_adaptation; else the position trigger is off). 1: off (> 1 turns
+  /// grip adaptation on).
+  double release_scale = 1;
+  double relax_delay = 1, relax_rate = 0.25;
+  /// inhand::GripAdaptationOptions::relax_once (false: --relax-repeat).
+  bool relax_once = true;
   /// Load compensation (inhand::LoadCompensationOptions; off by default): the
   /// planner's resultant from a PI law on the object's position error.
   inhand::LoadCompensationOptions<double> load;
