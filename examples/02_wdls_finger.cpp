@@ -109,9 +109,9 @@ int main() {
   const Eigen::Vector3d u_grasp(0.0, -0.01, 0.005);  // 1 cm/s toward the palm side, 5 mm/s up [m/s]
   std::printf("== 1. FF flexed, u = (0, -10, 5) mm/s, default options ==\n");
   inhand::WdlsOptions<double> options;  // Cholesky, adaptive damping, joint-limit weights, velocity limits
-  inhand::solveWdls(jac, u_grasp, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
+  inhand::Status s = inhand::solveWdls(jac, u_grasp, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
   printSolve("  default options:", qdot, report);
-  check(report.status == inhand::Status::kOk, "status kOk: far from singular, no damping, no limits hit");
+  check(s == inhand::Status::kOk && report.status == s, "status kOk: far from singular, no damping, no limits hit");
   check(report.residual < 1e-9, "J q_dot = u (residual < 1e-9 m/s)");
 
   // --- 2. Near a singularity: the stretched finger. ----------------------------
@@ -126,14 +126,15 @@ int main() {
   inhand::WdlsOptions<double> undamped;
   undamped.damping = inhand::DampingMode::kConstant;  // lambda = 0: the plain (weighted) pseudo-inverse
   undamped.velocity_limits = false;                   // show the raw solutions
-  inhand::solveWdls(jac, u_pull, fingerJoints(model, q_straight), unit_weights, undamped, qdot, report);
+  s = inhand::solveWdls(jac, u_pull, fingerJoints(model, q_straight), unit_weights, undamped, qdot, report);
   printSolve("  undamped (kConstant, lambda = 0):", qdot, report);
+  check(s == inhand::Status::kOk, "undamped: kOk (just non-singular)");
   const double undamped_norm = qdot.norm();
   inhand::WdlsOptions<double> adaptive;
   adaptive.velocity_limits = false;
-  inhand::solveWdls(jac, u_pull, fingerJoints(model, q_straight), unit_weights, adaptive, qdot, report);
+  s = inhand::solveWdls(jac, u_pull, fingerJoints(model, q_straight), unit_weights, adaptive, qdot, report);
   printSolve("  adaptive damping (lambda_max = epsilon = 5 mm):", qdot, report);
-  check(report.status == inhand::Status::kDamped && report.damped, "adaptive damping is active (kDamped)");
+  check(s == inhand::Status::kDamped && report.damped, "adaptive damping is active (kDamped)");
   check(qdot.norm() < 0.2 * undamped_norm, "damping shrinks |q_dot| at least 5x");
   check(qdot.norm() <= u_pull.norm() / adaptive.singular_region * (1 + 1e-9),
         "|q_dot| <= |u| / epsilon (the documented bound)");
@@ -149,11 +150,13 @@ int main() {
               j3.upper);
   inhand::WdlsOptions<double> no_limits;
   no_limits.joint_limit_weighting = false;
-  inhand::solveWdls(jac, u_flex, fingerJoints(model, q_limit), unit_weights, no_limits, qdot, report);
+  s = inhand::solveWdls(jac, u_flex, fingerJoints(model, q_limit), unit_weights, no_limits, qdot, report);
   printSolve("  without joint-limit weights:", qdot, report);
   const double j3_free = qdot[1];
-  inhand::solveWdls(jac, u_flex, fingerJoints(model, q_limit), unit_weights, options, qdot, report);
+  const inhand::Status s_free = s;
+  s = inhand::solveWdls(jac, u_flex, fingerJoints(model, q_limit), unit_weights, options, qdot, report);
   printSolve("  with joint-limit weights (default):", qdot, report);
+  check(s_free == inhand::Status::kOk && s == inhand::Status::kOk, "both solves kOk");
   check(j3_free > 0 && qdot[1] < 0.5 * j3_free, "FFJ3 moves toward its limit at least 2x slower");
   check(report.residual < 1e-6, "the other joints still deliver u");
 
@@ -161,11 +164,11 @@ int main() {
   if (!attachContact(model, data, q_grasp)) return 1;
   const Eigen::Vector3d u_fast = u_grasp * 50.0;
   std::printf("\n== 4. FF flexed, u = (0, -500, 250) mm/s: faster than the joints can go ==\n");
-  inhand::solveWdls(jac, u_fast, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
+  s = inhand::solveWdls(jac, u_fast, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
   printSolve("  default options:", qdot, report);
   const auto limits = fingerJoints(model, q_grasp).velocity_limit;
   const double worst_ratio = (qdot.cwiseAbs().array() / limits.array()).maxCoeff();
-  check(report.status == inhand::Status::kVelocityLimited && report.velocity_scale < 1,
+  check(s == inhand::Status::kVelocityLimited && report.velocity_scale < 1,
         "status kVelocityLimited, q_dot scaled by velocity_scale < 1");
   check(std::abs(worst_ratio - 1.0) < 1e-9, "the fastest joint runs exactly at its limit");
 
@@ -182,7 +185,8 @@ int main() {
   for (int f = 0; f < model.numFingers(); ++f)
     std::printf("  %-2s %s\n", model.fingers[std::size_t(f)].name.c_str(),
                 inhand::toString(result.finger[std::size_t(f)].status));
-  inhand::solveWdls(jac, u_grasp, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
+  s = inhand::solveWdls(jac, u_grasp, fingerJoints(model, q_grasp), unit_weights, options, qdot, report);
+  check(s == inhand::Status::kOk, "the single-block solve kOk");
   const int off = model.fingerOffset(inhand::kShadowFF);
   check(hand_status == inhand::Status::kOk, "hand solve kOk");
   check((result.qdot.segment(off, 4) - qdot).norm() < 1e-12, "FF's q_dot equals the single-block solve");

@@ -577,6 +577,15 @@ TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
   EXPECT_LT(held, 2.0);
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
   EXPECT_EQ(loop.out.grip_scale, held);
+  // ... and a trigger after the fall has reached 1 too.
+  loop.controller->reset();
+  for (int k = 0; k < 700; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  ASSERT_EQ(loop.out.grip_scale, 1.0);
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(off_target)));
+  const double regrown = loop.out.grip_scale;
+  EXPECT_NEAR(regrown, 1.0 + 2.0 * 10 * dt, 1e-9);
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(stepWith(on_target)));
+  EXPECT_EQ(loop.out.grip_scale, regrown);
   // The start scale is clamped into [1, max_scale]; NaN is 1.
   grip.start_scale = 5.0;
   loop.controller->reset();

@@ -327,7 +327,7 @@ class HierarchicalController {
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     grip_scale_ = startScale(config_.grip);
     grip_quiet_ = Scalar(0);
-    grip_falling_ = grip_relaxed_ = false;
+    grip_falling_ = grip_fell_ = grip_relaxed_ = false;
     load_integral_.setZero();
     for (auto& s : slip_) s = SlipState();
     slip_object_ok_ = false;
@@ -508,11 +508,14 @@ class HierarchicalController {
         if (grip.rate > rate) rate = grip.rate;
         triggered = true;
       }
-      if (triggered && grip_falling_ && grip.relax_once) grip_relaxed_ = true;
+      if (triggered && grip_fell_ && grip.relax_once) grip_relaxed_ = true;
       grip_quiet_ = triggered ? Scalar(0) : Scalar(grip_quiet_ + dt);
       grip_falling_ = !triggered && !grip_relaxed_ && grip_quiet_ > grip.relax_delay &&
                       isFinite(grip.relax_rate) && grip.relax_rate > Scalar(0) && grip_scale_ > Scalar(1);
-      if (grip_falling_) rate = -grip.relax_rate;
+      if (grip_falling_) {
+        rate = -grip.relax_rate;
+        grip_fell_ = true;
+      }
       const Scalar scaled = clamp(Scalar(grip_scale_ + rate * dt), Scalar(1), grip.max_scale);
       if (scaled > grip_scale_) out.flags |= kFlagGripRaised;
       grip_scale_ = scaled;
@@ -791,6 +794,7 @@ class HierarchicalController {
   Scalar grip_scale_ = Scalar(1);
   Scalar grip_quiet_ = Scalar(0);  // time since a grip trigger last fired [s]
   bool grip_falling_ = false;       // the scale fell in the last cycle (relaxation)
+  bool grip_fell_ = false;          // the relaxation has begun since reset() (relax_once)
   bool grip_relaxed_ = false;       // a trigger ended the relaxation (relax_once)
   Vector3<Scalar> load_integral_ = Vector3<Scalar>::Zero();
   bool initialized_ = false;

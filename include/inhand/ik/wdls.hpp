@@ -449,7 +449,7 @@ bool validWdlsOptions(const WdlsOptions<Scalar>& o) {
 ///         kNonFiniteInput (NaN/Inf in J, u or q), kInvalidParameter (weights not
 ///         > 0, options out of domain, sizes), kNumericalFailure.
 template <typename Scalar, int Rows, int MaxCols>
-Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
+[[nodiscard]] Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
                  const WdlsJoints<Scalar, MaxCols>& joints, const Eigen::Matrix<Scalar, Rows, 1>& task_weights,
                  const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
                  WdlsReport<Scalar, Rows>& report) {
