@@ -55,6 +55,9 @@ void usage(std::FILE* out) {
       "  --cold-start      every trial with 07_paper_experiment --cold-start (the hand-over before the fix)\n"
       "  --grip F          every trial with 07_paper_experiment --grip F (desired force per finger [N],\n"
       "                    default 1)\n"
+      "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"
+      "                    friction mu, max(1, M m g / (6 mu)) N, for a friction margin mu 6 F / (m g) of at\n"
+      "                    least M: what a grip that knew the load would keep (overrides --grip)\n"
       "  --demo-args 'A B'  more 07_paper_experiment options for every trial, e.g. '--load-comp'\n"
       "                    (checked by the demo's parser first; the draws do not change)\n"
       "  --help\n"
@@ -100,6 +103,7 @@ struct Options {
   bool grip_adapt = false;  // --grip-adapt for every trial
   bool cold_start = false;  // --cold-start for every trial
   std::string grip;         // --grip F for every trial (empty: the demo's default)
+  double oracle_margin = 0;  // --oracle-grip M (0: off)
   std::vector<std::string> demo_args;  // --demo-args: appended to every trial's command line
 };
 
@@ -146,7 +150,8 @@ Trial draw(const Options& o, int index) {
     add("--box", fmt(0.06 * scale()) + "," + fmt(0.04 * scale()) + "," + fmt(0.21 * scale()));
   if (t.object == "ellipsoid")
     add("--semi-axes", fmt(0.020 * scale()) + "," + fmt(0.025 * scale()) + "," + fmt(0.035 * scale()));
-  add("--mass", fmt(uni(0.01, 0.3)));
+  const double mass = uni(0.01, 0.3);
+  add("--mass", fmt(mass));
   const double mu = uni(0.4, 1.2);
   add("--friction", fmt(mu) + "," + fmt(0.8 * mu));
   std::string offset;
@@ -169,6 +174,7 @@ Trial draw(const Options& o, int index) {
   if (o.grip_adapt) a.push_back("--grip-adapt");
   if (o.cold_start) a.push_back("--cold-start");
   if (!o.grip.empty()) add("--grip", o.grip);
+  if (o.oracle_margin > 0) add("--grip", fmt(std::max(1.0, o.oracle_margin * mass * 9.81 / (6 * mu))));
   a.insert(a.end(), o.demo_args.begin(), o.demo_args.end());
   if (t.fault == "stale") {
     const int k[] = {5, 20, 50};
@@ -210,8 +216,8 @@ std::string quoted(const std::vector<std::string>& args) {
 const char* kHeader =
     "trial,seed,object,task,noise,tactile,dropouts,fault,success,reason,dropped,metric,bound,max_position_mm,"
     "max_angle_rad,stale_injected,stale_reported,hidden_contacts,contact_lost_flag,bad_outputs,worst_status,"
-    "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,wall_s,args";
-constexpr int kColumns = 27;
+    "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,palm_shift_mm,release_speed,wall_s,args";
+constexpr int kColumns = 29;  // the header's, args last
 
 /// A tracking failure whose object was already this far off its held pose at
 /// the end of the stabilisation (it moved at the release and was not brought
@@ -271,7 +277,7 @@ std::string runTrial(const Trial& t) {
       << r.stale_cycles_reported << "," << r.hidden_contacts << ","
       << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status
       << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
-      << fmt(settled_angle) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
+      << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
   return row.str();
 }
 
@@ -378,6 +384,12 @@ int main(int argc, char** argv) {
       const double g = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(g > 0 && g <= 20)) return fail("--grip needs a force in (0, 20] N");
       o.grip = v;
+      continue;
+    }
+    if (arg == "--oracle-grip") {
+      const double m = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(m > 0 && m <= 10)) return fail("--oracle-grip needs a margin in (0, 10]");
+      o.oracle_margin = m;
       continue;
     }
     if (arg == "--trials") {

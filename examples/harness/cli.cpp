@@ -105,6 +105,7 @@ void printExperimentUsage(std::FILE* out) {
       "                       (default 2,0.03)\n"
       "faults (times from the start of phase 2):\n"
       "  --offset X,Y,Z,RX,RY,RZ  object offset from the planned grasp pose, reference frame [m, rad]\n"
+      "                       (one into the palm's face is moved back to 1 mm in front of it)\n"
       "  --stale T,K          at T [s] the controller gets the same (stale, stamped) measurement for K cycles\n"
       "  --impulse T,JX,JY,JZ at T [s] an impulse on the object [N s], reference frame (one cycle's force)\n"
       "  --add-mass T,M       at T [s] the object's weight grows by that of M [kg] (inertia unchanged)\n"

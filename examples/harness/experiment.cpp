@@ -1,6 +1,7 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -145,7 +146,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
-  placeForGrasp(sim_config, plan, config.object_offset);  // (a grasp not where it was planned)
+  result.palm_shift = placeForGrasp(sim_config, plan, config.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.coupled;
   HandSimulation sim(model, sim_config);
   result.visualizer = sim.visualizerStatus();
@@ -235,7 +236,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
   Eigen::VectorXd stuck_q, last_cmd;
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  double release_time = -1;
   const auto step = [&](Cycle& c) {
+    if (release_time >= 0 && c.time <= release_time + kReleaseWindow + 1e-9)
+      result.release_speed = std::max(result.release_speed, sim.objectTwist().head<3>().norm());
     in.q = c.q;
     in.time = c.time;
     in.sensor_time = c.time;  // stamped: the controller checks their age
@@ -329,6 +333,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   // The controller takes over on the frozen object (its integrals settle), then release.
   loop.runUntil(sim.time() + 0.1, step, 0, log.get());
   sim.unfreezeObject();
+  release_time = sim.time();
 
   const auto run_phase = [&](const std::string& name, const Trajectory& t, Measure measure, int phase) {
     trajectory = t;
@@ -439,6 +444,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << ", \"stale_cycles_reported\": " << r.stale_cycles_reported << ", \"hidden_contacts\": " << r.hidden_contacts
     << ", \"bad_outputs\": " << r.bad_outputs
     << ", \"flags_seen\": " << r.flags_seen << ",\n";
+  o << "  \"palm_shift\": " << r.palm_shift << ", \"release_speed\": " << r.release_speed << ",\n";
   o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
   o << "  \"message\": \"" << r.message << "\",\n";
   o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";

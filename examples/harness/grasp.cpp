@@ -240,11 +240,20 @@ double linkClearance(const Model& model, const Data& data, const ObjectParams& o
 
 }  // namespace
 
-void placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
+double palmOverlap(const ObjectParams& object, double palm_face_y) {
+  return object.pose.translation.y() + extentAlongY(object, object.pose.rotation) - palm_face_y;
+}
+
+double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
   config.object.pose = plan.object_pose;
   config.object.pose.translation += plan.reference * offset.translation;
   config.object.pose.rotation = plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
+  // Not inside the palm: frozen there, its face would kick the object away at
+  // the release (a box 7 mm in left at 0.6 m/s, before any finger could act).
+  const double shift = std::max(0.0, palmOverlap(config.object, config.palm_face_y) + kPalmGap);
+  config.object.pose.translation.y() -= shift;
+  return shift;
 }
 
 GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectParams& object,

@@ -329,7 +329,7 @@ TEST(ControllerClosedLoop, LoadCompensationCarriesAWeightAlongTheGraspAxis) {
     auto& lc = loop.controller->config().load;
     lc.enabled = on == 1;
     // Faster than the defaults (100 N/m, 1000 N/(m s), 5 N, which did not
-    // disturb the Simbody campaign, docs/reliability.md): these springs give
+    // disturb the Simbody campaign, docs/reliability_history.md): these springs give
     // way within a second, and the quasi-static world has no dynamics to excite.
     lc.stiffness = 500;
     lc.integral_gain = 2e4;

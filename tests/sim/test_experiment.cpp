@@ -223,7 +223,7 @@ TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
 // most kPp times the 1 rad/s clip, 0.3 rad/s, below the rotation's 0.375 rad/s
 // peak, and lags 0.058 rad behind it (RMS 0.021 rad, past the campaign's
 // bound 0.02); with the plan's motion fed forward it keeps within 0.011 rad
-// (RMS 0.004 rad; docs/reliability.md, "Velocity feed-forward").
+// (RMS 0.004 rad; docs/reliability_history.md, "Velocity feed-forward").
 TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
   const auto model = inhand::shadowHand<double>();
   double rms[2] = {0, 0};
@@ -260,7 +260,7 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
 // waypoints, the paper's noise). At the paper's 1 N it slides out; squeezed
 // at 2 N and relaxed from 1 s after the release at 0.25 per second, it is
 // held through its 2 s of waypoints (the grip still about 1.6 N at the end;
-// docs/reliability.md, "A firm grip at the release").
+// docs/reliability_history.md, "The release grip").
 TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
   const auto model = inhand::shadowHand<double>();
   const std::vector<std::string> trial{
@@ -286,6 +286,29 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
   ASSERT_EQ(r[1].phases.size(), 2u);
   EXPECT_LT(r[1].phases[1].max_position, 1e-3);
   EXPECT_LT(r[1].phases[1].rms_angle, 0.02);
+}
+
+// Campaign trial 144 (seed 1): its drawn offset put the frozen box 6.7 mm
+// into the palm's face; released there, the face kicked it away at 0.6 m/s
+// and the fingers lost it within 31 ms. placeForGrasp() now freezes it 1 mm
+// in front of the face: released, it moves at 2.6 cm/s at most in the first
+// 20 ms (the campaign's median release is 3 cm/s) and is held.
+TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentConfig config;
+  const std::vector<std::string> args{
+      "--object", "box", "--box", "0.0499518,0.0329825,0.173783", "--mass", "0.187615", "--friction",
+      "1.08727,0.869815", "--offset", "0.00214474,0.00499953,-0.000418615,0.0273342,-0.0617713,-0.0910996",
+      "--task", "hold", "--duration", "0.3", "--noise", "0.005,0.3", "--seed", "1000147"};
+  const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);
+  EXPECT_NEAR(r.palm_shift, 0.0067 + inhand_sim::kPalmGap, 0.0005) << "moved out of the palm by its overlap";
+  EXPECT_GT(r.release_speed, 0.0);
+  EXPECT_LT(r.release_speed, 0.05) << "no kick at the release";
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_FALSE(r.dropped);
+  EXPECT_EQ(r.bad_outputs, 0);
 }
 
 // The coupled hand (one actuator per J1 + J2, rigid split J1 = J2; issue 9):

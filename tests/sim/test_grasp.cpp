@@ -341,6 +341,40 @@ INSTANTIATE_TEST_SUITE_P(Objects, GraspEachObject,
                                            ObjectShape::kEllipsoid),
                          [](const auto& info) { return std::string(inhand_sim::toString(info.param)); });
 
+// placeForGrasp(): the plan keeps the object clear of the palm; an offset
+// toward the palm that would put it 3 mm into the palm's face moves it back
+// along palm -y to kPalmGap, and one away from the palm is applied as given.
+TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
+  const auto model = inhand::shadowHand<double>();
+  const auto plan = inhand_sim::planGrasp(model, objectOf(GetParam()));
+  ASSERT_TRUE(plan.ok) << plan.message;
+  inhand_sim::SimConfig config;
+  config.object = objectOf(GetParam());
+  EXPECT_EQ(inhand_sim::placeForGrasp(config, plan), 0.0);
+  EXPECT_LT((config.object.pose.translation - plan.object_pose.translation).norm(), 1e-15);
+  EXPECT_LT(inhand_sim::palmOverlap(config.object, config.palm_face_y), -inhand_sim::kPalmGap);
+
+  // 3 mm past the face (and 1 mm along x, -2 mm along z; palm frame).
+  const double clear = -inhand_sim::palmOverlap(config.object, config.palm_face_y);
+  inhand::Pose<double> toward;
+  toward.translation = plan.reference.transpose() * Eigen::Vector3d(0.001, clear + 0.003, -0.002);
+  inhand_sim::SimConfig into = config;
+  const double shift = inhand_sim::placeForGrasp(into, plan, toward);
+  EXPECT_NEAR(shift, 0.003 + inhand_sim::kPalmGap, 1e-12);
+  EXPECT_NEAR(inhand_sim::palmOverlap(into.object, into.palm_face_y), -inhand_sim::kPalmGap, 1e-12);
+  // Only y changed: x and z are the offset's.
+  const Eigen::Vector3d moved = into.object.pose.translation - plan.object_pose.translation;
+  EXPECT_NEAR(moved.x(), 0.001, 1e-12);
+  EXPECT_NEAR(moved.z(), -0.002, 1e-12);
+  EXPECT_NEAR(moved.y(), clear + 0.003 - shift, 1e-12);
+
+  inhand::Pose<double> away;
+  away.translation = plan.reference.transpose() * Eigen::Vector3d(0, -0.005, 0);
+  inhand_sim::SimConfig out = config;
+  EXPECT_EQ(inhand_sim::placeForGrasp(out, plan, away), 0.0);
+  EXPECT_NEAR(out.object.pose.translation.y(), plan.object_pose.translation.y() - 0.005, 1e-12);
+}
+
 // The palm face stops an object that falls toward it; without it the object
 // passes through.
 TEST(SimbodyPalm, ObjectFallingOntoThePalmFaceStopsThere) {

@@ -96,9 +96,9 @@ struct ExperimentConfig {
   /// Composite controller gains (docs/results.md). kIf 0, not the library's
   /// 0.2: the IK integrates the force loop's velocity into the servo target, so
   /// kPf alone already integrates the force error; the integral on top kept
-  /// pushing after the release and dropped objects (docs/reliability.md).
+  /// pushing after the release and dropped objects (docs/reliability_history.md).
   /// kPp 0.1 with the velocity feed-forward below; the paper's law without it
-  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/reliability.md).
+  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/reliability_history.md).
   double kPp = 0.1, kPf = 0.02, kIf = 0.0;
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
   /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
@@ -154,7 +154,7 @@ struct ExperimentConfig {
   bool velocity_feedforward = true;
   /// Speed limits of the object correction (inhand::FingerMotionOptions):
   /// 0.05 m/s, as the library, and 3 rad/s, not the library's 1 rad/s, of
-  /// pose error per cycle (docs/reliability.md, feed-forward section).
+  /// pose error per cycle (docs/reliability_history.md, feed-forward section).
   inhand::FingerMotionOptions<double> motion{0.05, 3.0};
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.
@@ -185,6 +185,9 @@ struct PhaseMetrics {
 };
 
 /// Outcome of runExperiment().
+/// The time after the release that ExperimentResult::release_speed covers [s].
+constexpr double kReleaseWindow = 0.02;
+
 struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.
@@ -194,6 +197,13 @@ struct ExperimentResult {
   /// `carried` for kCarry).
   GraspPlan pose_plan;
   GraspResult grasp;
+  /// How far placeForGrasp() moved the object away from the palm, which the
+  /// drawn offset put within kPalmGap of its face or into it [m] (0: as drawn).
+  double palm_shift = 0;
+  /// Fastest the object's centre moved in the kReleaseWindow after the release
+  /// [m/s]: a few cm/s while the fingers take its weight over (campaign 1:
+  /// median 0.03, largest 0.12), a kick when far more.
+  double release_speed = 0;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
   bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.
   double drop_time = -1;           ///< When [s].

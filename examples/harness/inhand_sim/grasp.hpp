@@ -119,10 +119,20 @@ struct GraspTaskReach {
 GraspTaskReach taskReach(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan,
                          const std::vector<inhand::Pose<double>>& task);
 
+/// How far @p object (at its pose, palm frame) reaches past the palm's front
+/// face y = @p palm_face_y toward the palm [m]: > 0 overlaps it, <= 0 clear.
+double palmOverlap(const ObjectParams& object, double palm_face_y);
+
+/// Nearest the frozen object comes to the palm's face (placeForGrasp) [m].
+constexpr double kPalmGap = 0.001;
+
 /// Prepares @p config for @p plan: the object at the plan's pose, or @p offset
 /// (in the plan's reference frame) off it, gravity (its magnitude kept) along
-/// the reference frame's -z.
-void placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
+/// the reference frame's -z. An offset that would put the object closer than
+/// kPalmGap to the palm's face (SimConfig::palm_face_y), or into it, moves it
+/// back along palm -y to that gap (a plan keeps GraspPlanOptions::min_clearance).
+/// @return how far it was moved [m] (0: the offset as given).
+double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
 
 /// A grasp planned for @p object where it is (its pose, e.g. the measured
 /// pose of an object that is not where @p plan was planned), in @p plan's
