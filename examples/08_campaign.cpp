@@ -57,7 +57,9 @@ void usage(std::FILE* out) {
       "                    default 1)\n"
       "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"
       "                    friction mu, max(1, M m g / (6 mu)) N, for a friction margin mu 6 F / (m g) of at\n"
-      "                    least M: what a grip that knew the load would keep (overrides --grip)\n"
+      "                    least M: what a grip that knew the load would keep (overrides --grip, but a\n"
+      "                    --grip in --demo-args comes later and wins; the weight a mass fault adds\n"
+      "                    is not counted)\n"
       "  --demo-args 'A B'  more 07_paper_experiment options for every trial, e.g. '--load-comp'\n"
       "                    (checked by the demo's parser first; the draws do not change)\n"
       "  --help\n"
@@ -186,10 +188,10 @@ Trial draw(const Options& o, int index) {
     d = d.normalized() * uni(0.001, 0.005);
     add("--impulse", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(d.x()) + "," + fmt(d.y()) + "," + fmt(d.z()));
   } else if (t.fault == "mass") {
-    double mass = 0;
+    double written = 0;  // the mass as written in the command line (rounded)
     for (std::size_t i = 0; i + 1 < a.size(); ++i)
-      if (a[i] == "--mass") mass = std::atof(a[i + 1].c_str());
-    add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(mass * uni(0.2, 1.0)));
+      if (a[i] == "--mass") written = std::atof(a[i + 1].c_str());
+    add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(written * uni(0.2, 1.0)));
   } else if (t.fault == "stuck") {
     const int fingers[] = {0, 1, 2, 4};
     add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") +

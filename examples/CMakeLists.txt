@@ -112,6 +112,8 @@ if(INHAND_BUILD_TESTS)
   set_tests_properties(example.08_campaign_regression PROPERTIES LABELS "example;sim" TIMEOUT 300)
   add_test(NAME example.08_campaign_bad_argument COMMAND 08_campaign --faults meteor)
   set_tests_properties(example.08_campaign_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+  add_test(NAME example.08_campaign_bad_oracle_grip COMMAND 08_campaign --oracle-grip 0)
+  set_tests_properties(example.08_campaign_bad_oracle_grip PROPERTIES LABELS example WILL_FAIL TRUE)
   # --demo-args goes through the demo's parser before any trial runs.
   add_test(NAME example.08_campaign_bad_demo_args COMMAND 08_campaign --demo-args "--grip -1")
   add_test(NAME example.08_campaign_demo_args_out COMMAND 08_campaign --demo-args "--out elsewhere")

@@ -239,7 +239,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   double release_time = -1;
   const auto step = [&](Cycle& c) {
     if (release_time >= 0 && c.time <= release_time + kReleaseWindow + 1e-9)
-      result.release_speed = std::max(result.release_speed, sim.objectTwist().head<3>().norm());
+      result.release_speed = std::max(result.release_speed, c.object_twist.head<3>().norm());
     in.q = c.q;
     in.time = c.time;
     in.sensor_time = c.time;  // stamped: the controller checks their age

@@ -250,7 +250,7 @@ double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pos
   config.object.pose.rotation = plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
   // Not inside the palm: frozen there, its face would kick the object away at
-  // the release (a box 7 mm in left at 0.6 m/s, before any finger could act).
+  // the release (a box 7 mm in left at 0.9 m/s, before any finger could act).
   const double shift = std::max(0.0, palmOverlap(config.object, config.palm_face_y) + kPalmGap);
   config.object.pose.translation.y() -= shift;
   return shift;

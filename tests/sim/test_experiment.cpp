@@ -289,7 +289,7 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
 }
 
 // Campaign trial 144 (seed 1): its drawn offset put the frozen box 6.7 mm
-// into the palm's face; released there, the face kicked it away at 0.6 m/s
+// into the palm's face; released there, the face kicked it away at 0.9 m/s
 // and the fingers lost it within 31 ms. placeForGrasp() now freezes it 1 mm
 // in front of the face: released, it moves at 2.6 cm/s at most in the first
 // 20 ms (the campaign's median release is 3 cm/s) and is held.

@@ -3,6 +3,8 @@
 // palm's collision face; the contact force's convergence in the mesh size.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 #include <vector>
@@ -373,6 +375,34 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
   inhand_sim::SimConfig out = config;
   EXPECT_EQ(inhand_sim::placeForGrasp(out, plan, away), 0.0);
   EXPECT_NEAR(out.object.pose.translation.y(), plan.object_pose.translation.y() - 0.005, 1e-12);
+}
+
+// palmOverlap() is the reach of the object's nearest point toward the palm:
+// for a turned box its corner, for a turned cylinder a point of a rim (both
+// found here by brute force), past the face.
+TEST(PalmOverlap, IsTheReachOfTheNearestCornerOrRimPoint) {
+  const double face = -0.011;
+  inhand_sim::ObjectParams box = objectOf(ObjectShape::kBox);
+  box.pose.translation = Eigen::Vector3d(0.01, -0.05, 0.08);
+  box.pose.rotation = inhand::expSO3<double>(Eigen::Vector3d(0.3, -0.7, 0.2));
+  double reach = -1;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner((k & 1 ? 0.5 : -0.5) * box.box_size.x(), (k & 2 ? 0.5 : -0.5) * box.box_size.y(),
+                                 (k & 4 ? 0.5 : -0.5) * box.box_size.z());
+    reach = std::max(reach, (box.pose.translation + box.pose.rotation * corner).y());
+  }
+  EXPECT_NEAR(inhand_sim::palmOverlap(box, face), reach - face, 1e-12);
+  inhand_sim::ObjectParams cylinder = objectOf(ObjectShape::kCylinder);
+  cylinder.pose = box.pose;
+  reach = -1;
+  const double r = cylinder.effectiveRadius();
+  for (int k = 0; k < 36000; ++k) {
+    const double a = 2 * std::acos(-1.0) * k / 36000;
+    for (double z : {-0.5 * cylinder.height, 0.5 * cylinder.height})
+      reach = std::max(reach, (cylinder.pose.translation +
+                               cylinder.pose.rotation * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z)).y());
+  }
+  EXPECT_NEAR(inhand_sim::palmOverlap(cylinder, face), reach - face, 1e-8);
 }
 
 // The palm face stops an object that falls toward it; without it the object

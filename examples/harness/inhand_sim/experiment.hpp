@@ -184,10 +184,10 @@ struct PhaseMetrics {
   double final_position = 0, final_angle = 0;  ///< Error at the end [m, rad].
 };
 
-/// Outcome of runExperiment().
 /// The time after the release that ExperimentResult::release_speed covers [s].
 constexpr double kReleaseWindow = 0.02;
 
+/// Outcome of runExperiment().
 struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.

@@ -99,8 +99,10 @@ constexpr const char* toString(ControllerFlag f) {
 /// (a firm grip for the moment an object of unknown weight is handed to the
 /// fingers, before any trigger could act), and once neither trigger has fired
 /// for `relax_delay` seconds it falls toward 1 at `relax_rate` per second; a
-/// trigger stops the fall and restarts the delay. A light object then ends at
-/// the desired forces, a heavy or slippery one where it stops slipping.
+/// trigger raises it again and restarts the delay, and with `relax_once` (the
+/// default) a trigger once the fall has begun ends the relaxation. A light
+/// object then ends at the desired forces, a heavy or slippery one where it
+/// stops slipping.
 template <typename Scalar>
 struct GripAdaptationOptions {
   bool enabled = false;                   ///< Off: the desired forces are used as given (the paper).
