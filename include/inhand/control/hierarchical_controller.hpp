@@ -329,7 +329,7 @@ class HierarchicalController {
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     grip_scale_ = startScale(config_.grip);
     grip_quiet_ = Scalar(0);
-    grip_falling_ = grip_fell_ = grip_relaxed_ = false;
+    grip_fell_ = grip_relaxed_ = false;
     load_integral_.setZero();
     for (auto& s : slip_) s = SlipState();
     slip_object_ok_ = false;
@@ -512,9 +512,9 @@ class HierarchicalController {
       }
       if (triggered && grip_fell_ && grip.relax_once) grip_relaxed_ = true;
       grip_quiet_ = triggered ? Scalar(0) : Scalar(grip_quiet_ + dt);
-      grip_falling_ = !triggered && !grip_relaxed_ && grip_quiet_ > grip.relax_delay &&
-                      isFinite(grip.relax_rate) && grip.relax_rate > Scalar(0) && grip_scale_ > Scalar(1);
-      if (grip_falling_) {
+      const bool falling = !triggered && !grip_relaxed_ && grip_quiet_ > grip.relax_delay &&
+                           isFinite(grip.relax_rate) && grip.relax_rate > Scalar(0) && grip_scale_ > Scalar(1);
+      if (falling) {
         rate = -grip.relax_rate;
         grip_fell_ = true;
       }
@@ -676,9 +676,8 @@ class HierarchicalController {
 
   /// GripAdaptationOptions::start_scale, clamped into [1, max_scale] (NaN: 1).
   static Scalar startScale(const GripAdaptationOptions<Scalar>& grip) {
-    if (!isFinite(grip.start_scale) || !(grip.start_scale > Scalar(1))) return Scalar(1);
-    if (!isFinite(grip.max_scale) || !(grip.max_scale > Scalar(1))) return Scalar(1);
-    return grip.start_scale < grip.max_scale ? grip.start_scale : grip.max_scale;
+    if (!isFinite(grip.start_scale) || !isFinite(grip.max_scale) || !(grip.max_scale >= Scalar(1))) return Scalar(1);
+    return clamp(grip.start_scale, Scalar(1), grip.max_scale);
   }
 
   /// The load compensation's resultant for this cycle (and its integral).
@@ -795,7 +794,6 @@ class HierarchicalController {
   Scalar last_time_ = Scalar(0);
   Scalar grip_scale_ = Scalar(1);
   Scalar grip_quiet_ = Scalar(0);  // time since a grip trigger last fired [s]
-  bool grip_falling_ = false;       // the scale fell in the last cycle (relaxation)
   bool grip_fell_ = false;          // the relaxation has begun since reset() (relax_once)
   bool grip_relaxed_ = false;       // a trigger ended the relaxation (relax_once)
   Vector3<Scalar> load_integral_ = Vector3<Scalar>::Zero();
