@@ -188,9 +188,7 @@ Trial draw(const Options& o, int index) {
     d = d.normalized() * uni(0.001, 0.005);
     add("--impulse", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(d.x()) + "," + fmt(d.y()) + "," + fmt(d.z()));
   } else if (t.fault == "mass") {
-    double written = 0;  // the mass as written in the command line (rounded)
-    for (std::size_t i = 0; i + 1 < a.size(); ++i)
-      if (a[i] == "--mass") written = std::atof(a[i + 1].c_str());
+    const double written = std::atof(fmt(mass).c_str());  // the mass as its --mass says (rounded)
     add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(written * uni(0.2, 1.0)));
   } else if (t.fault == "stuck") {
     const int fingers[] = {0, 1, 2, 4};

@@ -177,7 +177,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
                            : replanGrasp(model, plan, sim_config.object, plan_options);
     if (result.pose_plan.ok) grasp_plan = result.pose_plan;
   }
-  const double release_scale = config.release_scale > 1 ? config.release_scale : 1.0;
+  const double release_scale = config.releaseScale();
   GraspOptions squeeze = config.grasp;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
   result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
@@ -427,7 +427,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"max_speed\": [" << config.motion.max_linear_speed << ", " << config.motion.max_angular_speed << "],\n";
   o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
-  o << "  \"release_grip\": {\"scale\": " << (config.release_scale > 1 ? config.release_scale : 1.0)
+  o << "  \"release_grip\": {\"scale\": " << config.releaseScale()
     << ", \"relax_delay\": " << config.relax_delay << ", \"relax_rate\": " << config.relax_rate
     << ", \"relax_once\": " << (config.relax_once ? "true" : "false") << "},\n";
   o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")

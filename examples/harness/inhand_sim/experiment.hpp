@@ -136,6 +136,8 @@ struct ExperimentConfig {
   /// grip_adaptation; else the position trigger is off). 1: off (> 1 turns
   /// grip adaptation on).
   double release_scale = 1;
+  /// release_scale as used: 1 (off) unless it is above 1.
+  double releaseScale() const { return release_scale > 1 ? release_scale : 1.0; }
   double relax_delay = 1, relax_rate = 0.25;
   /// inhand::GripAdaptationOptions::relax_once (false: --relax-repeat).
   bool relax_once = true;
