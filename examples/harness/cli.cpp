@@ -45,6 +45,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --mass M             [kg] (default 0.05)\n"
       "  --friction MS,MD     static, dynamic friction (default 1.0,0.8)\n"
       "  --mesh-edge E        mean face edge of meshed objects (cylinder, box) [m] (default 0.002)\n"
+      "  --soft-finger S      fingertip torsional friction, S times a Hertz patch's (default 0: point contacts)\n"
+      "  --slip-velocity V    friction's transition velocity: below it friction is smoothed and objects creep [m/s] (default 0.001)\n"
       "task:\n"
       "  --task NAME          translate | rotate | translate+rotate | hold | waypoints (default translate+rotate)\n"
       "  --amplitude A        translation along y [m] (default 0.005)\n"
@@ -202,6 +204,12 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       if (!positive(&config->sim.object.height)) return fail("--height needs a positive number");
     } else if (arg == "--mesh-edge") {
       if (!positive(&config->sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
+    } else if (arg == "--soft-finger") {
+      if (!is_number || !(x >= 0 && x <= 10)) return fail("--soft-finger needs a number in [0, 10]");
+      config->sim.contact.soft_finger = x;
+    } else if (arg == "--slip-velocity") {
+      if (!is_number || !(x >= 1e-6 && x <= 0.1)) return fail("--slip-velocity needs a number in [1e-6, 0.1] m/s");
+      config->sim.contact.transition_velocity = x;
     } else if (arg == "--mass") {
       if (!positive(&config->sim.object.mass)) return fail("--mass needs a positive number");
     } else if (arg == "--box" || arg == "--semi-axes") {

@@ -434,6 +434,8 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << ", \"stiffness\": " << config.load.stiffness << ", \"integral_gain\": " << config.load.integral_gain
     << ", \"max_force\": " << config.load.max_force << "},\n";
   o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
+  o << "  \"contact\": {\"soft_finger\": " << config.sim.contact.soft_finger
+    << ", \"transition_velocity\": " << config.sim.contact.transition_velocity << "},\n";
   const FaultParams& f = config.faults;
   o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
     << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "

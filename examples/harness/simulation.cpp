@@ -1,6 +1,7 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/simulation.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <exception>
@@ -120,6 +121,16 @@ struct HandSimulation::Impl {
   double next_frame = 0;
   long frames = 0;
 
+  /// ContactParams::soft_finger as a force element: calls applyTorsion().
+  struct Torsion : Force::Custom::Implementation {
+    const Impl* impl;
+    explicit Torsion(const Impl* i) : impl(i) {}
+    void calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&, Vector&) const override {
+      impl->applyTorsion(s, body_forces);
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+  };
+
   Impl(const Model& m, const SimConfig& c) : model(m), config(c), actuation(m) {
     if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
     contact.setTransitionVelocity(c.contact.transition_velocity);
@@ -193,6 +204,12 @@ struct HandSimulation::Impl {
           x_face, ContactSurface(ContactGeometry::HalfSpace(), material).joinClique(hand_clique));
     }
     if (c.with_object) addObject(material);
+    // The meshed objects' elastic foundation spreads each contact over a
+    // patch of faces whose friction already resists the spin (about as much
+    // as a Hertz patch: docs/simulation.md); the exact shapes' Hertz point
+    // contacts do not, and get the soft finger.
+    const bool point_contacts = c.object.shape == ObjectShape::kSphere || c.object.shape == ObjectShape::kEllipsoid;
+    if (c.with_object && point_contacts && c.contact.soft_finger > 0) Force::Custom(forces, new Torsion(this));
     if (c.visualize) startVisualizer();
     state = system.realizeTopology();
     system.realizeModel(state);
@@ -245,6 +262,43 @@ struct HandSimulation::Impl {
     object = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
     object.setDefaultTransform(toTransform(o.pose));
     has_object = true;
+  }
+
+  /// The soft-finger moments (ContactParams::soft_finger) of the fingertip
+  /// contacts on the object and, opposite, on the distal links. The state is
+  /// realized to Velocity (the contact forces are evaluated on demand).
+  void applyTorsion(const State& s, Vector_<SpatialVec>& body_forces) const {
+    const ContactParams& p = config.contact;
+    if (!has_object || tip_surface.empty()) return;
+    const double k = p.stiffness / 2;  // two surfaces of the same material in series (Simbody's Hertz)
+    const double mu = p.dynamic_friction;
+    const ContactSnapshot& snapshot = tracker.getActiveContacts(s);
+    const Vec3 w_object = object.getBodyAngularVelocity(s);
+    const int n = contact.getNumContactForces(s);
+    for (int i = 0; i < n; ++i) {
+      const ContactForce& cf = contact.getContactForce(s, i);
+      const Contact& c = snapshot.getContactById(cf.getContactId());
+      for (std::size_t f = 0; f < tip_surface.size(); ++f) {
+        const ContactSurfaceIndex tip = tip_surface[f];
+        if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
+        const auto& chain = model.fingers[f];
+        const MobilizedBody& distal = joint_body[std::size_t(finger_joint[f].back())];
+        const Vec3 d = cf.getContactPoint() - distal.getBodyTransform(s) * toVec3(chain.fingertip.center);
+        const double length = d.norm();
+        if (!(length > 1e-9)) continue;
+        const Vec3 normal = d / length;
+        const Vec3 f2 = cf.getForceOnSurface2()[1];
+        const double fn = dot(c.getSurface2() == tip ? Vec3(-f2) : f2, normal);
+        if (!(fn > 0)) continue;
+        const double a = std::cbrt(3 * fn * chain.fingertip.radius / (4 * k));
+        const double limit = p.soft_finger * (3 * Pi / 16) * mu * a * fn;
+        const double w = dot(w_object - distal.getBodyAngularVelocity(s), normal);
+        const double w_t = p.transition_velocity / a;
+        const double moment = -limit * w / std::sqrt(w * w + w_t * w_t);
+        object.applyBodyTorque(s, moment * normal, body_forces);
+        distal.applyBodyTorque(s, -moment * normal, body_forces);
+      }
+    }
   }
 
   /// A grey rod from the body's origin to @p end (body frame).

@@ -217,6 +217,25 @@ TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
   }
 }
 
+// --soft-finger S and --slip-velocity V set the contact model; point
+// contacts and the reference's 1 mm/s by default; nonsense is refused.
+TEST(ExperimentArgs, SoftFingerAndSlipVelocitySetTheContactModel) {
+  inhand_sim::ExperimentConfig config;
+  EXPECT_EQ(config.sim.contact.soft_finger, 0.0);
+  EXPECT_EQ(config.sim.contact.transition_velocity, 1e-3);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--soft-finger", "1", "--slip-velocity", "1e-4"}, &config).ok);
+  EXPECT_EQ(config.sim.contact.soft_finger, 1.0);
+  EXPECT_EQ(config.sim.contact.transition_velocity, 1e-4);
+  for (const char* bad : {"-1", "11", "nan", "x"}) {
+    inhand_sim::ExperimentConfig c;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--soft-finger", bad}, &c).ok) << bad;
+  }
+  for (const char* bad : {"0", "1e-7", "0.2", "inf"}) {
+    inhand_sim::ExperimentConfig c;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--slip-velocity", bad}, &c).ok) << bad;
+  }
+}
+
 // Velocity feed-forward (ControllerConfig::velocity_feedforward) in the
 // Simbody hand: campaign trial 129 (seed 1; a 167 g sphere, the paper's noise
 // and the tactile array, 1.5 N grip). The paper's law (kPp 0.3) asks for at

@@ -2,6 +2,8 @@
 // first finger's pad.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "inhand_sim/control_loop.hpp"
 #include "inhand_sim/simulation.hpp"
 #include "test_support.hpp"
@@ -94,6 +96,90 @@ TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
   const auto later = sim.objectPose();
   sim.advanceTo(0.4);
   EXPECT_EQ(sim.objectPose().translation, later.translation);
+}
+
+// The soft-finger contact (ContactParams::soft_finger): an object pushed
+// onto the FF pad with 1 N (no gravity) and turned about the contact normal
+// by a moment tau. The pad's torsional friction is limited to
+// M = (3 pi / 16) mu_d a f_n, a the Hertz radius of the pad against a plane.
+struct SpinRig {
+  inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
+  double fn = 1.0;
+  inhand_sim::SimConfig config;
+  double a = 0, limit = 0, inertia = 0;
+
+  explicit SpinRig(inhand_sim::ObjectShape shape) {
+    config = sphereOnFirstFinger(0.3e-3);
+    config.servo.kp = 200;  // the finger does not yield to the push
+    config.servo.kd = 2;
+    config.palm_collision = false;  // the palm's face would take a share of it
+    const auto& tip = model.fingers[0].fingertip;
+    if (shape == inhand_sim::ObjectShape::kBox) {  // a 4 x 2 x 4 cm box, its 4 x 4 face on the pad
+      config.object.shape = shape;
+      config.object.box_size = Eigen::Vector3d(0.04, 0.02, 0.04);
+      config.object.pose.translation.y() += 0.025 - 0.01;
+      inertia = config.object.mass / 12 * (0.04 * 0.04 + 0.04 * 0.04);
+    } else {
+      inertia = 0.4 * config.object.mass * 0.025 * 0.025;
+    }
+    a = std::cbrt(3 * fn * tip.radius / (4 * config.contact.stiffness / 2));
+    limit = 3 * std::acos(-1.0) / 16 * config.contact.dynamic_friction * a * fn;
+  }
+  /// The object's spin about the normal [rad/s] t after tau is applied.
+  double spinRate(double soft_finger, double tau, double t) const {
+    auto c = config;
+    c.contact.soft_finger = soft_finger;
+    inhand_sim::HandSimulation sim(model, c);
+    sim.setJointAngles(model.neutralConfiguration());
+    // The object is on the pad's -y side: pushed along +y until the contact
+    // has settled, then turned about y for t.
+    sim.setObjectExternalForce(Eigen::Vector3d(0, fn, 0), Eigen::Vector3d::Zero());
+    sim.advanceTo(0.2);
+    EXPECT_NEAR(sim.contacts()[0].normal_force, fn, 0.01 * fn);
+    EXPECT_LT(std::abs(sim.objectTwist()[4]), 0.01) << "settled: at most a slow drift";
+    sim.setObjectExternalForce(Eigen::Vector3d(0, fn, 0), Eigen::Vector3d(0, tau, 0));
+    sim.advanceTo(0.2 + t);
+    EXPECT_NEAR(sim.contacts()[0].normal_force, fn, 0.05 * fn);
+    return sim.objectTwist()[4];
+  }
+};
+
+// A sphere (a Hertz point contact): below M it creeps at the smoothed
+// friction's rate; above it, it spins up with (tau - M) / I; with point
+// contacts (soft_finger 0, the default) nothing resists tau at all.
+TEST(SimbodyContact, SoftFingerHoldsASpinBelowItsLimitAndSlipsAboveIt) {
+  const SpinRig rig(inhand_sim::ObjectShape::kSphere);
+  ASSERT_GT(rig.a, 1e-3);
+  ASSERT_LT(rig.a, 5e-3);
+  // Half the limit: the creep of the smoothed law, w_t x / sqrt(1 - x^2) at
+  // x = tau / M, with w_t = transition_velocity / a.
+  const double w_t = rig.config.contact.transition_velocity / rig.a;
+  const double creep = w_t * 0.5 / std::sqrt(1 - 0.25);
+  EXPECT_NEAR(rig.spinRate(1, 0.5 * rig.limit, 0.2), creep, 0.05 * creep);
+  // Point contacts: half the limit spins the sphere up freely.
+  const double t = 0.05;
+  const double free = 0.5 * rig.limit / rig.inertia * t;
+  EXPECT_NEAR(rig.spinRate(0, 0.5 * rig.limit, t), free, 0.01 * free);
+  // Twice the limit: it slips, the moment beyond M spins it up (a little
+  // faster while the spin is below w_t, where the moment is below M).
+  const double slip = rig.limit / rig.inertia * t;
+  EXPECT_NEAR(rig.spinRate(1, 2 * rig.limit, t), slip, 0.1 * slip);
+}
+
+// A meshed box: its elastic foundation spreads the contact over the faces
+// under the pad, whose friction already resists the spin about as the soft
+// finger does, without it: at half of M it creeps, at twice M it slips with
+// about (tau - M) / I. So soft_finger leaves the meshed objects alone.
+TEST(SimbodyContact, MeshedObjectsResistTheSpinWithoutTheSoftFinger) {
+  const SpinRig rig(inhand_sim::ObjectShape::kBox);
+  const double t = 0.05;
+  const double free = 0.5 * rig.limit / rig.inertia * t;
+  const double held = rig.spinRate(0, 0.5 * rig.limit, t);
+  EXPECT_GT(held, 0.0);
+  EXPECT_LT(held, 0.2 * free);
+  const double slip = rig.limit / rig.inertia * t;
+  EXPECT_NEAR(rig.spinRate(0, 2 * rig.limit, t), slip, 0.15 * slip);
+  EXPECT_EQ(rig.spinRate(1, 0.5 * rig.limit, t), held) << "soft_finger is not applied to meshes";
 }
 
 }  // namespace

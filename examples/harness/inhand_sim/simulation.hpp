@@ -47,6 +47,16 @@ struct ContactParams {
   double viscous_friction = 0.0; ///< mu_v [s/m].
   double transition_velocity = 1e-3;  ///< Below this slip speed friction is smoothed [m/s].
   double mesh_layer = 0.002;     ///< Elastic-foundation layer thickness of meshed objects [m].
+  /// Soft-finger torsional friction at the fingertips, as a fraction of a
+  /// Hertz patch's: each fingertip contact resists the object's spin about
+  /// its normal with a moment of up to soft_finger * (3 pi / 16) mu_d a f_n,
+  /// a the Hertz radius of the fingertip against a plane at the normal force
+  /// f_n, smoothed as the sliding friction is (the rim slipping at
+  /// transition_velocity). 0: point contacts, no torsion (the default).
+  /// Applied to the exact shapes (sphere, ellipsoid) only: the meshed ones'
+  /// elastic foundation resists the spin by itself, about as much (see
+  /// docs/simulation.md). The sensed contacts do not report the moment.
+  double soft_finger = 0.0;
 };
 
 /// Joint position servos: a spring-damper per joint toward its target.
