@@ -109,7 +109,13 @@ if(INHAND_BUILD_TESTS)
   add_test(NAME example.08_campaign_regression
            COMMAND 08_campaign --trials 3 --first 1 --seed 11 --jobs 2 --require-success
                    --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
-  set_tests_properties(example.08_campaign_regression PROPERTIES LABELS "example;sim" TIMEOUT 300)
+  set_tests_properties(example.08_campaign_regression PROPERTIES LABELS "example;sim" TIMEOUT 300
+                       FIXTURES_SETUP campaign_regression_out)
+  # The friction-margin plot (scripts/plot_margin.py) of that campaign.
+  add_test(NAME example.08_campaign_margin_plot
+           COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png'")
+  set_tests_properties(example.08_campaign_margin_plot PROPERTIES LABELS "example;sim"
+                       FIXTURES_REQUIRED campaign_regression_out)
   add_test(NAME example.08_campaign_bad_argument COMMAND 08_campaign --faults meteor)
   set_tests_properties(example.08_campaign_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
   add_test(NAME example.08_campaign_bad_oracle_grip COMMAND 08_campaign --oracle-grip 0)
