@@ -270,7 +270,9 @@ struct HandSimulation::Impl {
   void applyTorsion(const State& s, Vector_<SpatialVec>& body_forces) const {
     const ContactParams& p = config.contact;
     if (!has_object || tip_surface.empty()) return;
-    const double k = p.stiffness / 2;  // two surfaces of the same material in series (Simbody's Hertz)
+    // Simbody's Hertz law for two surfaces of stiffness E: it combines
+    // E^(2/3) in series, so the effective modulus is E / 2^(3/2).
+    const double k = p.stiffness / (2 * std::sqrt(2.0));
     const double mu = p.dynamic_friction;
     const ContactSnapshot& snapshot = tracker.getActiveContacts(s);
     const Vec3 w_object = object.getBodyAngularVelocity(s);
@@ -281,6 +283,8 @@ struct HandSimulation::Impl {
       for (std::size_t f = 0; f < tip_surface.size(); ++f) {
         const ContactSurfaceIndex tip = tip_surface[f];
         if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
+        const ContactSurfaceIndex other = c.getSurface1() == tip ? c.getSurface2() : c.getSurface1();
+        if (tracker.getMobilizedBody(other).getMobilizedBodyIndex() != object.getMobilizedBodyIndex()) continue;
         const auto& chain = model.fingers[f];
         const MobilizedBody& distal = joint_body[std::size_t(finger_joint[f].back())];
         const Vec3 d = cf.getContactPoint() - distal.getBodyTransform(s) * toVec3(chain.fingertip.center);

@@ -1,5 +1,5 @@
-// The harness's contact sensing and freezing, on a sphere pressed against the
-// first finger's pad.
+// The harness's contact sensing and freezing, and the fingertips' torsional
+// friction, on an object pressed against the first finger's pad.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -122,7 +122,8 @@ struct SpinRig {
     } else {
       inertia = 0.4 * config.object.mass * 0.025 * 0.025;
     }
-    a = std::cbrt(3 * fn * tip.radius / (4 * config.contact.stiffness / 2));
+    // Simbody's Hertz modulus for two surfaces of stiffness E: E / 2^(3/2).
+    a = std::cbrt(3 * fn * tip.radius / (4 * config.contact.stiffness / (2 * std::sqrt(2.0))));
     limit = 3 * std::acos(-1.0) / 16 * config.contact.dynamic_friction * a * fn;
   }
   /// The object's spin about the normal [rad/s] t after tau is applied.
@@ -168,8 +169,9 @@ TEST(SimbodyContact, SoftFingerHoldsASpinBelowItsLimitAndSlipsAboveIt) {
 
 // A meshed box: its elastic foundation spreads the contact over the faces
 // under the pad, whose friction already resists the spin about as the soft
-// finger does, without it: at half of M it creeps, at twice M it slips with
-// about (tau - M) / I. So soft_finger leaves the meshed objects alone.
+// finger does, without it: at half of M it turns at less than a fifth of the
+// free rate, at twice M it slips with about (tau - M) / I. So soft_finger
+// leaves the meshed objects alone.
 TEST(SimbodyContact, MeshedObjectsResistTheSpinWithoutTheSoftFinger) {
   const SpinRig rig(inhand_sim::ObjectShape::kBox);
   const double t = 0.05;

@@ -51,8 +51,9 @@ struct ContactParams {
   /// Hertz patch's: each fingertip contact resists the object's spin about
   /// its normal with a moment of up to soft_finger * (3 pi / 16) mu_d a f_n,
   /// a the Hertz radius of the fingertip against a plane at the normal force
-  /// f_n, smoothed as the sliding friction is (the rim slipping at
-  /// transition_velocity). 0: point contacts, no torsion (the default).
+  /// f_n (Simbody's Hertz modulus; the object's curvature is left out),
+  /// smoothed over the spin rate w_t = transition_velocity / a: the moment
+  /// is M w / sqrt(w^2 + w_t^2). 0: point contacts, no torsion (the default).
   /// Applied to the exact shapes (sphere, ellipsoid) only: the meshed ones'
   /// elastic foundation resists the spin by itself, about as much (see
   /// docs/simulation.md). The sensed contacts do not report the moment.
