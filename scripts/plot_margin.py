@@ -67,16 +67,12 @@ def main(argv):
         for j, obj in enumerate(OBJECTS):
             sel = [r for r in rows if r["object"] == obj]
             x = j + (i - (len(campaigns) - 1) / 2) * width
+            succeeded = sum(r["success"] == "1" for r in sel)
+            dropped = sum(r["success"] != "1" and r["reason"] == "dropped" for r in sel)
             bottom = 0
-            for kind, colour in (("success", "tab:green"), ("dropped", "tab:red"), ("other", "tab:orange")):
-                if kind == "success":
-                    n = sum(r["success"] == "1" for r in sel)
-                elif kind == "dropped":
-                    n = sum(r["success"] != "1" and r["reason"] == "dropped" for r in sel)
-                else:
-                    n = sum(r["success"] != "1" and r["reason"] != "dropped" for r in sel)
-                ax2.bar(x, n, width, bottom=bottom, color=colour, edgecolor="white",
-                        label=kind if (i == 0 and j == 0) else None)
+            for n, colour in ((succeeded, "tab:green"), (dropped, "tab:red"),
+                              (len(sel) - succeeded - dropped, "tab:orange")):
+                ax2.bar(x, n, width, bottom=bottom, color=colour, edgecolor="white")
                 bottom += n
             ax2.text(x, bottom + 0.5, label, ha="center", fontsize=6, rotation=90)
     ax2.set_xticks(range(len(OBJECTS)))

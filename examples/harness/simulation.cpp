@@ -214,10 +214,8 @@ struct HandSimulation::Impl {
     state = system.realizeTopology();
     system.realizeModel(state);
     // Fingertip surfaces, for telling contacts apart.
-    for (int f = 0; f < m.numFingers(); ++f) {
-      const MobilizedBody& distal = joint_body[std::size_t(finger_joint[std::size_t(f)].back())];
-      tip_surface.push_back(tracker.getContactSurfaceIndex(distal.getMobilizedBodyIndex(), 0));
-    }
+    for (int f = 0; f < m.numFingers(); ++f)
+      tip_surface.push_back(tracker.getContactSurfaceIndex(distal(std::size_t(f)).getMobilizedBodyIndex(), 0));
     system.realize(state, Stage::Position);
     resetIntegrator();
   }
@@ -264,6 +262,30 @@ struct HandSimulation::Impl {
     has_object = true;
   }
 
+  /// The distal link of finger @p f, which carries its fingertip.
+  const MobilizedBody& distal(std::size_t f) const { return joint_body[std::size_t(finger_joint[f].back())]; }
+
+  /// Calls visit(f, point, on_object) for each contact force between
+  /// fingertip f and the object: its point and the force on the object
+  /// (Ground). The hand's surfaces share a clique, so a fingertip's only
+  /// partner is the object. @p s is realized to Velocity at least.
+  template <typename Visit>
+  void forEachTipContact(const State& s, Visit&& visit) const {
+    const ContactSnapshot& snapshot = tracker.getActiveContacts(s);
+    const int n = contact.getNumContactForces(s);
+    for (int i = 0; i < n; ++i) {
+      const ContactForce& cf = contact.getContactForce(s, i);
+      const Contact& c = snapshot.getContactById(cf.getContactId());
+      for (std::size_t f = 0; f < tip_surface.size(); ++f) {
+        const ContactSurfaceIndex tip = tip_surface[f];
+        if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
+        // Force on surface 2; the object's share is that or its opposite.
+        const Vec3 f2 = cf.getForceOnSurface2()[1];
+        visit(f, cf.getContactPoint(), c.getSurface2() == tip ? Vec3(-f2) : f2);
+      }
+    }
+  }
+
   /// The soft-finger moments (ContactParams::soft_finger) of the fingertip
   /// contacts on the object and, opposite, on the distal links. The state is
   /// realized to Velocity (the contact forces are evaluated on demand).
@@ -274,35 +296,24 @@ struct HandSimulation::Impl {
     // E^(2/3) in series, so the effective modulus is E / 2^(3/2).
     const double k = p.stiffness / (2 * std::sqrt(2.0));
     const double mu = p.dynamic_friction;
-    const ContactSnapshot& snapshot = tracker.getActiveContacts(s);
     const Vec3 w_object = object.getBodyAngularVelocity(s);
-    const int n = contact.getNumContactForces(s);
-    for (int i = 0; i < n; ++i) {
-      const ContactForce& cf = contact.getContactForce(s, i);
-      const Contact& c = snapshot.getContactById(cf.getContactId());
-      for (std::size_t f = 0; f < tip_surface.size(); ++f) {
-        const ContactSurfaceIndex tip = tip_surface[f];
-        if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
-        const ContactSurfaceIndex other = c.getSurface1() == tip ? c.getSurface2() : c.getSurface1();
-        if (tracker.getMobilizedBody(other).getMobilizedBodyIndex() != object.getMobilizedBodyIndex()) continue;
-        const auto& chain = model.fingers[f];
-        const MobilizedBody& distal = joint_body[std::size_t(finger_joint[f].back())];
-        const Vec3 d = cf.getContactPoint() - distal.getBodyTransform(s) * toVec3(chain.fingertip.center);
-        const double length = d.norm();
-        if (!(length > 1e-9)) continue;
-        const Vec3 normal = d / length;
-        const Vec3 f2 = cf.getForceOnSurface2()[1];
-        const double fn = dot(c.getSurface2() == tip ? Vec3(-f2) : f2, normal);
-        if (!(fn > 0)) continue;
-        const double a = std::cbrt(3 * fn * chain.fingertip.radius / (4 * k));
-        const double limit = p.soft_finger * (3 * Pi / 16) * mu * a * fn;
-        const double w = dot(w_object - distal.getBodyAngularVelocity(s), normal);
-        const double w_t = p.transition_velocity / a;
-        const double moment = -limit * w / std::sqrt(w * w + w_t * w_t);
-        object.applyBodyTorque(s, moment * normal, body_forces);
-        distal.applyBodyTorque(s, -moment * normal, body_forces);
-      }
-    }
+    forEachTipContact(s, [&](std::size_t f, const Vec3& point, const Vec3& on_object) {
+      const auto& chain = model.fingers[f];
+      const MobilizedBody& link = distal(f);
+      const Vec3 d = point - link.getBodyTransform(s) * toVec3(chain.fingertip.center);
+      const double length = d.norm();
+      if (!(length > 1e-9)) return;
+      const Vec3 normal = d / length;
+      const double fn = dot(on_object, normal);
+      if (!(fn > 0)) return;
+      const double a = std::cbrt(3 * fn * chain.fingertip.radius / (4 * k));
+      const double limit = p.soft_finger * (3 * Pi / 16) * mu * a * fn;
+      const double w = dot(w_object - link.getBodyAngularVelocity(s), normal);
+      const double w_t = p.transition_velocity / a;
+      const double moment = -limit * w / std::sqrt(w * w + w_t * w_t);
+      object.applyBodyTorque(s, moment * normal, body_forces);
+      link.applyBodyTorque(s, -moment * normal, body_forces);
+    });
   }
 
   /// A grey rod from the body's origin to @p end (body frame).
@@ -526,29 +537,17 @@ std::vector<ContactReading> HandSimulation::contacts() const {
   if (!impl_->has_object) return out;
   const State& s = impl_->current();
   impl_->system.realize(s, Stage::Dynamics);
-  const ContactSnapshot& snapshot = impl_->tracker.getActiveContacts(s);
-  const int n = impl_->contact.getNumContactForces(s);
-  for (int i = 0; i < n; ++i) {
-    const ContactForce& cf = impl_->contact.getContactForce(s, i);
-    const Contact& c = snapshot.getContactById(cf.getContactId());
-    for (std::size_t f = 0; f < out.size(); ++f) {
-      const ContactSurfaceIndex tip = impl_->tip_surface[f];
-      if (c.getSurface1() != tip && c.getSurface2() != tip) continue;
-      // Force on surface 2; the object's share is that or its opposite.
-      const Vec3 f2 = cf.getForceOnSurface2()[1];
-      const Vec3 on_object = c.getSurface2() == tip ? Vec3(-f2) : f2;
-      ContactReading& r = out[f];
-      r.in_contact = true;
-      r.force += toEigen(on_object);
-      r.point = toEigen(cf.getContactPoint());  // one contact per fingertip-object pair
-    }
-  }
+  impl_->forEachTipContact(s, [&](std::size_t f, const Vec3& point, const Vec3& on_object) {
+    ContactReading& r = out[f];
+    r.in_contact = true;
+    r.force += toEigen(on_object);
+    r.point = toEigen(point);  // one contact per fingertip-object pair
+  });
   for (std::size_t f = 0; f < out.size(); ++f) {
     ContactReading& r = out[f];
     if (!r.in_contact) continue;
     const auto& chain = impl_->model.fingers[f];
-    const MobilizedBody& distal = impl_->joint_body[std::size_t(impl_->finger_joint[f].back())];
-    const Transform x = distal.getBodyTransform(s);
+    const Transform x = impl_->distal(f).getBodyTransform(s);
     r.point_local = toEigen(~x * toVec3(r.point));
     // Normal: from the fingertip sphere centre through the contact point.
     const Eigen::Vector3d centre = toEigen(x * toVec3(chain.fingertip.center));
@@ -578,7 +577,7 @@ inhand::Pose<double> HandSimulation::linkPose(int finger, int joint) const {
 Eigen::MatrixXd HandSimulation::stationJacobian(int finger, const Eigen::Vector3d& point_local) const {
   const State& s = impl_->current();
   impl_->system.realize(s, Stage::Position);
-  const MobilizedBody& distal = impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)].back())];
+  const MobilizedBody& distal = impl_->distal(std::size_t(finger));
   Matrix js;
   impl_->matter.calcStationJacobian(s, distal.getMobilizedBodyIndex(), toVec3(point_local), js);
   Eigen::MatrixXd out(3, Eigen::Index(impl_->joint_body.size()));
