@@ -51,15 +51,22 @@ void usage(std::FILE* out) {
       "  --dropouts LIST   drawn from off,on (on: P 0.002, 5 cycles; default both)\n"
       "  --out DIR         writes DIR/trials.csv and DIR/summary.md (default campaign)\n"
       "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
+      "  --setup NAME      the hand and grip of every trial (default rated):\n"
+      "                    rated: --servo 8,0.06 --grip 2.5 (servo stiffness four times the harness's,\n"
+      "                      damping twice, and a grip rated for the drawn loads: a friction margin\n"
+      "                      mu 6 F / (m g) of 2 at their corner, 300 g and mu 0.4)\n"
+      "                    demo: 07_paper_experiment's defaults (servos of 2 N m/rad, the paper's 1 N;\n"
+      "                      the campaigns before the rated setup)\n"
+      "                    the options below come later on each trial's command line and win\n"
       "  --grip-adapt      every trial with 07_paper_experiment --grip-adapt (grip adaptation)\n"
       "  --cold-start      every trial with 07_paper_experiment --cold-start (the hand-over before the fix)\n"
-      "  --grip F          every trial with 07_paper_experiment --grip F (desired force per finger [N],\n"
-      "                    default 1)\n"
+      "  --grip F          every trial with 07_paper_experiment --grip F (desired force per finger [N];\n"
+      "                    default: the setup's)\n"
       "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"
       "                    friction mu, max(1, M m g / (6 mu)) N, for a friction margin mu 6 F / (m g) of at\n"
-      "                    least M: what a grip that knew the load would keep (overrides --grip, but a\n"
-      "                    --grip in --demo-args comes later and wins; the weight a mass fault adds\n"
-      "                    is not counted)\n"
+      "                    least M: what a grip that knew the load would keep (overrides --grip and the\n"
+      "                    setup's grip, down to 1 N for light objects; a --grip in --demo-args comes\n"
+      "                    later and wins; the weight a mass fault adds is not counted)\n"
       "  --demo-args 'A B'  more 07_paper_experiment options for every trial, e.g. '--load-comp'\n"
       "                    (checked by the demo's parser first; the draws do not change)\n"
       "  --help\n"
@@ -102,12 +109,19 @@ struct Options {
   std::vector<std::string> tactile{"off", "on"}, dropouts{"off", "on"};
   std::string out = "campaign";
   bool require_success = false;
+  std::string setup = "rated";  // --setup: rated | demo
   bool grip_adapt = false;  // --grip-adapt for every trial
   bool cold_start = false;  // --cold-start for every trial
-  std::string grip;         // --grip F for every trial (empty: the demo's default)
+  std::string grip;         // --grip F for every trial (empty: the setup's)
   double oracle_margin = 0;  // --oracle-grip M (0: off)
   std::vector<std::string> demo_args;  // --demo-args: appended to every trial's command line
 };
+
+/// The 07_paper_experiment options of --setup @p name (before the others).
+std::vector<std::string> setupArgs(const std::string& name) {
+  if (name == "rated") return {"--servo", "8,0.06", "--grip", "2.5"};
+  return {};  // demo
+}
 
 /// One trial: what was drawn, and the command line that runs it.
 struct Trial {
@@ -173,6 +187,7 @@ Trial draw(const Options& o, int index) {
   if (t.tactile) a.push_back("--tactile");
   if (t.dropouts) add("--dropout", "0.002,5");
   add("--seed", std::to_string(t.seed));
+  for (const auto& w : setupArgs(o.setup)) a.push_back(w);
   if (o.grip_adapt) a.push_back("--grip-adapt");
   if (o.cold_start) a.push_back("--cold-start");
   if (!o.grip.empty()) add("--grip", o.grip);
@@ -422,6 +437,9 @@ int main(int argc, char** argv) {
       (arg == "--tactile" ? o.tactile : o.dropouts) = split(v);
       if (!subsetOf(arg == "--tactile" ? o.tactile : o.dropouts, {"off", "on"}))
         return fail(arg + " needs off,on");
+    } else if (arg == "--setup") {
+      if (v != "rated" && v != "demo") return fail("--setup needs rated or demo");
+      o.setup = v;
     } else if (arg == "--out") {
       o.out = v;
     } else {
@@ -524,6 +542,12 @@ int main(int argc, char** argv) {
     md << " " << (plain ? a : "'" + a + "'");
   }
   md << "`\n\n";
+  {
+    std::string flags;
+    for (const auto& w : setupArgs(o.setup)) flags += (flags.empty() ? "" : " ") + w;
+    md << "Setup: " << o.setup << " (" << (flags.empty() ? "07_paper_experiment's defaults" : "`" + flags + "`")
+       << " on every trial, before the options that follow it)\n\n";
+  }
   md << "- success: " << ok << " / " << rows.size() << " (" << pct(ok, int(rows.size())) << ")\n";
   md << "- crashes: " << crashes << "; trials with a non-finite or out-of-limit command: " << bad << "\n";
   md << "- trials given stale data for more than max_sensor_age (10 cycles) whose every cycle beyond it "

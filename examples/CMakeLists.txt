@@ -104,8 +104,9 @@ if(INHAND_BUILD_TESTS)
   # A fixed-seed subset as a regression test (trials 1-3 of seed 11: the box
   # translated with 1x noise, the tactile array, dropouts and a mass change; with
   # 2x noise and 50 stale cycles; waypoints with 1x noise, dropouts and 50 stale
-  # cycles): all must succeed, never command a NaN or an out-of-limit target,
-  # and name the stale data and the dropouts (08_campaign's exit status).
+  # cycles; the default setup, rated): all must succeed, never command a NaN or
+  # an out-of-limit target, and name the stale data and the dropouts
+  # (08_campaign's exit status).
   add_test(NAME example.08_campaign_regression
            COMMAND 08_campaign --trials 3 --first 1 --seed 11 --jobs 2 --require-success
                    --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
@@ -116,8 +117,16 @@ if(INHAND_BUILD_TESTS)
            COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png'")
   set_tests_properties(example.08_campaign_margin_plot PROPERTIES LABELS "example;sim"
                        FIXTURES_REQUIRED campaign_regression_out)
+  # Its trials ran with the default setup, rated: every command line has its options.
+  add_test(NAME example.08_campaign_rated_setup
+           COMMAND bash -c "test $(grep -c -- '--servo 8,0.06 --grip 2.5' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/trials.csv') -eq 3 && grep -q '^Setup: rated' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/summary.md'")
+  set_tests_properties(example.08_campaign_rated_setup PROPERTIES LABELS "example;sim"
+                       FIXTURES_REQUIRED campaign_regression_out)
   add_test(NAME example.08_campaign_bad_argument COMMAND 08_campaign --faults meteor)
   set_tests_properties(example.08_campaign_bad_argument PROPERTIES LABELS example WILL_FAIL TRUE)
+  add_test(NAME example.08_campaign_bad_setup COMMAND 08_campaign --setup paper)
+  set_tests_properties(example.08_campaign_bad_setup PROPERTIES LABELS example
+                       PASS_REGULAR_EXPRESSION "--setup needs rated or demo")
   add_test(NAME example.08_campaign_bad_oracle_grip COMMAND 08_campaign --oracle-grip 0)
   set_tests_properties(example.08_campaign_bad_oracle_grip PROPERTIES LABELS example WILL_FAIL TRUE)
   # --demo-args goes through the demo's parser before any trial runs.
