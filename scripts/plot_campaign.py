@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of a reliability campaign (examples/08_campaign).
+"""Plots of a reliability campaign (apps/campaign).
 
 usage: /usr/bin/python3 scripts/plot_campaign.py CAMPAIGN_DIR [CAMPAIGN_DIR...] --out FIGURE_BASENAME
 

@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 scripts/plot_failure.py RESULTS_DIR OUT_BASENAME [TITLE]
 
-Reads RESULTS_DIR/log.csv and summary.json (07_paper_experiment --out
+Reads RESULTS_DIR/log.csv and summary.json (paper_experiment --out
 RESULTS_DIR) and writes OUT_BASENAME.png and .svg with three panels over time:
 the object's displacement from its pose at release in the reference frame
 (x_r, y_r, z_r; gravity along -z_r) [mm], its rotation from that pose (rotation

@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 scripts/plot_feedforward.py OUT_BASENAME LABEL=RESULTS_DIR...
 
-Each RESULTS_DIR is a `07_paper_experiment --task rotate --out RESULTS_DIR`
+Each RESULTS_DIR is a `paper_experiment --task rotate --out RESULTS_DIR`
 run of the same trial (e.g. without and with --feedforward). Writes
 OUT_BASENAME.png and .svg with two panels over the task: the rotation about
 x_r from the pose at the task's start, the plan's and each run's [rad], and

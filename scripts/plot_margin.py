@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 scripts/plot_margin.py DIR=LABEL [DIR=LABEL...] --out FIGURE_BASENAME
 
-Reads DIR/trials.csv of each campaign (examples/08_campaign). Each trial's
+Reads DIR/trials.csv of each campaign (apps/campaign). Each trial's
 friction margin is mu_s * 6 N / (m g), read from its --friction and --mass:
 the fingers' grip of the paper's 1 N (three fingers and the thumb's balancing
 3 N) that friction turns into a hold, over the weight. Writes

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of one 07_paper_experiment run, after the paper's figures 5-8.
+"""Plots of one paper_experiment run, after the paper's figures 5-8.
 
 usage: /usr/bin/python3 scripts/plot_results.py RESULTS_DIR
 

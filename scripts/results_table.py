@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 scripts/results_table.py DIR...
        /usr/bin/python3 scripts/results_table.py --pose DIR...
 
-Each DIR holds a summary.json written by examples/07_paper_experiment. For the
+Each DIR holds a summary.json written by apps/paper_experiment. For the
 default translate+rotate task it prints one Markdown row per DIR: translate y
 RMS / max [mm], off-axis [mm], orientation [rad]; rotate RMS / max [rad], other
 angles [rad], position [mm]; force RMS over the fingers in contact during the

@@ -9,7 +9,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 out=${INHAND_RESULTS_DIR:-$INHAND_ROOT/results}
 status=0
-"$INHAND_BUILD_DIR/examples/07_paper_experiment" --out "$out" "$@" || status=$?
+"$INHAND_BUILD_DIR/apps/paper_experiment" --out "$out" "$@" || status=$?
 if [ "$status" -le 1 ] && [ -f "$out/summary.json" ]; then
   /usr/bin/python3 "$INHAND_ROOT/scripts/plot_results.py" "$out"
 fi

@@ -2,16 +2,18 @@
 # README command 2: set up the machine, build, and run the whole test suite
 # (unit tests, header self-containment, URDF loading, packaging, the Doxygen
 # reference, the fuzz corpus replay, example and benchmark smoke tests, the
-# end-to-end simulations), then the unit tests and the fuzz corpus again under
-# AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json "sanitize",
-# build-sanitize/). Extra arguments go to the first ctest run;
+# end-to-end simulations, the clang-format check), then a second build without
+# the simulator (Simbody not searched) under AddressSanitizer +
+# UndefinedBehaviorSanitizer (CMakePresets.json "sanitize", build-sanitize/):
+# the unit tests, the fuzz corpus, the Eigen-only tutorials and the benchmarks'
+# smoke runs. Extra arguments go to the first ctest run;
 # INHAND_SANITIZE_TESTS=0 skips the sanitizer pass (quicker local iterations).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 ctest --test-dir "$INHAND_BUILD_DIR" --output-on-failure -j"$INHAND_JOBS" "$@"
 
 if [ "${INHAND_SANITIZE_TESTS:-1}" != 0 ]; then
-  echo "inhand tests: the unit tests and the fuzz corpus under ASan + UBSan (build-sanitize/)"
+  echo "inhand tests: without the simulator, under ASan + UBSan (build-sanitize/)"
   cd "$INHAND_ROOT"
   cmake --preset sanitize
   cmake --build --preset sanitize -j"$INHAND_JOBS"

@@ -1,23 +1,5 @@
-find_package(GTest CONFIG REQUIRED)
-include(GoogleTest)
-
-# Every unit-test program: warnings as errors, Eigen/inhand assertions on even
-# in Release (-UNDEBUG), matrices initialised with NaN so that a read of an
-# unwritten coefficient shows up.
-# inhand_add_test(name [LABEL label] sources...): label defaults to unit.
-function(inhand_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
-  if(NOT ARG_LABEL)
-    set(ARG_LABEL unit)
-  endif()
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE inhand_dev_flags GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_options(${name} PRIVATE -UNDEBUG)
-  target_compile_definitions(${name} PRIVATE EIGEN_INITIALIZE_MATRICES_BY_NAN)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
-endfunction()
-
+# The unit tests of the library (GoogleTest, inhand_add_test from
+# cmake/inhandTesting.cmake); the simulator's tests are in sim/tests/.
 inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp kinematics/test_actuation.cpp)
 inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
@@ -28,15 +10,6 @@ find_package(orocos_kdl CONFIG REQUIRED)
 inhand_add_test(test_kdl_crosscheck ik/test_kdl_crosscheck.cpp)
 target_include_directories(test_kdl_crosscheck SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
-
-# Simbody harness: kinematics cross-check and contact sensing (unit), and the
-# simulations of grasp and hold (label sim: seconds each, still run by CI).
-if(TARGET inhand_sim)
-  inhand_add_test(test_sim sim/test_sim_kinematics.cpp sim/test_sim_contact.cpp sim/test_sensors.cpp)
-  target_link_libraries(test_sim PRIVATE inhand_sim)
-  inhand_add_test(test_sim_grasp LABEL sim sim/test_grasp.cpp sim/test_experiment.cpp)
-  target_link_libraries(test_sim_grasp PRIVATE inhand_sim)
-endif()
 
 # Separate program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions, so
 # it must not share a binary with translation units built without it.
@@ -89,3 +62,11 @@ set_tests_properties(packaging.consumers PROPERTIES LABELS packaging TIMEOUT 900
 
 # --- the fuzz target on step(): corpus replay (and the libFuzzer build) ---------
 add_subdirectory(fuzz)
+
+# --- without the simulator (INHAND_BUILD_SIM=OFF, e.g. the sanitize preset) -------
+# Nothing built here compiles against or links Simbody.
+if(NOT TARGET inhand_sim)
+  add_test(NAME build.without_simulator
+           COMMAND bash -c "! grep -rilE 'simbody|simtk' --include=flags.make --include=link.txt '${PROJECT_BINARY_DIR}'")
+  set_tests_properties(build.without_simulator PROPERTIES LABELS unit)
+endif()

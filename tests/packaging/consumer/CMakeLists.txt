@@ -22,8 +22,8 @@ else()
 endif()
 
 if(NOT INHAND_CONSUMER_MODE STREQUAL "find_package")
-  # Vendored: inhand's own tests, examples, benchmarks and docs stay off.
-  foreach(t test_core test_kinematics inhand_header_check inhand_docs)
+  # Vendored: inhand's own tests, examples, benchmarks, docs, simulator and apps stay off.
+  foreach(t test_core test_kinematics inhand_header_check inhand_docs inhand_sim paper_experiment campaign)
     if(TARGET ${t})
       message(FATAL_ERROR "inhand's ${t} must be off when it is not the top-level project")
     endif()

@@ -35,7 +35,7 @@ bool numbers(const std::string& text, std::vector<double>* out, std::size_t coun
 
 void printExperimentUsage(std::FILE* out) {
   std::fprintf(out,
-      "usage: 07_paper_experiment [options]\n"
+      "usage: paper_experiment [options]\n"
       "object:\n"
       "  --object NAME        sphere | cylinder | box | ellipsoid (default cylinder)\n"
       "  --radius R           sphere/cylinder radius [m] (default 0.025 / 0.014)\n"

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 //
-// 07_paper_experiment: the paper's experiment with the inhand controller in
+// paper_experiment: the paper's experiment with the inhand controller in
 // the Simbody harness.
 //
 // Teaches: the three phases — 0) grasp the frozen object, 1) release it and
@@ -9,9 +9,9 @@
 // HierarchicalController::step() per 1 ms cycle from sensed contacts and the
 // object pose; and how to read the per-phase tracking metrics.
 //
-//   07_paper_experiment                       # the paper's default: cylinder, translate then rotate
-//   07_paper_experiment --object box --task rotate --noise paper --out results/box
-//   07_paper_experiment --help
+//   paper_experiment                       # the paper's default: cylinder, translate then rotate
+//   paper_experiment --object box --task rotate --noise paper --out results/box
+//   paper_experiment --help
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +25,7 @@
 int main(int argc, char** argv) {
   inhand_sim::ExperimentConfig config;
   const auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "07_paper_experiment: %s (see --help)\n", message.c_str());
+    std::fprintf(stderr, "paper_experiment: %s (see --help)\n", message.c_str());
     return 2;
   };
   const inhand_sim::ParsedArgs args = inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), &config);
@@ -110,6 +110,6 @@ int main(int argc, char** argv) {
     if (!json) return fail("cannot write " + out_dir + "/summary.json");
   }
   std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
-  if (!r.ok) std::fprintf(stderr, "07_paper_experiment: %s\n", r.message.c_str());
+  if (!r.ok) std::fprintf(stderr, "paper_experiment: %s\n", r.message.c_str());
   return r.ok ? 0 : 1;
 }

@@ -119,7 +119,7 @@ TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
 // The planner's task check (GraspPlanOptions::task) on campaign 1's trial 14,
 // a box to be turned by -0.2 rad about x_r, which lagged (0.028 rad RMS) with
 // the plan made without it and followed within 0.011 rad with the plan made
-// for it (examples/07_paper_experiment --task-grasp).
+// for it (apps/paper_experiment --task-grasp).
 TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ObjectParams box = objectOf(ObjectShape::kBox);

@@ -242,7 +242,7 @@ TEST(ExperimentArgs, SoftFingerAndSlipVelocitySetTheContactModel) {
 // most kPp times the 1 rad/s clip, 0.3 rad/s, below the rotation's 0.375 rad/s
 // peak, and lags 0.058 rad behind it (RMS 0.021 rad, past the campaign's
 // bound 0.02); with the plan's motion fed forward it keeps within 0.011 rad
-// (RMS 0.004 rad; docs/reliability_history.md, "Velocity feed-forward").
+// (RMS 0.004 rad; docs/notes/reliability_history.md, "Velocity feed-forward").
 TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
   const auto model = inhand::shadowHand<double>();
   double rms[2] = {0, 0};
@@ -279,7 +279,7 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
 // waypoints, the paper's noise). At the paper's 1 N it slides out; squeezed
 // at 2 N and relaxed from 1 s after the release at 0.25 per second, it is
 // held through its 2 s of waypoints (the grip still about 1.6 N at the end;
-// docs/reliability_history.md, "The release grip").
+// docs/notes/reliability_history.md, "The release grip").
 TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
   const auto model = inhand::shadowHand<double>();
   const std::vector<std::string> trial{

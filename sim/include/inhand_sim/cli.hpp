@@ -1,6 +1,6 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// The experiment's command line (07_paper_experiment's options), shared by
+/// The experiment's command line (paper_experiment's options), shared by
 /// the demo and the trial campaign: a campaign trial is a command line, so
 /// any trial can be replayed with the demo.
 #pragma once
@@ -25,7 +25,7 @@ struct ParsedArgs {
 /// Stops at the first bad one (ParsedArgs::error names it).
 ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig* config);
 
-/// 07_paper_experiment's --help text.
+/// paper_experiment's --help text.
 void printExperimentUsage(std::FILE* out);
 
 }  // namespace inhand_sim

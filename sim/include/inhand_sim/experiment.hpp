@@ -96,9 +96,9 @@ struct ExperimentConfig {
   /// Composite controller gains (docs/results.md). kIf 0, not the library's
   /// 0.2: the IK integrates the force loop's velocity into the servo target, so
   /// kPf alone already integrates the force error; the integral on top kept
-  /// pushing after the release and dropped objects (docs/reliability_history.md).
+  /// pushing after the release and dropped objects (docs/notes/reliability_history.md).
   /// kPp 0.1 with the velocity feed-forward below; the paper's law without it
-  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/reliability_history.md).
+  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/notes/reliability_history.md).
   double kPp = 0.1, kPf = 0.02, kIf = 0.0;
   bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
   /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
@@ -156,7 +156,7 @@ struct ExperimentConfig {
   bool velocity_feedforward = true;
   /// Speed limits of the object correction (inhand::FingerMotionOptions):
   /// 0.05 m/s, as the library, and 3 rad/s, not the library's 1 rad/s, of
-  /// pose error per cycle (docs/reliability_history.md, feed-forward section).
+  /// pose error per cycle (docs/notes/reliability_history.md, feed-forward section).
   inhand::FingerMotionOptions<double> motion{0.05, 3.0};
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.

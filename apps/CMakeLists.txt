@@ -1,0 +1,91 @@
+# The applications (need inhand::sim): the paper's experiment, the demo of
+# README's first command (paper_experiment), and the reliability campaign
+# (campaign: draw the trials, run them in child processes, report). Their
+# ctests (label app; the campaign's regression also sim) exercise the options
+# and the outputs.
+
+# Simbody's visualizer (paper_experiment --visualize) is a separate program
+# that the Visualizer class looks for, first, next to the running executable.
+# Debian's libsimbody3.7 asks for the debug build's name, simbody-visualizer_d,
+# which the package does not ship: link both names to the installed program here.
+find_program(INHAND_SIMBODY_VISUALIZER simbody-visualizer
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec /usr/libexec/simbody
+                   ${Simbody_ROOT_DIR}/libexec/simbody NO_DEFAULT_PATH)
+if(INHAND_SIMBODY_VISUALIZER)
+  foreach(_name simbody-visualizer simbody-visualizer_d)
+    file(CREATE_LINK ${INHAND_SIMBODY_VISUALIZER} ${CMAKE_CURRENT_BINARY_DIR}/${_name} SYMBOLIC)
+  endforeach()
+endif()
+
+# --- paper_experiment: one run of the paper's experiment ------------------------
+add_executable(paper_experiment paper_experiment.cpp)
+target_link_libraries(paper_experiment PRIVATE inhand::sim)
+
+# --- campaign: N seeded trials of it (docs/reliability.md) ----------------------
+add_executable(campaign campaign/main.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
+target_link_libraries(campaign PRIVATE inhand::sim)
+
+if(NOT INHAND_BUILD_TESTS)
+  return()
+endif()
+
+# Bad arguments: a message and a non-zero exit.
+foreach(_case
+    "paper_experiment_bad_argument|paper_experiment|--task;juggle"
+    "paper_experiment_bad_servo|paper_experiment|--servo;0,0.03"
+    "paper_experiment_bad_load_gains|paper_experiment|--load-gains;500,-1,10"
+    "paper_experiment_bad_grasp_on_pose|paper_experiment|--grasp-on-pose;again"
+    "paper_experiment_bad_joint_limit|paper_experiment|--joint-limit;THJ5=1.5,-1"
+    "campaign_bad_argument|campaign|--faults;meteor"
+    "campaign_bad_oracle_grip|campaign|--oracle-grip;0"
+    "campaign_bad_demo_args|campaign|--demo-args;--grip -1"
+    "campaign_demo_args_out|campaign|--demo-args;--out elsewhere")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _program)
+  list(SUBLIST _parts 2 -1 _args)
+  add_test(NAME app.${_name} COMMAND ${_program} ${_args})
+  set_tests_properties(app.${_name} PROPERTIES LABELS app WILL_FAIL TRUE)
+endforeach()
+add_test(NAME app.campaign_bad_setup COMMAND campaign --setup paper)
+set_tests_properties(app.campaign_bad_setup PROPERTIES LABELS app
+                     PASS_REGULAR_EXPRESSION "--setup needs rated or demo")
+
+# A short hold of the sphere, then the plots of scripts/plot_results.py from its log.
+add_test(NAME app.paper_experiment_hold_and_plots
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
+set_tests_properties(app.paper_experiment_hold_and_plots PROPERTIES LABELS app)
+# --visualize without a display: the run goes on and says why nothing is shown.
+add_test(NAME app.paper_experiment_visualize_without_display
+         COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")
+set_tests_properties(app.paper_experiment_visualize_without_display PROPERTIES LABELS app)
+# --visualize on a virtual display (xvfb-run, installed by scripts/setup.sh):
+# the visualizer program starts and is sent frames.
+find_program(INHAND_XVFB_RUN xvfb-run)
+if(INHAND_SIMBODY_VISUALIZER AND INHAND_XVFB_RUN)
+  add_test(NAME app.paper_experiment_visualize_xvfb
+           COMMAND bash -c "set -o pipefail; ${INHAND_XVFB_RUN} -a $<TARGET_FILE:paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_xvfb' | tee /dev/stderr | grep -E 'visualizer: running; [1-9][0-9]* frames shown' >/dev/null")
+  set_tests_properties(app.paper_experiment_visualize_xvfb PROPERTIES LABELS app TIMEOUT 120)
+endif()
+
+# A fixed-seed subset of the campaign as a regression test (trials 1-3 of seed
+# 11: the box translated with 1x noise, the tactile array, dropouts and a mass
+# change; with 2x noise and 50 stale cycles; waypoints with 1x noise, dropouts
+# and 50 stale cycles; the default setup, rated): all must succeed, never
+# command a NaN or an out-of-limit target, and name the stale data and the
+# dropouts (the campaign's exit status).
+add_test(NAME app.campaign_regression
+         COMMAND campaign --trials 3 --first 1 --seed 11 --jobs 2 --require-success
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
+set_tests_properties(app.campaign_regression PROPERTIES LABELS "app;sim" TIMEOUT 300
+                     FIXTURES_SETUP campaign_regression_out)
+# The friction-margin plot (scripts/plot_margin.py) of that campaign.
+add_test(NAME app.campaign_margin_plot
+         COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png'")
+set_tests_properties(app.campaign_margin_plot PROPERTIES LABELS "app;sim"
+                     FIXTURES_REQUIRED campaign_regression_out)
+# Its trials ran with the default setup, rated: every command line has its options.
+add_test(NAME app.campaign_rated_setup
+         COMMAND bash -c "test $(grep -c -- '--servo 8,0.06 --grip 2.5' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/trials.csv') -eq 3 && grep -q '^Setup: rated' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/summary.md'")
+set_tests_properties(app.campaign_rated_setup PROPERTIES LABELS "app;sim"
+                     FIXTURES_REQUIRED campaign_regression_out)

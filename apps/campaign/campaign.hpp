@@ -1,0 +1,96 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+//
+// The reliability campaign in three parts: draw (draw.cpp: a seeded trial is
+// a paper_experiment command line), run (run.cpp: each trial in a child
+// process, judged against the campaign's bounds, one CSV row each) and report
+// (report.cpp: trials.csv and summary.md). main.cpp reads the options and
+// sequences them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace inhand_campaign {
+
+/// The campaign's options (main.cpp's command line).
+struct Options {
+  int trials = 200, first = 0, jobs = 0;
+  unsigned long long seed = 1;
+  std::vector<std::string> objects{"sphere", "cylinder", "box", "ellipsoid"};
+  std::vector<std::string> tasks{"translate", "rotate", "waypoints"};
+  std::vector<std::string> noise{"0", "1", "2"};
+  std::vector<std::string> faults{"none", "stale", "impulse", "mass", "stuck"};
+  std::vector<std::string> tactile{"off", "on"}, dropouts{"off", "on"};
+  std::string out = "campaign";
+  bool require_success = false;
+  std::string setup = "rated";         ///< --setup: rated | demo
+  bool grip_adapt = false;             ///< --grip-adapt for every trial
+  bool cold_start = false;             ///< --cold-start for every trial
+  std::string grip;                    ///< --grip F for every trial (empty: the setup's)
+  double oracle_margin = 0;            ///< --oracle-grip M (0: off)
+  std::vector<std::string> demo_args;  ///< --demo-args: appended to every trial's command line
+};
+
+/// One trial: what was drawn, and the command line that runs it.
+struct Trial {
+  int index = 0;
+  unsigned long long seed = 0;
+  std::string object, task, fault;
+  int noise = 0;
+  bool tactile = false, dropouts = false;
+  int stale_cycles = 0;  ///< for the detection check
+  std::vector<std::string> args;
+};
+
+/// A parsed row of trials.csv (what the summary needs).
+struct Row {
+  Trial trial;
+  bool success = false, crashed = false;
+  std::string reason;
+  double metric = 0, bound = 0;
+  double settled_position = 0, settled_angle = 0;  ///< [m, rad]
+  int stale_injected = 0, stale_reported = 0, hidden_contacts = 0, bad_outputs = 0;
+  bool contact_lost = false;
+};
+
+// --- draw.cpp ---------------------------------------------------------------
+/// @p v printed with the printf format @p f.
+std::string fmt(double v, const char* f = "%.6g");
+/// The comma-separated items of @p text.
+std::vector<std::string> split(const std::string& text);
+/// True when @p items is not empty and each is one of @p allowed.
+bool subsetOf(const std::vector<std::string>& items, const std::vector<std::string>& allowed);
+/// @p args joined by spaces, an argument with a space, quote, ';' or '$' in single quotes.
+std::string quoted(const std::vector<std::string>& args);
+/// The paper_experiment options of --setup @p name (before the others).
+std::vector<std::string> setupArgs(const std::string& name);
+/// Trial @p index of the campaign @p o: its seed is o.seed * 1000003 + index.
+Trial drawTrial(const Options& o, int index);
+
+// --- run.cpp ----------------------------------------------------------------
+/// Runs one trial in this process and returns its CSV row (kColumns cells).
+std::string runTrial(const Trial& t);
+/// Runs @p trials on @p jobs child processes, trial k's row written to
+/// rows_dir/<index>.csv; returns each trial's exit code (0: its row is
+/// written; 128 + signal for a crash), or an empty vector when fork() fails.
+std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std::string& rows_dir);
+
+// --- report.cpp -------------------------------------------------------------
+/// The header of trials.csv.
+extern const char* const kHeader;
+/// The number of its columns (the command line, args, last).
+constexpr int kColumns = 29;
+/// Reads the rows of rows_dir, writes out/trials.csv (a crashed trial gets a
+/// row with every column) and returns the rows.
+std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector<int>& exit_code,
+                             const std::string& rows_dir, const std::string& out);
+/// What the summary found: the campaign's own exit status follows it.
+struct Summary {
+  std::string markdown;  ///< summary.md
+  int successes = 0, crashes = 0, bad_outputs = 0;
+  int stale_expected = 0, stale_named = 0, lost_expected = 0, lost_named = 0;
+};
+/// The summary of @p rows (@p command: the campaign's command line as typed, @p wall: its wall time [s]).
+Summary summarize(const Options& o, const std::vector<Row>& rows, const std::string& command, double wall);
+
+}  // namespace inhand_campaign

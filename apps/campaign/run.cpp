@@ -1,0 +1,119 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+//
+// The campaign's run: one trial in a child process each (a crash loses one
+// trial, not the campaign), judged against the campaign's bounds into a CSV row.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "campaign.hpp"
+#include "inhand_sim/cli.hpp"
+
+namespace inhand_campaign {
+
+namespace {
+
+/// The success bound of a trial's task metric (twice the experiments' tolerance).
+double positionBound(const Trial& t) {
+  if (t.noise > 0) return 3e-3;
+  return t.tactile ? 2e-3 : 1e-3;
+}
+
+}  // namespace
+
+/// Runs one trial (in a child process) and returns its CSV row.
+std::string runTrial(const Trial& t) {
+  const auto start = std::chrono::steady_clock::now();
+  inhand_sim::ExperimentConfig config;
+  const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(t.args, &config);
+  std::string reason;
+  inhand_sim::ExperimentResult r;
+  if (!parsed.ok) {
+    reason = "bad arguments: " + parsed.error;
+  } else {
+    config.csv_path.clear();  // no per-cycle log: replay the trial with the demo for that
+    const auto model = inhand::shadowHand<double>();
+    r = inhand_sim::runExperiment(model, config);
+  }
+  double metric = 0, bound = 0, max_pos = 0, max_angle = 0, settled_pos = 0, settled_angle = 0;
+  bool success = parsed.ok && r.ok && r.bad_outputs == 0 && r.phases.size() == 2;
+  if (parsed.ok && !r.ok) reason = r.dropped ? "dropped" : r.message;
+  if (r.bad_outputs > 0) reason = "non-finite or out-of-limit command";
+  if (!r.phases.empty()) {
+    settled_pos = r.phases[0].final_position;
+    settled_angle = r.phases[0].final_angle;
+  }
+  if (r.phases.size() == 2) {
+    const auto& p = r.phases[1];
+    max_pos = p.max_position;
+    max_angle = p.max_angle;
+    if (t.task == "translate") {
+      metric = p.rms_task;
+      bound = positionBound(t);
+    } else if (t.task == "rotate") {
+      metric = p.rms_task;
+      bound = 0.02;
+    } else {  // waypoints: position and orientation, as fractions of their bounds
+      metric = std::max(p.rms_position / positionBound(t), p.rms_angle / 0.02);
+      bound = 1;
+    }
+    if (success && !(metric <= bound)) {
+      success = false;
+      reason = "tracking";
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream row;
+  std::string args = quoted(t.args);
+  for (char& c : args)
+    if (c == '"') c = '\'';
+  row << t.index << "," << t.seed << "," << t.object << "," << t.task << "," << t.noise << ","
+      << int(t.tactile) << "," << int(t.dropouts) << "," << t.fault << "," << int(success) << ","
+      << (success ? "" : reason) << "," << int(r.dropped) << "," << fmt(metric) << "," << fmt(bound) << ","
+      << fmt(1e3 * max_pos) << "," << fmt(max_angle) << "," << r.stale_cycles_injected << ","
+      << r.stale_cycles_reported << "," << r.hidden_contacts << ","
+      << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status
+      << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
+      << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
+  return row.str();
+}
+
+std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std::string& rows_dir) {
+  std::map<pid_t, std::size_t> running;
+  std::vector<int> exit_code(trials.size(), 0);
+  std::size_t next = 0, done = 0;
+  while (done < trials.size()) {
+    while (next < trials.size() && int(running.size()) < jobs) {
+      const pid_t pid = fork();
+      if (pid < 0) return {};
+      if (pid == 0) {
+        const std::string row = runTrial(trials[next]);
+        std::ofstream f(rows_dir + "/" + std::to_string(trials[next].index) + ".csv");
+        f << row << "\n";
+        f.close();
+        _exit(f ? 0 : 3);
+      }
+      running[pid] = next++;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    exit_code[it->second] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    running.erase(it);
+    ++done;
+    if (done % 10 == 0 || done == trials.size()) {
+      std::printf("  %zu/%zu trials done\n", done, trials.size());
+      std::fflush(stdout);
+    }
+  }
+  return exit_code;
+}
+
+}  // namespace inhand_campaign

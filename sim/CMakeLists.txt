@@ -1,0 +1,15 @@
+# The simulator: a Simbody rig of the hand and the paper's objects built from
+# the library's model data, sensors, the control-loop driver, the grasp routine
+# and the paper's experiment (docs/simulation.md). Target inhand::sim, a static
+# library that the applications (apps/), the tutorial 06 and the end-to-end
+# tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
+add_library(inhand_sim STATIC
+  src/simulation.cpp src/sensors.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp src/cli.cpp)
+add_library(inhand::sim ALIAS inhand_sim)
+target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
+
+if(INHAND_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
