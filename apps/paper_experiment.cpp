@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "paper_experiment: %s (see --help)\n", message.c_str());
     return 2;
   };
-  const inhand_sim::ParsedArgs args = inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), &config);
+  const inhand_sim::ParsedArgs args = inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), config);
   if (args.help) {
     inhand_sim::printExperimentUsage(stdout);
     return 0;
@@ -42,19 +42,19 @@ int main(int argc, char** argv) {
 
   const auto model = inhand::shadowHand<double>();
   std::printf("inhand: the paper's experiment — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
-              inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass, inhand_sim::toString(config.task),
-              1e3 * config.noise.position_sigma, config.noise.force_sigma, config.noise.tactile_array ? ", tactile array" : "",
-              config.paper_planner ? "paper" : "general");
-  if (config.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
-  if (config.velocity_feedforward)
+              inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass, inhand_sim::toString(config.task.kind),
+              1e3 * config.sensing.noise.position_sigma, config.sensing.noise.force_sigma, config.sensing.noise.tactile_array ? ", tactile array" : "",
+              config.controller.paper_planner ? "paper" : "general");
+  if (config.hand.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
+  if (config.controller.velocity_feedforward)
     std::printf("position law: velocity feed-forward, the plan's motion at gain 1, kPp %.2f on the error (clipped to "
                 "%.3f m/s, %.2f rad/s of error per cycle)\n",
-                config.kPp, config.motion.max_linear_speed, config.motion.max_angular_speed);
+                config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
   else
     std::printf("position law: the paper's, kPp %.2f of the step to the plan at t + dt (clipped to %.3f m/s, "
                 "%.2f rad/s per cycle)\n",
-                config.kPp, config.motion.max_linear_speed, config.motion.max_angular_speed);
-  for (const auto& o : config.joint_limits)
+                config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
+  for (const auto& o : config.hand.joint_limits)
     std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);
   const auto r = inhand_sim::runExperiment(model, config);
   if (r.plan.ok)
@@ -62,15 +62,15 @@ int main(int argc, char** argv) {
                 "imbalance %.2f\n",
                 r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
                 std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
-  if (r.plan.ok && config.task_aware_grasp)
+  if (r.plan.ok && config.grasp.task_aware)
     std::printf("grasp with room for the task: joint margin %.3f rad, %.3f rad over the task, fingertips %.1f mm "
                 "short of it (rigid carry)\n",
                 r.plan.joint_margin, r.plan.task_margin, 1e3 * r.plan.task_shortfall);
-  if (config.grasp_on_pose != inhand_sim::GraspOnPose::kOff) {
+  if (config.grasp.on_pose != inhand_sim::GraspOnPose::kOff) {
     const auto& pp = r.pose_plan;
     if (!pp.ok)
       std::printf("grasp on the object's pose: not possible, planned postures used (%s)\n", pp.message.c_str());
-    else if (config.grasp_on_pose == inhand_sim::GraspOnPose::kReplan)
+    else if (config.grasp.on_pose == inhand_sim::GraspOnPose::kReplan)
       std::printf("grasp on the object's pose: re-planned, imbalance %.2f\n", pp.imbalance);
     else
       std::printf("grasp on the object's pose: carried %.0f %% of the way, imbalance %.2f\n", 100 * pp.carried,

@@ -64,7 +64,7 @@ void BM_ControlledHoldRealTimeFactor(benchmark::State& state) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
-  config.task = inhand_sim::Task::kHold;
+  config.task.kind = inhand_sim::Task::kHold;
   double rtf = 0;
   for (auto _ : state) {
     const auto r = inhand_sim::runExperiment(model, config);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Line coverage of inhand's headers by the fuzz corpus (tests/fuzz/corpus): builds
 # the corpus replay with clang's source-based coverage, runs every input once and
-# prints llvm-cov's per-file report for include/inhand/ (docs/reliability.md
+# prints llvm-cov's per-file report for include/inhand/ (docs/notes/fuzzing.md
 # quotes it). Needs clang and llvm-cov/llvm-profdata (Debian: clang, llvm-14).
 #   bash scripts/fuzz_coverage.sh
 set -euo pipefail

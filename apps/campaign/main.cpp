@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
       o.demo_args.clear();
       while (ss >> word) o.demo_args.push_back(word);
       inhand_sim::ExperimentConfig probe;
-      const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, &probe);
+      const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, probe);
       const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
       if (!parsed.ok || parsed.help || own)
         return fail("--demo-args: " + (parsed.ok ? std::string("--help and --out are the campaign's") : parsed.error));

@@ -30,7 +30,7 @@ double positionBound(const Trial& t) {
 std::string runTrial(const Trial& t) {
   const auto start = std::chrono::steady_clock::now();
   inhand_sim::ExperimentConfig config;
-  const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(t.args, &config);
+  const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(t.args, config);
   std::string reason;
   inhand_sim::ExperimentResult r;
   if (!parsed.ok) {

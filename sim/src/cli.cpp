@@ -120,7 +120,7 @@ void printExperimentUsage(std::FILE* out) {
       "  --help\n");
 }
 
-ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig* config) {
+ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig& config) {
   ParsedArgs r;
   const auto fail = [&r](const std::string& message) {
     r.ok = false;
@@ -135,11 +135,11 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       return r;
     }
     if (arg == "--coupled") {
-      config->coupled = true;
+      config.hand.coupled = true;
       continue;
     }
     if (arg == "--task-grasp") {
-      config->task_aware_grasp = true;
+      config.grasp.task_aware = true;
       continue;
     }
     if (arg == "--paper-law") {
@@ -147,39 +147,39 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       continue;
     }
     if (arg == "--feedforward") {
-      config->velocity_feedforward = true;
+      config.controller.velocity_feedforward = true;
       continue;
     }
     if (arg == "--cold-start") {
-      config->cold_start = true;
+      config.controller.cold_start = true;
       continue;
     }
     if (arg == "--uniform-squeeze") {
-      config->grasp.balance_moment = false;
+      config.grasp.options.balance_moment = false;
       continue;
     }
     if (arg == "--relax-repeat") {
-      config->relax_once = false;
+      config.controller.relax_once = false;
       continue;
     }
     if (arg == "--grip-adapt") {
-      config->grip_adaptation = true;
+      config.controller.grip_adaptation = true;
       continue;
     }
     if (arg == "--balance-moment") {
-      config->balance_moment = true;
+      config.controller.balance_moment = true;
       continue;
     }
     if (arg == "--load-comp") {
-      config->load.enabled = true;
+      config.controller.load.enabled = true;
       continue;
     }
     if (arg == "--tactile") {
-      config->noise.tactile_array = true;
+      config.sensing.noise.tactile_array = true;
       continue;
     }
     if (arg == "--visualize") {
-      config->sim.visualize = true;
+      config.sim.visualize = true;
       continue;
     }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);
@@ -193,53 +193,53 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       return true;
     };
     if (arg == "--object") {
-      if (value == "sphere") config->sim.object.shape = inhand_sim::ObjectShape::kSphere;
-      else if (value == "cylinder") config->sim.object.shape = inhand_sim::ObjectShape::kCylinder;
-      else if (value == "box") config->sim.object.shape = inhand_sim::ObjectShape::kBox;
-      else if (value == "ellipsoid") config->sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
+      if (value == "sphere") config.sim.object.shape = inhand_sim::ObjectShape::kSphere;
+      else if (value == "cylinder") config.sim.object.shape = inhand_sim::ObjectShape::kCylinder;
+      else if (value == "box") config.sim.object.shape = inhand_sim::ObjectShape::kBox;
+      else if (value == "ellipsoid") config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
       else return fail("unknown object '" + value + "'");
     } else if (arg == "--radius") {
-      if (!positive(&config->sim.object.radius)) return fail("--radius needs a positive number");
+      if (!positive(&config.sim.object.radius)) return fail("--radius needs a positive number");
     } else if (arg == "--height") {
-      if (!positive(&config->sim.object.height)) return fail("--height needs a positive number");
+      if (!positive(&config.sim.object.height)) return fail("--height needs a positive number");
     } else if (arg == "--mesh-edge") {
-      if (!positive(&config->sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
+      if (!positive(&config.sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
     } else if (arg == "--soft-finger") {
       if (!is_number || !(x >= 0 && x <= 10)) return fail("--soft-finger needs a number in [0, 10]");
-      config->sim.contact.soft_finger = x;
+      config.sim.contact.soft_finger = x;
     } else if (arg == "--slip-velocity") {
       if (!is_number || !(x >= 1e-6 && x <= 0.1)) return fail("--slip-velocity needs a number in [1e-6, 0.1] m/s");
-      config->sim.contact.transition_velocity = x;
+      config.sim.contact.transition_velocity = x;
     } else if (arg == "--mass") {
-      if (!positive(&config->sim.object.mass)) return fail("--mass needs a positive number");
+      if (!positive(&config.sim.object.mass)) return fail("--mass needs a positive number");
     } else if (arg == "--box" || arg == "--semi-axes") {
       if (!numbers(value, &v, 3) || std::min(v[0], std::min(v[1], v[2])) <= 0)
         return fail(arg + " needs three positive numbers X,Y,Z");
-      (arg == "--box" ? config->sim.object.box_size : config->sim.object.semi_axes) = Eigen::Vector3d(v[0], v[1], v[2]);
+      (arg == "--box" ? config.sim.object.box_size : config.sim.object.semi_axes) = Eigen::Vector3d(v[0], v[1], v[2]);
     } else if (arg == "--friction") {
       if (!numbers(value, &v, 2) || !(v[1] > 0) || v[1] > v[0]) return fail("--friction needs MS,MD with 0 < MD <= MS");
-      config->sim.contact.static_friction = v[0];
-      config->sim.contact.dynamic_friction = v[1];
+      config.sim.contact.static_friction = v[0];
+      config.sim.contact.dynamic_friction = v[1];
     } else if (arg == "--task") {
-      if (value == "translate") config->task = inhand_sim::Task::kTranslate;
-      else if (value == "rotate") config->task = inhand_sim::Task::kRotate;
-      else if (value == "translate+rotate") config->task = inhand_sim::Task::kTranslateAndRotate;
-      else if (value == "hold") config->task = inhand_sim::Task::kHold;
-      else if (value == "waypoints") config->task = inhand_sim::Task::kWaypoints;
+      if (value == "translate") config.task.kind = inhand_sim::Task::kTranslate;
+      else if (value == "rotate") config.task.kind = inhand_sim::Task::kRotate;
+      else if (value == "translate+rotate") config.task.kind = inhand_sim::Task::kTranslateAndRotate;
+      else if (value == "hold") config.task.kind = inhand_sim::Task::kHold;
+      else if (value == "waypoints") config.task.kind = inhand_sim::Task::kWaypoints;
       else return fail("unknown task '" + value + "'");
     } else if (arg == "--amplitude") {
       if (!is_number || std::abs(x) > 0.03) return fail("--amplitude needs a number within +-0.03 m");
-      config->translation = x;
+      config.task.translation = x;
     } else if (arg == "--angle") {
       if (!is_number || std::abs(x) > 0.6) return fail("--angle needs a number within +-0.6 rad");
-      config->rotation = x;
+      config.task.rotation = x;
     } else if (arg == "--move-time") {
-      if (!positive(&config->move_time)) return fail("--move-time needs a positive number");
+      if (!positive(&config.task.move_time)) return fail("--move-time needs a positive number");
     } else if (arg == "--duration") {
-      if (!positive(&config->hold_time)) return fail("--duration needs a positive number");
+      if (!positive(&config.task.hold_time)) return fail("--duration needs a positive number");
     } else if (arg == "--waypoints") {
       std::size_t start = 0;
-      config->waypoints.clear();
+      config.task.waypoints.clear();
       while (start < value.size()) {
         const std::size_t semi = value.find(';', start);
         const std::string item = value.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
@@ -248,51 +248,51 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
         w.translation = Eigen::Vector3d(v[0], v[1], v[2]);
         w.rotation = Eigen::Vector3d(v[3], v[4], v[5]);
         w.duration = v[6];
-        config->waypoints.push_back(w);
+        config.task.waypoints.push_back(w);
         if (semi == std::string::npos) break;
         start = semi + 1;
       }
-      if (config->waypoints.empty() || config->waypoints.size() > kMaxWaypoints)
+      if (config.task.waypoints.empty() || config.task.waypoints.size() > kMaxWaypoints)
         return fail("--waypoints needs 1 to " + std::to_string(kMaxWaypoints) + " items");
     } else if (arg == "--noise") {
       if (value == "none") {
-        config->noise.position_sigma = config->noise.force_sigma = 0;
+        config.sensing.noise.position_sigma = config.sensing.noise.force_sigma = 0;
       } else if (value == "paper") {
         const auto paper = inhand_sim::NoiseParams::paper();
-        config->noise.position_sigma = paper.position_sigma;
-        config->noise.force_sigma = paper.force_sigma;
+        config.sensing.noise.position_sigma = paper.position_sigma;
+        config.sensing.noise.force_sigma = paper.force_sigma;
       } else if (numbers(value, &v, 2) && v[0] >= 0 && v[1] >= 0) {
-        config->noise.position_sigma = v[0];
-        config->noise.force_sigma = v[1];
+        config.sensing.noise.position_sigma = v[0];
+        config.sensing.noise.force_sigma = v[1];
       } else {
         return fail("--noise needs none, paper or SIGMA_POS,SIGMA_FORCE");
       }
     } else if (arg == "--dropout") {
       if (!numbers(value, &v, 2) || v[0] < 0 || v[0] > 1 || v[1] < 1) return fail("--dropout needs P,K with 0 <= P <= 1, K >= 1");
-      config->noise.dropout_probability = v[0];
-      config->noise.dropout_cycles = int(v[1]);
+      config.sensing.noise.dropout_probability = v[0];
+      config.sensing.noise.dropout_cycles = int(v[1]);
     } else if (arg == "--seed") {
       if (!is_number || x < 0) return fail("--seed needs a non-negative integer");
-      config->noise.seed = std::uint64_t(x);
+      config.sensing.noise.seed = std::uint64_t(x);
     } else if (arg == "--max-speed") {
       if (!numbers(value, &v, 2) || !(v[0] > 0) || !(v[1] > 0)) return fail("--max-speed needs V,W > 0");
-      config->motion.max_linear_speed = v[0];
-      config->motion.max_angular_speed = v[1];
+      config.controller.motion.max_linear_speed = v[0];
+      config.controller.motion.max_angular_speed = v[1];
     } else if (arg == "--kpp" || arg == "--kpf" || arg == "--kif") {
       if (!is_number || x < 0) return fail(arg + " needs a non-negative number");
-      (arg == "--kpp" ? config->kPp : arg == "--kpf" ? config->kPf : config->kIf) = x;
+      (arg == "--kpp" ? config.controller.kPp : arg == "--kpf" ? config.controller.kPf : config.controller.kIf) = x;
     } else if (arg == "--squeeze-ends") {
       if (!is_number || !(x >= 0 && x <= 1)) return fail("--squeeze-ends needs a number in [0, 1]");
-      config->grasp.end_share = x;
+      config.grasp.options.end_share = x;
     } else if (arg == "--grip") {
-      if (!positive(&config->grasp.grip_force)) return fail("--grip needs a positive number");
+      if (!positive(&config.grasp.options.grip_force)) return fail("--grip needs a positive number");
     } else if (arg == "--planner") {
       if (value != "paper" && value != "general") return fail("--planner needs paper or general");
-      config->paper_planner = value == "paper";
+      config.controller.paper_planner = value == "paper";
     } else if (arg == "--grasp-on-pose") {
-      if (value == "carry") config->grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
-      else if (value == "replan") config->grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
-      else if (value == "off") config->grasp_on_pose = inhand_sim::GraspOnPose::kOff;
+      if (value == "carry") config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
+      else if (value == "replan") config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
+      else if (value == "off") config.grasp.on_pose = inhand_sim::GraspOnPose::kOff;
       else return fail("--grasp-on-pose needs carry, replan or off");
     } else if (arg == "--joint-limit") {
       const std::size_t eq = value.find('=');
@@ -300,67 +300,67 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       const auto hand = inhand::shadowHand<double>();
       if (hand.fingerOfJoint(hand.jointIndex(name)) < 0 || !numbers(value.substr(eq + 1), &v, 2) || !(v[0] < v[1]))
         return fail("--joint-limit needs J=LO,HI with J a finger joint of the hand (e.g. THJ5) and LO < HI");
-      config->joint_limits.push_back({name, v[0], v[1]});
+      config.hand.joint_limits.push_back({name, v[0], v[1]});
     } else if (arg == "--rigid-reject") {
       if (!is_number || !(x >= 0 && x <= 1)) return fail("--rigid-reject needs a share in [0, 1]");
-      config->force_rigid_rejection = x;
+      config.controller.force_rigid_rejection = x;
     } else if (arg == "--balance-weight") {
-      if (!positive(&config->balance_weight)) return fail("--balance-weight needs a positive number");
+      if (!positive(&config.controller.balance_weight)) return fail("--balance-weight needs a positive number");
     } else if (arg == "--release-grip") {
       const bool three = numbers(value, &v, 3);
       if ((!three && !numbers(value, &v, 1)) || !(v[0] >= 1) || !std::isfinite(v[0]) ||
           (three && (!(v[1] >= 0) || !(v[2] > 0) || !std::isfinite(v[2]))))
         return fail("--release-grip needs S[,DELAY,RATE]: S >= 1, DELAY >= 0 [s], RATE > 0 [1/s]");
-      config->release_scale = v[0];
+      config.controller.release_scale = v[0];
       if (three) {
-        config->relax_delay = v[1];
-        config->relax_rate = v[2];
+        config.controller.relax_delay = v[1];
+        config.controller.relax_rate = v[2];
       }
     } else if (arg == "--load-gains") {
       if (!numbers(value, &v, 3) || v[0] < 0 || v[1] < 0 || v[2] < 0)
         return fail("--load-gains needs KP,KI,MAX, all >= 0");
-      config->load.enabled = true;
-      config->load.stiffness = v[0];
-      config->load.integral_gain = v[1];
-      config->load.max_force = v[2];
+      config.controller.load.enabled = true;
+      config.controller.load.stiffness = v[0];
+      config.controller.load.integral_gain = v[1];
+      config.controller.load.max_force = v[2];
     } else if (arg == "--servo") {
       if (!numbers(value, &v, 2) || !(v[0] > 0) || v[1] < 0) return fail("--servo needs KP,KD with KP > 0, KD >= 0");
-      config->sim.servo.kp = v[0];
-      config->sim.servo.kd = v[1];
+      config.sim.servo.kp = v[0];
+      config.sim.servo.kd = v[1];
     } else if (arg == "--period") {
       if (!is_number || !(x >= 1e-4 && x <= 0.02)) return fail("--period needs a number in [0.0001, 0.02] s");
-      config->period = x;
+      config.controller.period = x;
     } else if (arg == "--out") {
       r.out_dir = value;
     } else if (arg == "--offset") {
       if (!numbers(value, &v, 6) || std::abs(v[0]) > 0.02 || std::abs(v[1]) > 0.02 || std::abs(v[2]) > 0.02 ||
           std::abs(v[3]) > 0.5 || std::abs(v[4]) > 0.5 || std::abs(v[5]) > 0.5)
         return fail("--offset needs X,Y,Z,RX,RY,RZ within +-0.02 m and +-0.5 rad");
-      config->object_offset.translation = Eigen::Vector3d(v[0], v[1], v[2]);
-      config->object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(v[3], v[4], v[5]));
+      config.grasp.object_offset.translation = Eigen::Vector3d(v[0], v[1], v[2]);
+      config.grasp.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(v[3], v[4], v[5]));
     } else if (arg == "--stale") {
       if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 1) return fail("--stale needs T,K with T >= 0, K >= 1");
-      config->faults.stale_start = v[0];
-      config->faults.stale_cycles = int(v[1]);
+      config.faults.stale_start = v[0];
+      config.faults.stale_cycles = int(v[1]);
     } else if (arg == "--impulse") {
       if (!numbers(value, &v, 4) || v[0] < 0) return fail("--impulse needs T,JX,JY,JZ with T >= 0");
-      config->faults.impulse_time = v[0];
-      config->faults.impulse = Eigen::Vector3d(v[1], v[2], v[3]);
+      config.faults.impulse_time = v[0];
+      config.faults.impulse = Eigen::Vector3d(v[1], v[2], v[3]);
     } else if (arg == "--add-mass") {
       if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 0) return fail("--add-mass needs T,M with T >= 0, M >= 0");
-      config->faults.mass_change_time = v[0];
-      config->faults.added_mass = v[1];
+      config.faults.mass_change_time = v[0];
+      config.faults.added_mass = v[1];
     } else if (arg == "--stuck") {
       if (!numbers(value, &v, 3) || v[0] < 0 || v[0] > 4 || v[0] != std::floor(v[0]) || v[1] < 0 || v[2] <= 0)
         return fail("--stuck needs F,T,D with finger F in 0..4, T >= 0, D > 0");
-      config->faults.stuck_finger = int(v[0]);
-      config->faults.stuck_start = v[1];
-      config->faults.stuck_duration = v[2];
+      config.faults.stuck_finger = int(v[0]);
+      config.faults.stuck_start = v[1];
+      config.faults.stuck_duration = v[2];
     } else {
       return fail("unknown option " + arg);
     }
   }
-  if (config->task == inhand_sim::Task::kWaypoints && config->waypoints.empty())
+  if (config.task.kind == inhand_sim::Task::kWaypoints && config.task.waypoints.empty())
     return fail("--task waypoints needs --waypoints");
   r.ok = true;
   return r;

@@ -92,15 +92,15 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
   std::vector<inhand::Pose<double>> moves;
   const auto translation = [&] {
     inhand::Pose<double> m;
-    m.translation = config.translation * Eigen::Vector3d::UnitY();
+    m.translation = config.task.translation * Eigen::Vector3d::UnitY();
     moves.push_back(m);
   };
   const auto rotation = [&] {
     inhand::Pose<double> m;
-    m.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), config.rotation);
+    m.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), config.task.rotation);
     moves.push_back(m);
   };
-  switch (config.task) {
+  switch (config.task.kind) {
     case Task::kTranslate: translation(); break;
     case Task::kRotate: rotation(); break;
     case Task::kTranslateAndRotate:
@@ -109,10 +109,10 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
       break;
     case Task::kHold: break;
     case Task::kWaypoints:
-      for (std::size_t k = 0; k < std::min(config.waypoints.size(), kMaxWaypoints); ++k) {
+      for (std::size_t k = 0; k < std::min(config.task.waypoints.size(), kMaxWaypoints); ++k) {
         inhand::Pose<double> m;
-        m.rotation = inhand::expSO3<double>(config.waypoints[k].rotation);
-        m.translation = config.waypoints[k].translation;
+        m.rotation = inhand::expSO3<double>(config.task.waypoints[k].rotation);
+        m.translation = config.task.waypoints[k].translation;
         moves.push_back(m);
       }
       break;
@@ -122,9 +122,9 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
 
 ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig& config) {
   ExperimentResult result;
-  // ExperimentConfig::joint_limits: a copy of the model with those limits.
+  // ExperimentConfig::hand.joint_limits: a copy of the model with those limits.
   std::unique_ptr<Model> changed;
-  for (const JointLimitOverride& o : config.joint_limits) {
+  for (const JointLimitOverride& o : config.hand.joint_limits) {
     if (!changed) changed = std::make_unique<Model>(given_model);
     const int q = changed->jointIndex(o.joint), f = changed->fingerOfJoint(q);
     if (f < 0 || !(o.lower < o.upper)) {
@@ -137,8 +137,8 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   const Model& model = changed ? *changed : given_model;
   GraspPlanOptions plan_options;
-  plan_options.coupled = config.coupled;
-  if (config.task_aware_grasp) plan_options.task = taskDisplacements(config);
+  plan_options.coupled = config.hand.coupled;
+  if (config.grasp.task_aware) plan_options.task = taskDisplacements(config);
   result.plan = planGrasp(model, config.sim.object, plan_options);
   if (!result.plan.ok) {
     result.message = "grasp planning failed: " + result.plan.message;
@@ -146,12 +146,12 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
-  result.palm_shift = placeForGrasp(sim_config, plan, config.object_offset);  // (a grasp not where it was planned)
-  sim_config.coupled_joints = config.coupled;
+  result.palm_shift = placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
+  sim_config.coupled_joints = config.hand.coupled;
   HandSimulation sim(model, sim_config);
   result.visualizer = sim.visualizerStatus();
-  SensorModel sensors(model, config.noise);
-  ControlLoop loop(sim, sensors, config.period);
+  SensorModel sensors(model, config.sensing.noise);
+  ControlLoop loop(sim, sensors, config.controller.period);
   std::unique_ptr<CsvLog> log;
   if (!config.csv_path.empty()) {
     std::vector<std::string> extra;
@@ -171,14 +171,14 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
 
   // Phase 0: grasp the frozen object.
   GraspPlan grasp_plan = plan;
-  if (config.grasp_on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
-    result.pose_plan = config.grasp_on_pose == GraspOnPose::kCarry
+  if (config.grasp.on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
+    result.pose_plan = config.grasp.on_pose == GraspOnPose::kCarry
                            ? moveGraspPlan(model, plan, sim_config.object, plan_options)
                            : replanGrasp(model, plan, sim_config.object, plan_options);
     if (result.pose_plan.ok) grasp_plan = result.pose_plan;
   }
-  const double release_scale = config.releaseScale();
-  GraspOptions squeeze = config.grasp;
+  const double release_scale = config.controller.releaseScale();
+  GraspOptions squeeze = config.grasp.options;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
   result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
   if (result.grasp.contact_time == 0) {
@@ -188,37 +188,37 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
 
   // The inhand controller.
   Controller::Config cc(model);
-  cc.period = config.period;
+  cc.period = config.controller.period;
   for (auto& g : cc.gains) {
-    g.kPp = config.kPp;
-    g.kPf = config.kPf;
-    g.kIf = config.kIf;
+    g.kPp = config.controller.kPp;
+    g.kPf = config.controller.kPf;
+    g.kIf = config.controller.kIf;
   }
-  for (auto& f : cc.desired_force) f = config.grasp.grip_force;
-  if (config.grasp.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
+  for (auto& f : cc.desired_force) f = config.grasp.options.grip_force;
+  if (config.grasp.options.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
     for (int f : plan.fingers) cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)] / release_scale;
-  cc.planner.type = config.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
-  cc.planner.balance_weight = config.balance_weight;
-  cc.planner.balance_moment = config.balance_moment;
-  cc.force_rigid_rejection = config.force_rigid_rejection;
-  cc.ik.use_couplings = config.coupled;
-  cc.grip.enabled = config.grip_adaptation || release_scale > 1;
+  cc.planner.type = config.controller.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
+  cc.planner.balance_weight = config.controller.balance_weight;
+  cc.planner.balance_moment = config.controller.balance_moment;
+  cc.force_rigid_rejection = config.controller.force_rigid_rejection;
+  cc.ik.use_couplings = config.hand.coupled;
+  cc.grip.enabled = config.controller.grip_adaptation || release_scale > 1;
   if (release_scale > 1) {
     cc.grip.start_scale = release_scale;
-    cc.grip.relax_delay = config.relax_delay;
-    cc.grip.relax_rate = config.relax_rate;
-    cc.grip.relax_once = config.relax_once;
+    cc.grip.relax_delay = config.controller.relax_delay;
+    cc.grip.relax_rate = config.controller.relax_rate;
+    cc.grip.relax_once = config.controller.relax_once;
     if (cc.grip.max_scale < release_scale) cc.grip.max_scale = release_scale;
     // The slip trigger alone unless --grip-adapt asks for both: the object
     // settling at the release is the position loop's to correct.
-    if (!config.grip_adaptation) cc.grip.position_error = std::numeric_limits<double>::infinity();
+    if (!config.controller.grip_adaptation) cc.grip.position_error = std::numeric_limits<double>::infinity();
   }
-  cc.motion = config.motion;
-  cc.velocity_feedforward = config.velocity_feedforward;
-  cc.load = config.load;
+  cc.motion = config.controller.motion;
+  cc.velocity_feedforward = config.controller.velocity_feedforward;
+  cc.load = config.controller.load;
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
-  if (!config.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
+  if (!config.controller.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
   Controller::Input in(model);
   Controller::Output out(model);
   const inhand::Pose<double> p0 = sim.objectPose();
@@ -271,7 +271,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
       force += faults.added_mass * sim_config.gravity_vector;
     if (t_rel >= 0 && faults.impulse_time >= 0 && !impulse_done && t_rel >= faults.impulse_time - 1e-9) {
       impulse_done = true;
-      force += plan.reference * faults.impulse / config.period;
+      force += plan.reference * faults.impulse / config.controller.period;
     }
     if (force != applied_force) {
       sim.setObjectExternalForce(force);
@@ -289,7 +289,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
       c.q_target.segment(o, n) = stuck_q;
     }
     last_cmd = c.q_target;
-    if (config.coupled) {  // the servos take actuator targets
+    if (config.hand.coupled) {  // the servos take actuator targets
       inhand::Actuation<double, 5, 5>::JointVector a;
       (void)sim.actuation().toActuators(c.q_target, a);
       c.actuator_target = a;
@@ -352,21 +352,21 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
     result.phases.push_back(a.finish(sim.time()));
   };
   Trajectory hold(p0, sim.time());
-  hold.holdFor(config.stabilise_time);
+  hold.holdFor(config.task.stabilise_time);
   run_phase("stabilise", hold, Measure::kHold, 1);
   const auto translate = [&] {
     if (result.dropped) return;
-    run_phase("translate", inhand::reciprocatingTranslation<double>(p0, sim.time(), y_r, config.translation,
-                                                                    config.move_time, config.pause),
+    run_phase("translate", inhand::reciprocatingTranslation<double>(p0, sim.time(), y_r, config.task.translation,
+                                                                    config.task.move_time, config.task.pause),
               Measure::kTranslate, 2);
   };
   const auto rotate = [&] {
     if (result.dropped) return;
-    run_phase("rotate", inhand::rotateAndReturn<double>(p0, sim.time(), x_r, p0.translation, config.rotation,
-                                                        config.move_time, config.pause),
+    run_phase("rotate", inhand::rotateAndReturn<double>(p0, sim.time(), x_r, p0.translation, config.task.rotation,
+                                                        config.task.move_time, config.task.pause),
               Measure::kRotate, 2);
   };
-  switch (config.task) {
+  switch (config.task.kind) {
     case Task::kTranslate: translate(); break;
     case Task::kRotate: rotate(); break;
     case Task::kTranslateAndRotate:
@@ -375,21 +375,21 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
       break;
     case Task::kHold: {
       Trajectory t(p0, sim.time());
-      t.holdFor(config.hold_time);
+      t.holdFor(config.task.hold_time);
       if (!result.dropped) run_phase("hold", t, Measure::kHold, 2);
       break;
     }
     case Task::kWaypoints: {
       Trajectory t(p0, sim.time());
-      const std::size_t n = std::min(config.waypoints.size(), kMaxWaypoints);
+      const std::size_t n = std::min(config.task.waypoints.size(), kMaxWaypoints);
       for (std::size_t k = 0; k < n; ++k) {
-        const Waypoint& w = config.waypoints[k];
+        const Waypoint& w = config.task.waypoints[k];
         inhand::Pose<double> target;
         target.rotation = inhand::expSO3<double>(plan.reference * w.rotation) * p0.rotation;
         target.translation = p0.translation + plan.reference * w.translation;
         t.moveTo(target, w.duration);
       }
-      t.holdFor(config.pause);
+      t.holdFor(config.task.pause);
       if (!result.dropped) run_phase("waypoints", t, Measure::kHold, 2);
       break;
     }
@@ -398,7 +398,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   result.real_time_factor = loop.simulatedSeconds() / loop.wallSeconds();
   result.visualizer = sim.visualizerStatus();
   result.visualizer_frames = sim.visualizerFrames();
-  result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.period));
+  result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.controller.period));
   result.ok = !result.dropped;
   if (result.dropped) result.message = "object dropped";
   return result;
@@ -409,30 +409,30 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o.precision(6);
   o << "{\n  \"object\": \"" << toString(config.sim.object.shape) << "\",\n";
   o << "  \"mass\": " << config.sim.object.mass << ",\n";
-  o << "  \"task\": \"" << toString(config.task) << "\",\n";
-  o << "  \"noise\": {\"position_sigma\": " << config.noise.position_sigma << ", \"force_sigma\": "
-    << config.noise.force_sigma << ", \"dropout_probability\": " << config.noise.dropout_probability
-    << ", \"tactile_array\": " << (config.noise.tactile_array ? "true" : "false") << ", \"seed\": " << config.noise.seed
+  o << "  \"task\": \"" << toString(config.task.kind) << "\",\n";
+  o << "  \"noise\": {\"position_sigma\": " << config.sensing.noise.position_sigma << ", \"force_sigma\": "
+    << config.sensing.noise.force_sigma << ", \"dropout_probability\": " << config.sensing.noise.dropout_probability
+    << ", \"tactile_array\": " << (config.sensing.noise.tactile_array ? "true" : "false") << ", \"seed\": " << config.sensing.noise.seed
     << "},\n";
-  o << "  \"gains\": {\"kPp\": " << config.kPp << ", \"kPf\": " << config.kPf << ", \"kIf\": " << config.kIf
+  o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf << ", \"kIf\": " << config.controller.kIf
     << "},\n";
-  o << "  \"planner\": \"" << (config.paper_planner ? "paper" : "general") << "\",\n";
-  o << "  \"balance_weight\": " << config.balance_weight << ",\n";
-  o << "  \"balance_moment\": " << (config.balance_moment ? "true" : "false") << ",\n";
-  o << "  \"squeeze\": {\"grip_force\": " << config.grasp.grip_force
-    << ", \"balance_moment\": " << (config.grasp.balance_moment ? "true" : "false")
-    << ", \"end_share\": " << config.grasp.end_share << "},\n";
-  o << "  \"force_rigid_rejection\": " << config.force_rigid_rejection << ",\n";
-  o << "  \"velocity_feedforward\": " << (config.velocity_feedforward ? "true" : "false") << ",\n";
-  o << "  \"max_speed\": [" << config.motion.max_linear_speed << ", " << config.motion.max_angular_speed << "],\n";
-  o << "  \"coupled\": " << (config.coupled ? "true" : "false") << ",\n";
-  o << "  \"grip_adaptation\": " << (config.grip_adaptation ? "true" : "false") << ",\n";
-  o << "  \"release_grip\": {\"scale\": " << config.releaseScale()
-    << ", \"relax_delay\": " << config.relax_delay << ", \"relax_rate\": " << config.relax_rate
-    << ", \"relax_once\": " << (config.relax_once ? "true" : "false") << "},\n";
-  o << "  \"load_compensation\": {\"enabled\": " << (config.load.enabled ? "true" : "false")
-    << ", \"stiffness\": " << config.load.stiffness << ", \"integral_gain\": " << config.load.integral_gain
-    << ", \"max_force\": " << config.load.max_force << "},\n";
+  o << "  \"planner\": \"" << (config.controller.paper_planner ? "paper" : "general") << "\",\n";
+  o << "  \"balance_weight\": " << config.controller.balance_weight << ",\n";
+  o << "  \"balance_moment\": " << (config.controller.balance_moment ? "true" : "false") << ",\n";
+  o << "  \"squeeze\": {\"grip_force\": " << config.grasp.options.grip_force
+    << ", \"balance_moment\": " << (config.grasp.options.balance_moment ? "true" : "false")
+    << ", \"end_share\": " << config.grasp.options.end_share << "},\n";
+  o << "  \"force_rigid_rejection\": " << config.controller.force_rigid_rejection << ",\n";
+  o << "  \"velocity_feedforward\": " << (config.controller.velocity_feedforward ? "true" : "false") << ",\n";
+  o << "  \"max_speed\": [" << config.controller.motion.max_linear_speed << ", " << config.controller.motion.max_angular_speed << "],\n";
+  o << "  \"coupled\": " << (config.hand.coupled ? "true" : "false") << ",\n";
+  o << "  \"grip_adaptation\": " << (config.controller.grip_adaptation ? "true" : "false") << ",\n";
+  o << "  \"release_grip\": {\"scale\": " << config.controller.releaseScale()
+    << ", \"relax_delay\": " << config.controller.relax_delay << ", \"relax_rate\": " << config.controller.relax_rate
+    << ", \"relax_once\": " << (config.controller.relax_once ? "true" : "false") << "},\n";
+  o << "  \"load_compensation\": {\"enabled\": " << (config.controller.load.enabled ? "true" : "false")
+    << ", \"stiffness\": " << config.controller.load.stiffness << ", \"integral_gain\": " << config.controller.load.integral_gain
+    << ", \"max_force\": " << config.controller.load.max_force << "},\n";
   o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
   o << "  \"contact\": {\"soft_finger\": " << config.sim.contact.soft_finger
     << ", \"transition_velocity\": " << config.sim.contact.transition_velocity << "},\n";
@@ -458,12 +458,12 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "],\n";
   o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
   o << "  \"grasp_on_pose\": {\"mode\": \""
-    << (config.grasp_on_pose == GraspOnPose::kCarry    ? "carry"
-        : config.grasp_on_pose == GraspOnPose::kReplan ? "replan"
+    << (config.grasp.on_pose == GraspOnPose::kCarry    ? "carry"
+        : config.grasp.on_pose == GraspOnPose::kReplan ? "replan"
                                                        : "off")
     << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried
     << "},\n";
-  o << "  \"task_aware_grasp\": {\"on\": " << (config.task_aware_grasp ? "true" : "false")
+  o << "  \"task_aware_grasp\": {\"on\": " << (config.grasp.task_aware ? "true" : "false")
     << ", \"joint_margin\": " << r.plan.joint_margin << ", \"task_margin\": " << r.plan.task_margin
     << ", \"task_shortfall\": " << r.plan.task_shortfall << "},\n";
   o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance

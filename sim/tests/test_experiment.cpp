@@ -61,12 +61,12 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
 // thumb's THJ5 comes within 0.09 rad of its 1.047 rad limit, its joint-limit
 // weight and then the IK's damping hold it back, and the object tilts (0.016
 // rad) with the forces off (0.086 N RMS). The same grasp on a thumb with more
-// THJ5 range (1.5 rad; ExperimentConfig::joint_limits) meets them.
+// THJ5 range (1.5 rad; ExperimentConfig::hand.joint_limits) meets them.
 TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
-  config.task = inhand_sim::Task::kTranslate;
-  config.joint_limits.push_back({"THJ5", -1.0472, 1.5});
+  config.task.kind = inhand_sim::Task::kTranslate;
+  config.hand.joint_limits.push_back({"THJ5", -1.0472, 1.5});
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
@@ -76,7 +76,7 @@ TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
   EXPECT_LE(r.phases[1].max_angle, 0.01) << "orientation during the translation [rad]";
   EXPECT_LE(forceRms(r.phases[1]), 0.05) << "contact-force RMS [N]";
   // A joint the hand does not have is refused before anything runs.
-  config.joint_limits = {{"THJ9", 0, 1}};
+  config.hand.joint_limits = {{"THJ9", 0, 1}};
   const auto bad = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("THJ9"), std::string::npos) << bad.message;
@@ -111,13 +111,13 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = GetParam().shape;
-  config.task = inhand_sim::Task::kTranslate;
+  config.task.kind = inhand_sim::Task::kTranslate;
   if (GetParam().sensing == 1) {
     const auto paper = inhand_sim::NoiseParams::paper();
-    config.noise.position_sigma = paper.position_sigma;
-    config.noise.force_sigma = paper.force_sigma;
+    config.sensing.noise.position_sigma = paper.position_sigma;
+    config.sensing.noise.force_sigma = paper.force_sigma;
   }
-  config.noise.tactile_array = GetParam().sensing == 2;
+  config.sensing.noise.tactile_array = GetParam().sensing == 2;
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
@@ -163,7 +163,7 @@ TEST_P(RotateTargets, MeetsTheIssueTargets) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = GetParam();
-  config.task = inhand_sim::Task::kRotate;
+  config.task.kind = inhand_sim::Task::kRotate;
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
@@ -183,37 +183,37 @@ INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
 // clip by default; --paper-law restores the paper's, and later options win.
 TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) {
   inhand_sim::ExperimentConfig config;
-  EXPECT_TRUE(config.velocity_feedforward);
-  EXPECT_EQ(config.kPp, 0.1);
-  EXPECT_EQ(config.motion.max_linear_speed, 0.05);
-  EXPECT_EQ(config.motion.max_angular_speed, 3.0);
-  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law"}, &config).ok);
-  EXPECT_FALSE(config.velocity_feedforward);
-  EXPECT_EQ(config.kPp, 0.3);
-  EXPECT_EQ(config.motion.max_angular_speed, inhand::FingerMotionOptions<double>{}.max_angular_speed);
+  EXPECT_TRUE(config.controller.velocity_feedforward);
+  EXPECT_EQ(config.controller.kPp, 0.1);
+  EXPECT_EQ(config.controller.motion.max_linear_speed, 0.05);
+  EXPECT_EQ(config.controller.motion.max_angular_speed, 3.0);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law"}, config).ok);
+  EXPECT_FALSE(config.controller.velocity_feedforward);
+  EXPECT_EQ(config.controller.kPp, 0.3);
+  EXPECT_EQ(config.controller.motion.max_angular_speed, inhand::FingerMotionOptions<double>{}.max_angular_speed);
   inhand_sim::ExperimentConfig later;
-  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law", "--kpp", "0.2", "--feedforward"}, &later).ok);
-  EXPECT_TRUE(later.velocity_feedforward);
-  EXPECT_EQ(later.kPp, 0.2);
-  EXPECT_EQ(later.motion.max_angular_speed, 1.0);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law", "--kpp", "0.2", "--feedforward"}, later).ok);
+  EXPECT_TRUE(later.controller.velocity_feedforward);
+  EXPECT_EQ(later.controller.kPp, 0.2);
+  EXPECT_EQ(later.controller.motion.max_angular_speed, 1.0);
 }
 
 // --release-grip S[,DELAY,RATE]: off by default; S alone keeps the delay and
 // rate; nonsense is refused.
 TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
   inhand_sim::ExperimentConfig config;
-  EXPECT_EQ(config.release_scale, 1.0);
-  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "2"}, &config).ok);
-  EXPECT_EQ(config.release_scale, 2.0);
-  EXPECT_EQ(config.relax_delay, inhand_sim::ExperimentConfig{}.relax_delay);
-  EXPECT_EQ(config.relax_rate, inhand_sim::ExperimentConfig{}.relax_rate);
-  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "1.5,0.5,0.25"}, &config).ok);
-  EXPECT_EQ(config.release_scale, 1.5);
-  EXPECT_EQ(config.relax_delay, 0.5);
-  EXPECT_EQ(config.relax_rate, 0.25);
+  EXPECT_EQ(config.controller.release_scale, 1.0);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "2"}, config).ok);
+  EXPECT_EQ(config.controller.release_scale, 2.0);
+  EXPECT_EQ(config.controller.relax_delay, inhand_sim::ExperimentConfig{}.controller.relax_delay);
+  EXPECT_EQ(config.controller.relax_rate, inhand_sim::ExperimentConfig{}.controller.relax_rate);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "1.5,0.5,0.25"}, config).ok);
+  EXPECT_EQ(config.controller.release_scale, 1.5);
+  EXPECT_EQ(config.controller.relax_delay, 0.5);
+  EXPECT_EQ(config.controller.relax_rate, 0.25);
   for (const char* bad : {"0.5", "2,1", "2,-1,0.25", "2,1,0", "nan", "2,1,inf"}) {
     inhand_sim::ExperimentConfig c;
-    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--release-grip", bad}, &c).ok) << bad;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--release-grip", bad}, c).ok) << bad;
   }
 }
 
@@ -223,16 +223,16 @@ TEST(ExperimentArgs, SoftFingerAndSlipVelocitySetTheContactModel) {
   inhand_sim::ExperimentConfig config;
   EXPECT_EQ(config.sim.contact.soft_finger, 0.0);
   EXPECT_EQ(config.sim.contact.transition_velocity, 1e-3);
-  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--soft-finger", "1", "--slip-velocity", "1e-4"}, &config).ok);
+  ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--soft-finger", "1", "--slip-velocity", "1e-4"}, config).ok);
   EXPECT_EQ(config.sim.contact.soft_finger, 1.0);
   EXPECT_EQ(config.sim.contact.transition_velocity, 1e-4);
   for (const char* bad : {"-1", "11", "nan", "x"}) {
     inhand_sim::ExperimentConfig c;
-    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--soft-finger", bad}, &c).ok) << bad;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--soft-finger", bad}, c).ok) << bad;
   }
   for (const char* bad : {"0", "1e-7", "0.2", "inf"}) {
     inhand_sim::ExperimentConfig c;
-    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--slip-velocity", bad}, &c).ok) << bad;
+    EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--slip-velocity", bad}, c).ok) << bad;
   }
 }
 
@@ -256,11 +256,11 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
     // added or not: the experiments' defaults also lower kPp (docs/reliability.md).
     args.push_back("--paper-law");
     if (on) args.push_back("--feedforward");
-    const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+    const auto parsed = inhand_sim::parseExperimentArgs(args, config);
     ASSERT_TRUE(parsed.ok) << parsed.error;
-    EXPECT_EQ(config.velocity_feedforward, bool(on));
-    EXPECT_EQ(config.kPp, 0.3);
-    EXPECT_EQ(config.motion.max_angular_speed, 1.0);
+    EXPECT_EQ(config.controller.velocity_feedforward, bool(on));
+    EXPECT_EQ(config.controller.kPp, 0.3);
+    EXPECT_EQ(config.controller.motion.max_angular_speed, 1.0);
     const auto r = inhand_sim::runExperiment(model, config);
     ASSERT_TRUE(r.ok) << r.message;
     ASSERT_EQ(r.phases.size(), 2u);
@@ -294,7 +294,7 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
     inhand_sim::ExperimentConfig config;
     std::vector<std::string> args = trial;
     if (on) args.insert(args.end(), {"--release-grip", "2,1,0.25"});
-    const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+    const auto parsed = inhand_sim::parseExperimentArgs(args, config);
     ASSERT_TRUE(parsed.ok) << parsed.error;
     r[on] = inhand_sim::runExperiment(model, config);
     EXPECT_EQ(r[on].bad_outputs, 0);
@@ -319,7 +319,7 @@ TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
       "--object", "box", "--box", "0.0499518,0.0329825,0.173783", "--mass", "0.187615", "--friction",
       "1.08727,0.869815", "--offset", "0.00214474,0.00499953,-0.000418615,0.0273342,-0.0617713,-0.0910996",
       "--task", "hold", "--duration", "0.3", "--noise", "0.005,0.3", "--seed", "1000147"};
-  const auto parsed = inhand_sim::parseExperimentArgs(args, &config);
+  const auto parsed = inhand_sim::parseExperimentArgs(args, config);
   ASSERT_TRUE(parsed.ok) << parsed.error;
   const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);
   EXPECT_NEAR(r.palm_shift, 0.0067 + inhand_sim::kPalmGap, 0.0005) << "moved out of the palm by its overlap";
@@ -349,8 +349,8 @@ TEST_P(CoupledHandTargets, MeetsTheUncoupledTargets) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = GetParam().shape;
-  config.task = GetParam().task;
-  config.coupled = true;
+  config.task.kind = GetParam().task;
+  config.hand.coupled = true;
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_TRUE(r.plan.coupled);
@@ -389,13 +389,13 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
-  config.task = inhand_sim::Task::kTranslate;
+  config.task.kind = inhand_sim::Task::kTranslate;
   config.faults.stale_start = 0.5;
   config.faults.stale_cycles = 30;
   config.faults.mass_change_time = 1.0;
   config.faults.added_mass = 0.03;
-  config.noise.dropout_probability = 0.002;
-  config.noise.dropout_cycles = 5;
+  config.sensing.noise.dropout_probability = 0.002;
+  config.sensing.noise.dropout_cycles = 5;
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.stale_cycles_injected, 30);
@@ -424,23 +424,23 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   config.sim.object.mass = 0.0717467;
   config.sim.contact.static_friction = 0.972251;
   config.sim.contact.dynamic_friction = 0.7778;
-  config.object_offset.translation = Eigen::Vector3d(-0.00370271, 0.00124103, -0.00437923);
-  config.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0387399, -0.0895466, 0.0519132));
-  config.task = inhand_sim::Task::kHold;
-  config.hold_time = 0.5;
-  config.kIf = 0.2;
-  config.grasp.balance_moment = false;
+  config.grasp.object_offset.translation = Eigen::Vector3d(-0.00370271, 0.00124103, -0.00437923);
+  config.grasp.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0387399, -0.0895466, 0.0519132));
+  config.task.kind = inhand_sim::Task::kHold;
+  config.task.hold_time = 0.5;
+  config.controller.kIf = 0.2;
+  config.grasp.options.balance_moment = false;
   const auto offset = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(offset.pose_plan.ok);
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
-  config.grasp.balance_moment = true;
+  config.grasp.options.balance_moment = true;
   const auto balanced = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(balanced.dropped);
   EXPECT_LT(balanced.phases.back().max_position, 2e-3);
-  config.kIf = inhand_sim::ExperimentConfig().kIf;
+  config.controller.kIf = inhand_sim::ExperimentConfig().controller.kIf;
 
-  config.grasp_on_pose = inhand_sim::GraspOnPose::kCarry;
+  config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
   const auto moved = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(moved.pose_plan.ok) << moved.pose_plan.message;
   EXPECT_EQ(moved.pose_plan.carried, 1.0);
@@ -453,7 +453,7 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
 
   // Re-planned for the object where it is: a grasp with more joint margin,
   // the imbalance still halved, and held.
-  config.grasp_on_pose = inhand_sim::GraspOnPose::kReplan;
+  config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
   const auto replanned = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(replanned.pose_plan.ok) << replanned.pose_plan.message;
   EXPECT_LT(replanned.grasp.imbalance, 0.5 * offset.grasp.imbalance);

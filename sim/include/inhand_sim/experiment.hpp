@@ -65,66 +65,89 @@ struct FaultParams {
   }
 };
 
-/// ExperimentConfig::grasp_on_pose.
+/// ExperimentConfig::grasp.on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
-/// A joint's limits changed for a run (ExperimentConfig::joint_limits).
+/// A joint's limits changed for a run (ExperimentConfig::hand.joint_limits).
 struct JointLimitOverride {
   std::string joint;  ///< Joint name, e.g. "THJ5".
   double lower = 0;   ///< [rad].
   double upper = 0;   ///< [rad], > lower.
 };
 
-/// Everything one run needs. Defaults: the paper's cylinder, translate then rotate.
-struct ExperimentConfig {
-  SimConfig sim;                 ///< Object, contact, servos (gravity is set along -z_r).
-  NoiseParams noise;             ///< Sensor imperfections (default exact).
-  GraspOptions grasp;            ///< Phase 0.
-  Task task = Task::kTranslateAndRotate;
-  double translation = 0.005;    ///< Translation amplitude along y_r [m].
-  double rotation = -0.2;        ///< Rotation angle about x_r [rad].
-  double move_time = 1.0;        ///< Each move of the trajectory [s].
-  double pause = 0.5;            ///< Pause after each move [s].
-  double stabilise_time = 1.0;   ///< Phase 1 [s].
-  double hold_time = 2.0;        ///< Phase 2 of the hold task [s].
-  std::vector<Waypoint> waypoints;  ///< For Task::kWaypoints (the first kMaxWaypoints of them).
+/// The phase-2 task and the timing of phases 1 and 2 (ExperimentConfig::task).
+struct TaskOptions {
+  Task kind = Task::kTranslateAndRotate;  ///< What phase 2 does.
+  double translation = 0.005;             ///< Translation amplitude along y_r [m].
+  double rotation = -0.2;                 ///< Rotation angle about x_r [rad].
+  double move_time = 1.0;                 ///< Each move of the trajectory [s].
+  double pause = 0.5;                     ///< Pause after each move [s].
+  double stabilise_time = 1.0;            ///< Phase 1 [s].
+  double hold_time = 2.0;                 ///< Phase 2 of the hold task [s].
+  std::vector<Waypoint> waypoints;        ///< For Task::kWaypoints (the first kMaxWaypoints of them).
+};
+
+/// The hand as simulated, planned for and controlled (ExperimentConfig::hand).
+struct HandOptions {
+  /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
+  /// the rigid split J1 = J2), grasp planned and IK solved in actuated
+  /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
+  bool coupled = false;
   /// Joint limits to change in the hand model for this run (planner,
-  /// simulation and controller alike): what-if runs, e.g. the Shadow thumb's
-  /// THJ5 with more range (docs/results.md). Empty: the model as given.
+  /// simulation and controller alike), e.g. the Shadow thumb's THJ5 with more
+  /// range. Empty: the model as given.
   std::vector<JointLimitOverride> joint_limits;
-  // Controller.
-  /// Composite controller gains (docs/results.md). kIf 0, not the library's
-  /// 0.2: the IK integrates the force loop's velocity into the servo target, so
-  /// kPf alone already integrates the force error; the integral on top kept
-  /// pushing after the release and dropped objects (docs/notes/reliability_history.md).
-  /// kPp 0.1 with the velocity feed-forward below; the paper's law without it
-  /// needs the larger 0.3 to keep up (usePaperLaw(), docs/notes/reliability_history.md).
+};
+
+/// What the controller is told of the hand and the object (ExperimentConfig::sensing).
+struct SensingOptions {
+  NoiseParams noise;  ///< Contact sensing: noise, dropouts, tactile array (default exact).
+};
+
+/// Phase 0: the grasp routine and where the object is when it closes
+/// (ExperimentConfig::grasp).
+struct ExperimentGraspOptions {
+  GraspOptions options;  ///< Closing and squeeze (runGrasp()).
+  /// A grasp for the object's measured pose, made before the fingers close:
+  /// kOff, the plan as it is; kCarry, the plan carried with the object
+  /// (moveGraspPlan()); kReplan, a new plan for the object where it is
+  /// (replanGrasp()). Where that fails the planned postures are used.
+  GraspOnPose on_pose = GraspOnPose::kOff;
+  /// Plan the grasp with room for the task (GraspPlanOptions::task, from
+  /// taskDisplacements()): the postures with the fingertips carried to the
+  /// task's extremes count in the planner's joint margin.
+  bool task_aware = false;
+  /// Offset of the object from the planned grasp pose while it is grasped
+  /// (reference frame, about the object's centre): a grasp that is not where planned.
+  inhand::Pose<double> object_offset;
+};
+
+/// The controller's settings for the run (ExperimentConfig::controller).
+struct ExperimentControllerOptions {
+  /// Composite controller gains (inhand::CompositeGains). kIf 0: the IK
+  /// integrates the force loop's velocity into the servo target, so kPf alone
+  /// integrates the force error. kPp 0.1 with the velocity feed-forward
+  /// below; the paper's law without it uses 0.3 (usePaperLaw()).
   double kPp = 0.1, kPf = 0.02, kIf = 0.0;
-  bool paper_planner = false;    ///< The paper's opposing planner instead of the general one.
-  /// General planner: inhand::ForcePlannerOptions::balance_weight. 100, not
-  /// the library's 1e4: exact balance of measured (quantised, noisy) normals
-  /// turns their errors into large force swings (docs/results.md).
+  bool paper_planner = false;  ///< The paper's opposing planner instead of the general one.
+  /// General planner: inhand::ForcePlannerOptions::balance_weight. 100: exact
+  /// balance of measured (quantised, noisy) normals turns their errors into
+  /// large force swings.
   double balance_weight = 100;
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
   bool balance_moment = false;
   /// inhand::ControllerConfig::force_rigid_rejection: share of the force
-  /// loop's rigid object motion removed (0: the paper).
+  /// loop's rigid object motion removed.
   double force_rigid_rejection = 0;
-  /// A grasp for the object's measured pose, made before the fingers close
-  /// (a pose-aware grasp: an offset object is then not touched where chance
-  /// puts the fingers): kOff, the plan as it is; kCarry, the plan carried with
-  /// the object (moveGraspPlan()); kReplan, a new plan for the object where it
-  /// is (replanGrasp()). Where that fails the planned postures are used.
-  GraspOnPose grasp_on_pose = GraspOnPose::kOff;
-  /// Plan the grasp with room for the task (GraspPlanOptions::task, from
-  /// taskDisplacements()): the postures with the fingertips carried to the
-  /// task's extremes count in the planner's joint margin.
-  bool task_aware_grasp = false;
-  /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
-  /// the rigid split J1 = J2), grasp planned and IK solved in actuated
-  /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
-  bool coupled = false;
+  /// inhand::ControllerConfig::velocity_feedforward: the plan's own motion
+  /// moves the contacts at gain 1, kPp acts on the error alone (false: kPp of
+  /// the step to the plan at t + dt).
+  bool velocity_feedforward = true;
+  /// Speed limits of the object correction (inhand::FingerMotionOptions):
+  /// 0.05 m/s and 3 rad/s of pose error per cycle.
+  inhand::FingerMotionOptions<double> motion{0.05, 3.0};
+  double period = 1e-3;  ///< Control period [s].
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
   /// desired forces while a contact slips or the object is more than 2 mm off its target.
   bool grip_adaptation = false;
@@ -138,40 +161,39 @@ struct ExperimentConfig {
   double release_scale = 1;
   /// release_scale as used: 1 (off) unless it is above 1.
   double releaseScale() const { return release_scale > 1 ? release_scale : 1.0; }
-  double relax_delay = 1, relax_rate = 0.25;
+  double relax_delay = 1;    ///< See release_scale [s].
+  double relax_rate = 0.25;  ///< See release_scale [1/s].
   /// inhand::GripAdaptationOptions::relax_once (false: --relax-repeat).
   bool relax_once = true;
   /// Load compensation (inhand::LoadCompensationOptions; off by default): the
   /// planner's resultant from a PI law on the object's position error.
   inhand::LoadCompensationOptions<double> load;
   /// Start the controller from the measured joint angles instead of the
-  /// squeeze's servo targets (HierarchicalController::setStartCommand): the
-  /// behaviour before that call existed, which drops the grip's preload at
-  /// the hand-over (kept for comparison, docs/results.md).
+  /// squeeze's servo targets (HierarchicalController::setStartCommand), which
+  /// drops the grip's preload at the hand-over.
   bool cold_start = false;
-  double period = 1e-3;          ///< Control period [s].
-  /// inhand::ControllerConfig::velocity_feedforward: the plan's own motion
-  /// moves the contacts at gain 1, kPp acts on the error alone (false: the
-  /// paper's law, which asks for kPp of the step to the plan at t + dt).
-  bool velocity_feedforward = true;
-  /// Speed limits of the object correction (inhand::FingerMotionOptions):
-  /// 0.05 m/s, as the library, and 3 rad/s, not the library's 1 rad/s, of
-  /// pose error per cycle (docs/notes/reliability_history.md, feed-forward section).
-  inhand::FingerMotionOptions<double> motion{0.05, 3.0};
-  /// Offset of the object from the planned grasp pose while it is grasped
-  /// (reference frame, about the object's centre): a grasp that is not where planned.
-  inhand::Pose<double> object_offset;
-  FaultParams faults;            ///< Faults injected in phase 2.
-  std::string csv_path;          ///< Per-cycle CSV log (empty: none).
+};
+
+/// Everything one run needs, by group. Defaults: the paper's cylinder,
+/// translate then rotate.
+struct ExperimentConfig {
+  SimConfig sim;                           ///< The rig: object, contact, servos (gravity is set along -z_r).
+  HandOptions hand;                        ///< Couplings and joint limits of the hand.
+  SensingOptions sensing;                  ///< Sensor imperfections.
+  ExperimentGraspOptions grasp;            ///< Phase 0.
+  TaskOptions task;                        ///< Phases 1 and 2.
+  ExperimentControllerOptions controller;  ///< The inhand controller.
+  FaultParams faults;                      ///< Faults injected in phase 2.
+  std::string csv_path;                    ///< Per-cycle CSV log (empty: none).
 };
 
 /// The paper's position law as published: kPp 0.3 of the step to the plan at
 /// t + dt, no velocity feed-forward, the library's 1 rad/s clip (the
 /// experiments' defaults before the feed-forward; docs/reliability.md).
-inline void usePaperLaw(ExperimentConfig* config) {
-  config->kPp = 0.3;
-  config->velocity_feedforward = false;
-  config->motion = inhand::FingerMotionOptions<double>{};
+inline void usePaperLaw(ExperimentConfig& config) {
+  config.controller.kPp = 0.3;
+  config.controller.velocity_feedforward = false;
+  config.controller.motion = inhand::FingerMotionOptions<double>{};
 }
 
 /// Tracking during one phase (or task segment).
@@ -194,7 +216,7 @@ struct ExperimentResult {
   bool ok = false;                 ///< Grasped and never dropped.
   std::string message;             ///< What went wrong.
   GraspPlan plan;
-  /// ExperimentConfig::grasp_on_pose: the plan made for the object's pose and
+  /// ExperimentConfig::grasp.on_pose: the plan made for the object's pose and
   /// used for the grasp (ok = false: off, or not possible, `message` says why;
   /// `carried` for kCarry).
   GraspPlan pose_plan;
