@@ -60,7 +60,7 @@ void usage(std::FILE* out) {
       "                      the campaigns before the rated setup)\n"
       "                    the options below come later on each trial's command line and win\n"
       "  --grip-adapt      every trial with paper_experiment --grip-adapt (grip adaptation)\n"
-      "  --cold-start      every trial with paper_experiment --cold-start (the hand-over before the fix)\n"
+      "  --cold-start      every trial with paper_experiment --cold-start (the controller starts from the measured angles)\n"
       "  --grip F          every trial with paper_experiment --grip F (desired force per finger [N];\n"
       "                    default: the setup's)\n"
       "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"

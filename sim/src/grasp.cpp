@@ -158,14 +158,12 @@ double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector
 }
 
 /// GraspPlan::q_through of @p plan: the joint-space line pre-grasp -> contact
-/// continued as far again (what closing did before) for each finger that stays
-/// inside its limits there; a finger whose line leaves them (the thin
-/// cylinder's thumb ran into THJ5's and THJ1's stops 3 mm short of the object)
-/// instead gets the posture, by the IK from q_contact, with its fingertip
-/// `approach` past the contact along the normal (as near as the limits allow:
-/// solveHandIk clamps). An IK posture for every finger was worse:
-/// its redundancy drifted from the closing synergy (RF straightened to the
-/// stops of J1 and J2 on a box) and campaign 1 lost 10 trials to gain 6.
+/// continued as far again for each finger that stays inside its limits there;
+/// a finger whose line leaves them instead gets the posture, by the IK from
+/// q_contact, with its fingertip `approach` past the contact along the normal
+/// (as near as the limits allow: solveHandIk clamps). The other fingers keep
+/// the line, and with it the closing synergy that an IK posture's redundancy
+/// would drift from.
 Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
   Eigen::VectorXd q = plan.q_contact + (plan.q_contact - plan.q_pregrasp);
@@ -503,9 +501,9 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     return best;
   }
   // Coarse grid, then a finer one around the best. The feasible postures of a
-  // thin object lie in a narrow band of the gap and the angle (the campaign's
-  // cylinders of radius 11.2 and 12.6 mm fell between the coarse steps): if
-  // the coarse grid finds none, the same box with half the steps.
+  // thin object lie in a narrow band of the gap and the angle (cylinders of
+  // radius 11-13 mm can fall between the coarse steps): if the coarse grid
+  // finds none, the same box with half the steps.
   const auto grid = [&](double h) {
     for (double spread : {1.0, 0.6})
       for (double thumb_dx : {0.0, 0.005, 0.01})

@@ -225,8 +225,7 @@ struct ExperimentResult {
   /// drawn offset put within kPalmGap of its face or into it [m] (0: as drawn).
   double palm_shift = 0;
   /// Fastest the object's centre moved in the kReleaseWindow after the release
-  /// [m/s]: a few cm/s while the fingers take its weight over (campaign 1:
-  /// median 0.03, largest 0.12), a kick when far more.
+  /// [m/s]: a few cm/s while the fingers take its weight over, far more for a kick.
   double release_speed = 0;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
   bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.
