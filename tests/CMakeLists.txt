@@ -19,6 +19,7 @@ function(inhand_add_test name)
 endfunction()
 
 inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
+inhand_add_test(test_math math/test_ldlt.cpp math/test_eigen3x3.cpp math/test_svd.cpp math/test_box_qp.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp kinematics/test_actuation.cpp)
 inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
 inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp)

@@ -19,6 +19,7 @@
 #include "inhand/ik/hand_ik.hpp"
 #include "inhand/kinematics/contact_jacobian.hpp"
 #include "inhand/kinematics/forward_kinematics.hpp"
+#include "inhand/math/ldlt.hpp"
 
 namespace inhand {
 
@@ -765,7 +766,7 @@ class HierarchicalController {
     for (int i = 0; i < 6; ++i) a(i, i) += Scalar(1e-9) * Scalar(n);
     Eigen::Matrix<Scalar, 6, 1> twist;
     Scalar det;
-    if (!detail::ldltSolve<Scalar, 6>(a, b, twist, det) || !allFinite(twist)) return;
+    if (!ldltSolve<Scalar, 6>(a, b, twist, det) || !allFinite(twist)) return;
     const Vector3<Scalar> v = twist.template head<3>(), w = twist.template tail<3>();  // w scaled by length
     for (std::size_t f = 0; f < nf; ++f) {
       FingerOutput<Scalar>& fo = out.finger[f];

@@ -15,11 +15,12 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
-
 #include "inhand/core/scalar.hpp"
 #include "inhand/core/status.hpp"
 #include "inhand/core/types.hpp"
+#include "inhand/math/eigen3x3.hpp"
+#include "inhand/math/ldlt.hpp"
+#include "inhand/math/svd.hpp"
 
 namespace inhand {
 
@@ -102,179 +103,8 @@ Scalar jointLimitGradient(const Scalar& q, const Scalar& lo, const Scalar& hi, c
   return g < cap ? g : cap;
 }
 
-/// Sum of the principal 2x2 minors of a symmetric 3x3 matrix: the coefficient
-/// c1 of its characteristic polynomial (the sum of the eigenvalue pair products).
-template <typename Scalar>
-Scalar principalMinorSum3(const Matrix3<Scalar>& a) {
-  return a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) + a(1, 1) * a(2, 2) -
-         a(1, 2) * a(1, 2);
-}
-
-/// Eigenvalues (ascending) of a symmetric positive semi-definite 3x3 matrix
-/// without trigonometry: Newton's method on the characteristic polynomial
-/// p(x) = x^3 - c2 x^2 + c1 x - c0 from x = 0, which lies left of every root and
-/// so climbs monotonically to the smallest one (quadratically once it is
-/// separated from the others), then the other two from the deflated quadratic.
-/// Returns false when the answer would not be accurate — a spectrum of rank
-/// two or less to rounding, or nearly equal eigenvalues (Newton slow) — and the
-/// caller then uses Eigen's closed form. Accuracy otherwise: ~1e-14 of the
-/// largest eigenvalue in double (measured on Shadow fingertip Jacobians).
-template <typename Scalar>
-bool psdEigenvalues3(const Matrix3<Scalar>& a, Vector3<Scalar>& ev) {
-  using std::sqrt;
-  const Scalar c2 = a(0, 0) + a(1, 1) + a(2, 2);
-  const Scalar m12 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
-  const Scalar c1 = principalMinorSum3(a);
-  const Scalar c0 = a(0, 0) * m12 - a(0, 1) * (a(0, 1) * a(2, 2) - a(0, 2) * a(1, 2)) +
-                    a(0, 2) * (a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1));
-  if (!(c2 > Scalar(0))) {  // the zero matrix (or not PSD)
-    ev.setZero();
-    return c2 == Scalar(0);
-  }
-  // Near rank 2 or lower the coefficients are dominated by rounding (c1 and c0
-  // carry absolute errors ~eps c2^2 and ~eps c2^3): leave those to the closed form.
-  const Scalar eps = Eigen::NumTraits<Scalar>::epsilon();
-  if (!(c1 > Scalar(1000) * eps * c2 * c2) || !(c0 > Scalar(1000) * eps * c2 * c2 * c2)) return false;
-  const Scalar tol = Scalar(4) * eps * c2, bound = c2 / Scalar(3);  // the smallest root is <= c2 / 3
-  Scalar x = Scalar(0);
-  bool converged = false;
-  for (int it = 0; it < 16 && !converged; ++it) {
-    const Scalar p = ((x - c2) * x + c1) * x - c0;
-    const Scalar dp = (Scalar(3) * x - Scalar(2) * c2) * x + c1;
-    if (!(p < Scalar(0))) {  // at the root to rounding
-      converged = true;
-      break;
-    }
-    if (!(dp > Scalar(0))) return false;
-    const Scalar dx = -p / dp;
-    x += dx;
-    if (!(x <= bound)) return false;
-    converged = dx <= tol;
-  }
-  if (!converged) return false;
-  const Scalar s = c2 - x;      // sum of the other two
-  const Scalar q = c1 - x * s;  // their product
-  const Scalar disc = s * s - Scalar(4) * q;
-  const Scalar hi = (s + (disc > Scalar(0) ? Scalar(sqrt(disc)) : Scalar(0))) / Scalar(2);
-  const Scalar mid = hi > Scalar(0) && q > Scalar(0) ? Scalar(q / hi) : Scalar(0);
-  ev = Vector3<Scalar>(x, mid < x ? x : mid, hi);
-  return true;
-}
-
-/// Singular values (descending, padded with zeros) of B from the eigenvalues
-/// of A = B B^T (closed form for 2x2, psdEigenvalues3() for 3x3).
-template <typename Scalar, int Rows>
-Eigen::Matrix<Scalar, Rows, 1> singularValuesFromGram(const Eigen::Matrix<Scalar, Rows, Rows>& a) {
-  using std::sqrt;
-  Eigen::Matrix<Scalar, Rows, 1> e;
-  bool done = false;
-  if constexpr (Rows == 3) done = psdEigenvalues3<Scalar>(a, e);
-  if (!done) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Scalar, Rows, Rows>> eig;
-    if constexpr (Rows == 2 || Rows == 3) {
-      eig.computeDirect(a, Eigen::EigenvaluesOnly);
-    } else {
-      eig.compute(a, Eigen::EigenvaluesOnly);
-    }
-    e = eig.eigenvalues();
-  }
-  Eigen::Matrix<Scalar, Rows, 1> s;
-  for (int i = 0; i < Rows; ++i) {  // eigenvalues ascending -> singular values descending
-    const Scalar v = e[Rows - 1 - i];
-    s[i] = v > Scalar(0) ? Scalar(sqrt(v)) : Scalar(0);
-  }
-  return s;
-}
-
-/// Solves m x = b for a small symmetric positive definite @p m by an unpivoted
-/// LDL^T factorisation (no square roots; the loops unroll for fixed sizes).
-/// Returns false, leaving @p x alone, when a pivot is not positive; @p det is
-/// the product of the pivots, det(m).
-template <typename Scalar, int N>
-bool ldltSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& b,
-               Eigen::Matrix<Scalar, N, 1>& x, Scalar& det) {
-  Eigen::Matrix<Scalar, N, N> l;  // strictly lower part used
-  Eigen::Matrix<Scalar, N, 1> d, inv_d;
-  det = Scalar(1);
-  for (int j = 0; j < N; ++j) {
-    Scalar dj = m(j, j);
-    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d[k];
-    if (!(dj > Scalar(0))) return false;
-    d[j] = dj;
-    inv_d[j] = Scalar(1) / dj;
-    det *= dj;
-    for (int i = j + 1; i < N; ++i) {
-      Scalar v = m(i, j);
-      for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k) * d[k];
-      l(i, j) = v * inv_d[j];
-    }
-  }
-  Eigen::Matrix<Scalar, N, 1> y;
-  for (int i = 0; i < N; ++i) {  // L y = b
-    Scalar v = b[i];
-    for (int k = 0; k < i; ++k) v -= l(i, k) * y[k];
-    y[i] = v;
-  }
-  for (int i = N - 1; i >= 0; --i) {  // D L^T x = y
-    Scalar v = y[i] * inv_d[i];
-    for (int k = i + 1; k < N; ++k) v -= l(k, i) * x[k];
-    x[i] = v;
-  }
-  return true;
-}
-
 // The SVD path lives in its own function, so that the Cholesky path, the
-// common one, does not pay for it. It is a one-sided (Hestenes) Jacobi SVD of
-// the small block rather than Eigen's JacobiSVD: a JacobiSVD of a non-square
-// matrix compiles two QR preconditioners, most of the compile time of a
-// controller, and a two-sided SVD of a padded square is slower at run time.
-
-/// One-sided Jacobi SVD of B (Rows x n), in place: plane rotations J of the
-/// rows of @p m (B on entry) make them orthogonal, so that on return
-/// m = J^T B with row i = sigma_i w_i^T, and @p u = J holds the left singular
-/// vectors as columns (B = u diag(sigma) W^T). @p sigma: the row norms, in
-/// row order (not sorted). Sweeps until every pair is orthogonal to machine
-/// precision, at most 30 (converges in a handful for any input).
-template <typename Scalar, int Rows, int MaxCols>
-void hestenesSvd(BoundedColsMatrix<Scalar, Rows, MaxCols>& m, Eigen::Matrix<Scalar, Rows, Rows>& u,
-                 Eigen::Matrix<Scalar, Rows, 1>& sigma) {
-  using std::abs;
-  using std::sqrt;
-  const Scalar eps = Eigen::NumTraits<Scalar>::epsilon();
-  u.setIdentity();
-  for (int sweep = 0; sweep < 30; ++sweep) {
-    bool rotated = false;
-    for (int p = 0; p < Rows - 1; ++p) {
-      for (int q = p + 1; q < Rows; ++q) {
-        const Scalar alpha = m.row(p).squaredNorm();
-        const Scalar beta = m.row(q).squaredNorm();
-        const Scalar gamma = m.row(p).dot(m.row(q));
-        if (!(abs(gamma) > eps * sqrt(alpha) * sqrt(beta))) continue;  // orthogonal (or not finite)
-        // The rotation that zeroes the pair's inner product (the smaller angle).
-        const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
-        const Scalar az = abs(zeta);
-        const Scalar root = az > Scalar(1) ? Scalar(az * sqrt(Scalar(1) + Scalar(1) / (az * az)))
-                                           : Scalar(sqrt(Scalar(1) + az * az));
-        const Scalar t = (zeta < Scalar(0) ? Scalar(-1) : Scalar(1)) / (az + root);
-        const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t);
-        const Scalar s = c * t;
-        for (Eigen::Index j = 0; j < m.cols(); ++j) {
-          const Scalar mp = m(p, j), mq = m(q, j);
-          m(p, j) = c * mp - s * mq;
-          m(q, j) = s * mp + c * mq;
-        }
-        for (int i = 0; i < Rows; ++i) {
-          const Scalar up = u(i, p), uq = u(i, q);
-          u(i, p) = c * up - s * uq;
-          u(i, q) = s * up + c * uq;
-        }
-        rotated = true;
-      }
-    }
-    if (!rotated) break;
-  }
-  for (int i = 0; i < Rows; ++i) sigma[i] = m.row(i).norm();
-}
+// common one, does not pay for it.
 
 /// q_dot = B^T (B B^T + lambda^2 I)^-1 b through the SVD of @p b_mat, with
 /// lambda^2 = damping(singular values); undamped directions below

@@ -1,0 +1,73 @@
+// boxQp: the KKT conditions of its answer hold, interior and on the bounds.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <inhand/math/box_qp.hpp>
+
+namespace inhand {
+template void boxQp<float, 5>(const BoundedMatrix<float, 5, 5>&, const BoundedVector<float, 5>&,
+                              const BoundedVector<float, 5>&, const BoundedVector<float, 5>&,
+                              BoundedVector<float, 5>&);
+template void boxQp<double, 5>(const BoundedMatrix<double, 5, 5>&, const BoundedVector<double, 5>&,
+                               const BoundedVector<double, 5>&, const BoundedVector<double, 5>&,
+                               BoundedVector<double, 5>&);
+}  // namespace inhand
+
+namespace {
+
+using Mat = inhand::BoundedMatrix<double, 5, 5>;
+using Vec = inhand::BoundedVector<double, 5>;
+
+TEST(BoxQp, UnconstrainedMinimumInsideTheBox) {
+  Mat h = Mat::Identity(3, 3) * 2.0;
+  Vec c(3), lo = Vec::Constant(3, -10), hi = Vec::Constant(3, 10), x;
+  c << -2, 4, 0;
+  inhand::boxQp<double, 5>(h, c, lo, hi, x);
+  ASSERT_EQ(x.size(), 3);
+  EXPECT_NEAR(x[0], 1.0, 1e-12);
+  EXPECT_NEAR(x[1], -2.0, 1e-12);
+  EXPECT_NEAR(x[2], 0.0, 1e-12);
+}
+
+TEST(BoxQp, RandomProblemsSatisfyKkt) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + trial % 5;
+    Eigen::MatrixXd a(n, n);
+    for (int i = 0; i < n * n; ++i) a(i) = g(rng);
+    const Mat h = a * a.transpose() + 0.5 * Eigen::MatrixXd::Identity(n, n);
+    Vec c(n), lo(n), hi(n), x;
+    for (int i = 0; i < n; ++i) {
+      c[i] = 3 * g(rng);
+      lo[i] = -std::abs(g(rng));
+      hi[i] = std::abs(g(rng));
+    }
+    inhand::boxQp<double, 5>(h, c, lo, hi, x);
+    const Vec grad = h * x + c;
+    for (int i = 0; i < n; ++i) {
+      ASSERT_GE(x[i], lo[i] - 1e-12);
+      ASSERT_LE(x[i], hi[i] + 1e-12);
+      if (x[i] > lo[i] + 1e-9 && x[i] < hi[i] - 1e-9)
+        EXPECT_NEAR(grad[i], 0.0, 1e-8) << trial;
+      else if (x[i] <= lo[i] + 1e-9)
+        EXPECT_GE(grad[i], -1e-8) << trial;  // pushing against the lower bound
+      else
+        EXPECT_LE(grad[i], 1e-8) << trial;
+    }
+  }
+}
+
+TEST(BoxQp, FloatClampsToTheBounds) {
+  inhand::BoundedMatrix<float, 5, 5> h = inhand::BoundedMatrix<float, 5, 5>::Identity(2, 2);
+  inhand::BoundedVector<float, 5> c(2), lo(2), hi(2), x;
+  c << -5, 5;
+  lo << -1, -1;
+  hi << 1, 1;
+  inhand::boxQp<float, 5>(h, c, lo, hi, x);
+  EXPECT_EQ(x[0], 1.0f);
+  EXPECT_EQ(x[1], -1.0f);
+}
+
+}  // namespace
