@@ -234,3 +234,32 @@ TEST(HandIkCoupled, AnEmptyActuatorMapIsAnInvalidParameter) {
 }
 
 }  // namespace
+
+namespace {
+
+// The enabled fingers and the actuation may come from the caller instead of
+// the parameters: the same answer as with them in the parameters.
+TYPED_TEST(HandIkTest, EnabledFingersAndActuationPassedSeparately) {
+  using S = TypeParam;
+  const auto q = this->setUpGrasp();
+  Eigen::Matrix<S, Eigen::Dynamic, 1> u = Eigen::Matrix<S, Eigen::Dynamic, 1>::Constant(15, S(0.002));
+  const S dt = S(0.001);
+  inhand::FixedOrDynamicArray<bool, 5> enabled{};
+  for (std::size_t f = 0; f < 5; ++f) enabled[f] = f != 1;
+  const inhand::Actuation<S, 5, 5> actuation(this->model);
+  inhand::HandIkResult<S, 5, 5> separate(this->model);
+  ASSERT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, enabled, actuation, separate),
+            Status::kOk);
+  EXPECT_EQ(separate.finger[1].status, Status::kInactive);
+  this->params.enabled = enabled;
+  ASSERT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, this->result), Status::kOk);
+  EXPECT_EQ(toDouble(separate.qdot), toDouble(this->result.qdot));
+  EXPECT_EQ(toDouble(separate.q_target), toDouble(this->result.q_target));
+  // Couplings with an actuation of the wrong size are rejected.
+  this->params.use_couplings = true;
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, enabled,
+                                inhand::Actuation<S, 5, 5>(), separate),
+            Status::kInvalidParameter);
+}
+
+}  // namespace

@@ -35,7 +35,8 @@ struct HandIkParameters {
       enabled.resize(model.fingers.size());
     }
     for (auto& w : task_weights) w.setOnes();
-    for (std::size_t f = 0; f < enabled.size(); ++f) enabled[f] = true;  // (std::vector<bool> for run-time sizes)
+    for (std::size_t f = 0; f < enabled.size(); ++f)
+      enabled[f] = true;  // (std::vector<bool> for run-time sizes)
   }
 };
 
@@ -43,7 +44,7 @@ struct HandIkParameters {
 template <typename Scalar, int Fingers, int MaxJoints>
 struct HandIkResult {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
-  typename Model::JointVector qdot;      ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
+  typename Model::JointVector qdot;  ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
   typename Model::JointVector q_target;  ///< q + qdot dt clamped into the joint limits [rad].
   FixedOrDynamicArray<WdlsReport<Scalar, 3>, Fingers> finger;  ///< Per-finger report.
 
@@ -72,7 +73,10 @@ struct HandIkResult {
 /// @param u   desired contact-point velocities [m/s], 3 per finger (3F), in R.
 /// @param q   current joint angles [rad], q order.
 /// @param dt  control period [s], > 0.
-/// @param params  WDLS options, joint and task weights, the enabled fingers.
+/// @param params  WDLS options, joint and task weights, use_couplings (its
+///                enabled fingers and actuation are not read here).
+/// @param enabled  per finger: false makes a finger inactive.
+/// @param actuation  the model's joint-to-actuator map (use_couplings).
 /// @param result  output: q_dot, q_target and the per-finger reports.
 /// @return kOk, kInactive (no finger active) or the first failure: kSizeMismatch,
 ///         kInvalidParameter (dt, weights), kNonFiniteInput (q). Per-finger
@@ -84,6 +88,8 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
                                  const HandData<Scalar, Fingers, MaxJoints>& data,
                                  const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedQ>& q,
                                  const Scalar& dt, const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 const FixedOrDynamicArray<bool, Fingers>& enabled,
+                                 const Actuation<Scalar, Fingers, MaxJoints>& actuation,
                                  HandIkResult<Scalar, Fingers, MaxJoints>& result) {
   const int nq = model.nq();
   const int nf = model.numFingers();
@@ -92,7 +98,8 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
   for (auto& r : result.finger) r = WdlsReport<Scalar, 3>();
 
   // Safe targets first: q clamped into the limits (non-finite q_j -> 0 clamped).
-  const bool sizes_ok = q.size() == nq && u.size() == 3 * nf && params.joint_weights.size() == nq;
+  const bool sizes_ok =
+      q.size() == nq && u.size() == 3 * nf && params.joint_weights.size() == nq && int(enabled.size()) == nf;
   {
     int i = 0;
     const auto hold = [&](const RevoluteJoint<Scalar>& j) {
@@ -105,22 +112,23 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
   }
   if (!sizes_ok) return Status::kSizeMismatch;
   if (!isFinite(dt) || !(dt > Scalar(0))) return Status::kInvalidParameter;
-  if (params.use_couplings && params.actuation.numJoints() != nq) return Status::kInvalidParameter;
+  if (params.use_couplings && actuation.numJoints() != nq) return Status::kInvalidParameter;
   if (!allFinite(q)) return Status::kNonFiniteInput;
 
-  const auto& act = params.actuation;
+  const auto& act = actuation;
   const bool coupled = params.use_couplings && act.coupled();
   Status overall = Status::kInactive;
   WdlsJoints<Scalar, MaxJoints> joints;
   BoundedVector<Scalar, MaxJoints> qdot_f, adot_f;
   BoundedColsMatrix<Scalar, 3, MaxJoints> jact;
-  BoundedVector<int, MaxJoints> column, actuator;  // per joint: its actuator's column; per column: the actuator
+  BoundedVector<int, MaxJoints> column,
+      actuator;  // per joint: its actuator's column; per column: the actuator
   for (int f = 0; f < nf; ++f) {
     const auto fs = static_cast<std::size_t>(f);
     const auto& chain = model.fingers[fs];
     const auto& fd = data.finger[fs];
     auto& report = result.finger[fs];
-    if (!params.enabled[fs] || !fd.in_contact) {
+    if (!enabled[fs] || !fd.in_contact) {
       report.status = Status::kInactive;
       continue;
     }
@@ -189,6 +197,17 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
     }
   }
   return overall;
+}
+
+/// solveHandIk() with the enabled fingers and the actuation of @p params
+/// (HandIkParameters::enabled, HandIkParameters::actuation).
+template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
+[[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                                 const HandData<Scalar, Fingers, MaxJoints>& data,
+                                 const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedQ>& q,
+                                 const Scalar& dt, const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 HandIkResult<Scalar, Fingers, MaxJoints>& result) {
+  return solveHandIk(model, data, u, q, dt, params, params.enabled, params.actuation, result);
 }
 
 }  // namespace inhand
