@@ -22,7 +22,11 @@ inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/te
 inhand_add_test(test_math math/test_ldlt.cpp math/test_eigen3x3.cpp math/test_svd.cpp math/test_box_qp.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp kinematics/test_actuation.cpp)
 inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
-inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp)
+inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp
+  control/test_measurement_validation.cpp control/test_slip_estimation.cpp control/test_grip_adaptation.cpp
+  control/test_load_compensation.cpp control/test_rigid_motion_rejection.cpp control/test_command_limits.cpp
+  control/test_grasp_forces.cpp control/test_contact_velocities.cpp control/test_hand_monitor.cpp
+  control/test_controller_ownership.cpp)
 
 # Cross-check against KDL (test-only dependency, Debian liborocos-kdl-dev).
 find_package(orocos_kdl CONFIG REQUIRED)

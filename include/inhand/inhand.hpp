@@ -3,11 +3,22 @@
 /// Umbrella header: everything in inhand that needs Eigen alone.
 #pragma once
 
+#include "inhand/control/command_limits.hpp"
 #include "inhand/control/composite_controller.hpp"
+#include "inhand/control/contact_velocities.hpp"
+#include "inhand/control/controller_flags.hpp"
+#include "inhand/control/controller_types.hpp"
 #include "inhand/control/finger_motion.hpp"
 #include "inhand/control/force_planner.hpp"
+#include "inhand/control/grasp_forces.hpp"
+#include "inhand/control/grip_adaptation.hpp"
+#include "inhand/control/hand_monitor.hpp"
 #include "inhand/control/hierarchical_controller.hpp"
+#include "inhand/control/load_compensation.hpp"
+#include "inhand/control/measurement_validation.hpp"
 #include "inhand/control/pose_error.hpp"
+#include "inhand/control/rigid_motion_rejection.hpp"
+#include "inhand/control/slip_estimation.hpp"
 #include "inhand/control/state_monitor.hpp"
 #include "inhand/control/trajectory.hpp"
 #include "inhand/core/bounded_array.hpp"
