@@ -48,6 +48,24 @@ endif()
 inhand_add_test(test_no_allocation kinematics/test_no_allocation.cpp)
 target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
+# ThreadSanitizer: controllers on their own threads sharing one const model.
+# Its own program (instrumented code must not share a binary with the rest);
+# built only where the compiler can build and run a sanitized program.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -fsanitize=thread)
+set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=thread)
+check_cxx_source_runs("int main() { return 0; }" INHAND_HAVE_TSAN)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+option(INHAND_TEST_THREADS "Build the ThreadSanitizer test of controllers on several threads" ${INHAND_HAVE_TSAN})
+if(INHAND_TEST_THREADS AND INHAND_HAVE_TSAN)
+  find_package(Threads REQUIRED)
+  inhand_add_test(test_threads control/test_threads.cpp)
+  target_compile_options(test_threads PRIVATE -fsanitize=thread)
+  target_link_options(test_threads PRIVATE -fsanitize=thread)
+  target_link_libraries(test_threads PRIVATE Threads::Threads)
+endif()
+
 # --- every public header compiles on its own -----------------------------------
 file(GLOB_RECURSE INHAND_PUBLIC_HEADERS CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/inhand/*.hpp)
