@@ -1,9 +1,14 @@
 # The unit tests of the library (GoogleTest, inhand_add_test from
 # cmake/inhandTesting.cmake); the simulator's tests are in sim/tests/.
 inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/test_status.cpp)
+inhand_add_test(test_math math/test_ldlt.cpp math/test_eigen3x3.cpp math/test_svd.cpp math/test_box_qp.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp kinematics/test_actuation.cpp)
 inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
-inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp)
+inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp
+  control/test_measurement_validation.cpp control/test_slip_estimation.cpp control/test_grip_adaptation.cpp
+  control/test_load_compensation.cpp control/test_rigid_motion_rejection.cpp control/test_command_limits.cpp
+  control/test_grasp_forces.cpp control/test_contact_velocities.cpp control/test_hand_monitor.cpp
+  control/test_instantiation.cpp control/test_controller_ownership.cpp)
 
 # Cross-check against KDL (test-only dependency, Debian liborocos-kdl-dev).
 find_package(orocos_kdl CONFIG REQUIRED)
@@ -15,6 +20,24 @@ target_link_libraries(test_kdl_crosscheck PRIVATE ${orocos_kdl_LIBRARIES})
 # it must not share a binary with translation units built without it.
 inhand_add_test(test_no_allocation kinematics/test_no_allocation.cpp)
 target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+
+# ThreadSanitizer: controllers on their own threads sharing one const model.
+# Its own program (instrumented code must not share a binary with the rest);
+# built only where the compiler can build and run a sanitized program.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -fsanitize=thread)
+set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=thread)
+check_cxx_source_runs("int main() { return 0; }" INHAND_HAVE_TSAN)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+option(INHAND_TEST_THREADS "Build the ThreadSanitizer test of controllers on several threads" ${INHAND_HAVE_TSAN})
+if(INHAND_TEST_THREADS AND INHAND_HAVE_TSAN)
+  find_package(Threads REQUIRED)
+  inhand_add_test(test_threads control/test_threads.cpp)
+  target_compile_options(test_threads PRIVATE -fsanitize=thread)
+  target_link_options(test_threads PRIVATE -fsanitize=thread)
+  target_link_libraries(test_threads PRIVATE Threads::Threads)
+endif()
 
 # --- every public header compiles on its own -----------------------------------
 file(GLOB_RECURSE INHAND_PUBLIC_HEADERS CONFIGURE_DEPENDS
