@@ -23,7 +23,8 @@ target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
 # ThreadSanitizer: controllers on their own threads sharing one const model.
 # Its own program (instrumented code must not share a binary with the rest);
-# built only where the compiler can build and run a sanitized program.
+# built only where the compiler can build and run a sanitized program, and not
+# in the ASan build (INHAND_SANITIZE: the two sanitizers do not combine).
 include(CheckCXXSourceRuns)
 set(CMAKE_REQUIRED_FLAGS -fsanitize=thread)
 set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=thread)
@@ -31,7 +32,7 @@ check_cxx_source_runs("int main() { return 0; }" INHAND_HAVE_TSAN)
 unset(CMAKE_REQUIRED_FLAGS)
 unset(CMAKE_REQUIRED_LINK_OPTIONS)
 option(INHAND_TEST_THREADS "Build the ThreadSanitizer test of controllers on several threads" ${INHAND_HAVE_TSAN})
-if(INHAND_TEST_THREADS AND INHAND_HAVE_TSAN)
+if(INHAND_TEST_THREADS AND INHAND_HAVE_TSAN AND NOT INHAND_SANITIZE)
   find_package(Threads REQUIRED)
   inhand_add_test(test_threads control/test_threads.cpp)
   target_compile_options(test_threads PRIVATE -fsanitize=thread)
