@@ -12,13 +12,13 @@
 //   paper_experiment                       # the paper's default: cylinder, translate then rotate
 //   paper_experiment --object box --task rotate --noise paper --out results/box
 //   paper_experiment --help
+#include <sys/stat.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
-#include <sys/stat.h>
 
 #include "inhand_sim/cli.hpp"
 
@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "paper_experiment: %s (see --help)\n", message.c_str());
     return 2;
   };
-  const inhand_sim::ParsedArgs args = inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), config);
+  const inhand_sim::ParsedArgs args =
+      inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), config);
   if (args.help) {
     inhand_sim::printExperimentUsage(stdout);
     return 0;
@@ -42,30 +43,36 @@ int main(int argc, char** argv) {
 
   const auto model = inhand::shadowHand<double>();
   std::printf("inhand: the paper's experiment — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
-              inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass, inhand_sim::toString(config.task.kind),
-              1e3 * config.sensing.noise.position_sigma, config.sensing.noise.force_sigma, config.sensing.noise.tactile_array ? ", tactile array" : "",
+              inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass,
+              inhand_sim::toString(config.task.kind), 1e3 * config.sensing.noise.position_sigma,
+              config.sensing.noise.force_sigma, config.sensing.noise.tactile_array ? ", tactile array" : "",
               config.controller.paper_planner ? "paper" : "general");
-  if (config.hand.coupled) std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
+  if (config.hand.coupled)
+    std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
   if (config.controller.velocity_feedforward)
-    std::printf("position law: velocity feed-forward, the plan's motion at gain 1, kPp %.2f on the error (clipped to "
-                "%.3f m/s, %.2f rad/s of error per cycle)\n",
-                config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
+    std::printf(
+        "position law: velocity feed-forward, the plan's motion at gain 1, kPp %.2f on the error (clipped to "
+        "%.3f m/s, %.2f rad/s of error per cycle)\n",
+        config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
   else
-    std::printf("position law: the paper's, kPp %.2f of the step to the plan at t + dt (clipped to %.3f m/s, "
-                "%.2f rad/s per cycle)\n",
-                config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
+    std::printf(
+        "position law: the paper's, kPp %.2f of the step to the plan at t + dt (clipped to %.3f m/s, "
+        "%.2f rad/s per cycle)\n",
+        config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
   for (const auto& o : config.hand.joint_limits)
     std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);
   const auto r = inhand_sim::runExperiment(model, config);
   if (r.plan.ok)
-    std::printf("grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r; "
-                "imbalance %.2f\n",
-                r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
-                std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
+    std::printf(
+        "grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r; "
+        "imbalance %.2f\n",
+        r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
+        std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
   if (r.plan.ok && config.grasp.task_aware)
-    std::printf("grasp with room for the task: joint margin %.3f rad, %.3f rad over the task, fingertips %.1f mm "
-                "short of it (rigid carry)\n",
-                r.plan.joint_margin, r.plan.task_margin, 1e3 * r.plan.task_shortfall);
+    std::printf(
+        "grasp with room for the task: joint margin %.3f rad, %.3f rad over the task, fingertips %.1f mm "
+        "short of it (rigid carry)\n",
+        r.plan.joint_margin, r.plan.task_margin, 1e3 * r.plan.task_shortfall);
   if (config.grasp.on_pose != inhand_sim::GraspOnPose::kOff) {
     const auto& pp = r.pose_plan;
     if (!pp.ok)
@@ -81,9 +88,10 @@ int main(int argc, char** argv) {
     for (int f : r.plan.fingers)
       std::printf(" %s %.2f/%.2f N", model.fingers[std::size_t(f)].name.c_str(), r.grasp.force[std::size_t(f)],
                   r.grasp.force_target[std::size_t(f)]);
-    std::printf("\n                  imbalance of the contacts as they are %.2f; net normal force %.2f N "
-                "(friction carries it)\n",
-                r.grasp.imbalance, r.grasp.net_normal_force);
+    std::printf(
+        "\n                  imbalance of the contacts as they are %.2f; net normal force %.2f N "
+        "(friction carries it)\n",
+        r.grasp.imbalance, r.grasp.net_normal_force);
   }
   std::printf("\n%-10s %8s %10s %10s %12s %10s %10s %12s\n", "phase", "time[s]", "task rms", "task max", "off-axis max",
               "pos max", "angle max", "force rms[N]");
@@ -98,8 +106,9 @@ int main(int argc, char** argv) {
                 rotate ? "rad" : " mm", 1e3 * p.max_off_axis, 1e3 * p.max_position, p.max_angle,
                 n ? std::sqrt(force / n) : 0.0);
   }
-  std::printf("\n(translate: task = y_r error, off-axis = the rest of the position error; rotate: task = angle about\n"
-              " x_r, angle max = the other angles; stabilise/hold: task = 0, angle = orientation error.)\n");
+  std::printf(
+      "\n(translate: task = y_r error, off-axis = the rest of the position error; rotate: task = angle about\n"
+      " x_r, angle max = the other angles; stabilise/hold: task = 0, angle = orientation error.)\n");
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);

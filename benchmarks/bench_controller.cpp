@@ -55,9 +55,9 @@ void registerStep(const std::string& hand, const Model& model, int contacts) {
   const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + inhand_bench::suffix<Model>();
   benchmark::RegisterBenchmark(name.c_str(), [model, contacts](benchmark::State& state) {
     using Controller = ControllerOf<Model>;
-    runSteps<Controller>(state, model,
-                         inhand_bench::graspInputs<Controller>(
-                             model, inhand_bench::contactFingers(model.numFingers(), contacts), 1000));
+    runSteps<Controller>(
+        state, model,
+        inhand_bench::graspInputs<Controller>(model, inhand_bench::contactFingers(model.numFingers(), contacts), 1000));
   });
 }
 
@@ -97,8 +97,7 @@ void registerSpring() {
   const std::string name =
       std::string("Step/shadow_4_spring/") + (std::is_same<Scalar, float>::value ? "float" : "double") + "/fixed";
   benchmark::RegisterBenchmark(name.c_str(), [](benchmark::State& state) {
-    runSteps<inhand::HierarchicalController<Scalar, 5, 5>>(state, inhand::shadowHand<Scalar>(),
-                                                            springInputs<Scalar>());
+    runSteps<inhand::HierarchicalController<Scalar, 5, 5>>(state, inhand::shadowHand<Scalar>(), springInputs<Scalar>());
   });
 }
 
@@ -161,7 +160,9 @@ void registerHands() {
 int main(int argc, char** argv) {
   registerHands<double>();
   registerHands<float>();
-  benchmark::RegisterBenchmark("StepLatency/shadow_5/double/fixed", latency)->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("StepLatency/shadow_5/double/fixed", latency)
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -60,8 +60,8 @@ void registerHandIk(const std::string& hand, const Model& model, const std::vect
                     inhand::WdlsMethod method = inhand::WdlsMethod::kCholesky) {
   using S = typename Model::Scalar;
   using Controller = inhand::HierarchicalController<S, Model::kFingers, Model::kMaxJoints>;
-  const std::string name = "HandIK" + std::string(method == inhand::WdlsMethod::kSvd ? "_svd/" : "/") + hand +
-                           "_" + std::to_string(fingers.size()) + "/" + inhand_bench::scalarName<S>() +
+  const std::string name = "HandIK" + std::string(method == inhand::WdlsMethod::kSvd ? "_svd/" : "/") + hand + "_" +
+                           std::to_string(fingers.size()) + "/" + inhand_bench::scalarName<S>() +
                            (Model::kFingers == Dynamic ? "/runtime" : "/fixed");
   benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
     const auto inputs = inhand_bench::graspInputs<Controller>(model, fingers, 64);

@@ -271,8 +271,7 @@ void wdlsKdlTree(benchmark::State& state) {
 
 void pipelineKdlTree(benchmark::State& state) {
   const Setup& s = setup();
-  if (!fkAgrees(s) || !jacobiansAgree(s) || !wdlsAgrees(s))
-    return state.SkipWithError("inhand and KDL disagree");
+  if (!fkAgrees(s) || !jacobiansAgree(s) || !wdlsAgrees(s)) return state.SkipWithError("inhand and KDL disagree");
   KDL::TreeFkSolverPos_recursive fk(s.tree);
   KDL::TreeJntToJacSolver jac_solver(s.tree);
   auto solver = s.kdlWdls();

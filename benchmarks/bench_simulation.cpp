@@ -50,11 +50,7 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
   state.counters["rtf"] = simulated / wall;
   state.counters["contacts"] = contacts;
 }
-BENCHMARK(BM_HoldRealTimeFactor)
-    ->ArgName("object")
-    ->DenseRange(0, 3)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_HoldRealTimeFactor)->ArgName("object")->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same hold with the inhand controller in the loop (targets change every
 // cycle, so the integrator works harder): one whole experiment (plan, grasp,

@@ -54,7 +54,8 @@ inhand::HandModel<Scalar, Fingers, MaxJoints> generatedHand(int fingers = Finger
       if (j == 0) {
         const double x = thumb ? 0.0 : 0.022 * (f - 0.5 * (fingers - 2));
         jt.origin.translation = inhand::Vector3<Scalar>(Scalar(x), Scalar(thumb ? -0.07 : 0.0), Scalar(0.09));
-        if (thumb) jt.origin.rotation = inhand::rotationAboutAxis<Scalar>(inhand::Vector3<Scalar>::UnitZ(), Scalar(kPi));
+        if (thumb)
+          jt.origin.rotation = inhand::rotationAboutAxis<Scalar>(inhand::Vector3<Scalar>::UnitZ(), Scalar(kPi));
         jt.axis = inhand::Vector3<Scalar>::UnitY();
         jt.lower = Scalar(-0.35);
         jt.upper = Scalar(0.35);
@@ -114,7 +115,8 @@ std::vector<typename Controller::Input> graspInputs(const typename Controller::M
     for (int i = 0; i < model.nq(); ++i) in.q[i] += S(0.05 * std::sin(2 * kPi * k / 500.0 + 0.7 * i));
     (void)inhand::forwardKinematics(model, data, in.q);
     V3 centroid = V3::Zero();
-    for (int f : fingers) centroid += data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
+    for (int f : fingers)
+      centroid += data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
     centroid /= S(fingers.size());
     for (int f : fingers) {
       const auto& c = model.fingers[std::size_t(f)];
@@ -125,8 +127,8 @@ std::vector<typename Controller::Input> graspInputs(const typename Controller::M
       m.point = center + c.fingertip.radius * m.normal;
       m.force = S(1.0 + 0.2 * std::sin(2 * kPi * k / 300.0 + f));
     }
-    in.object_pose.translation = centroid + V3(S(1e-3 * std::sin(2 * kPi * k / 700.0)),
-                                               S(1e-3 * std::cos(2 * kPi * k / 900.0)), S(0));
+    in.object_pose.translation =
+        centroid + V3(S(1e-3 * std::sin(2 * kPi * k / 700.0)), S(1e-3 * std::cos(2 * kPi * k / 900.0)), S(0));
     in.object_pose.rotation = inhand::expSO3<S>(V3(S(0.02 * std::sin(2 * kPi * k / 800.0)), S(0), S(0)));
     in.time = S(1e-3 * k);
     out.push_back(in);

@@ -19,8 +19,8 @@
 
 namespace {
 
-bool printPose(const char* title, const inhand::ShadowHandModel<double>& model,
-               inhand::HandData<double, 5, 5>& data, const Eigen::VectorXd& q) {
+bool printPose(const char* title, const inhand::ShadowHandModel<double>& model, inhand::HandData<double, 5, 5>& data,
+               const Eigen::VectorXd& q) {
   if (inhand::forwardKinematics(model, data, q) != inhand::Status::kOk) {
     std::printf("forward kinematics rejected the joint vector\n");
     return false;
@@ -29,8 +29,8 @@ bool printPose(const char* title, const inhand::ShadowHandModel<double>& model,
   std::printf("fingertip (tip frame) positions in the palm frame [mm]:\n");
   for (int f = 0; f < model.numFingers(); ++f) {
     const Eigen::Vector3d p = data.finger[std::size_t(f)].tip.translation * 1e3;
-    std::printf("  %-3s tip  x %8.3f  y %8.3f  z %8.3f\n", model.fingers[std::size_t(f)].name.c_str(), p.x(),
-                p.y(), p.z());
+    std::printf("  %-3s tip  x %8.3f  y %8.3f  z %8.3f\n", model.fingers[std::size_t(f)].name.c_str(), p.x(), p.y(),
+                p.z());
   }
   // Attach a contact at the pad of every finger: the point of the fingertip
   // sphere facing the palm side (-y of the distal link), normal pointing out of

@@ -56,8 +56,8 @@ bool attachContact(const Model& model, Data& data, const Eigen::VectorXd& q, boo
   const Eigen::Vector3d local =
       on_axis ? chain.fingertip.center
               : Eigen::Vector3d(chain.fingertip.center - chain.fingertip.radius * Eigen::Vector3d::UnitY());
-  if (inhand::setContact(model, data, inhand::kShadowFF, distal.act(local),
-                         (-distal.rotation.col(1)).eval()) != inhand::Status::kOk)
+  if (inhand::setContact(model, data, inhand::kShadowFF, distal.act(local), (-distal.rotation.col(1)).eval()) !=
+      inhand::Status::kOk)
     return false;
   inhand::computeContactJacobians(model, data);
   return true;
@@ -85,9 +85,8 @@ void printSolve(const char* title, const FingerVector& qdot, const Report& r) {
   std::printf("%s\n", title);
   std::printf("    status %-17s damped %d  lambda %.2f mm  velocity_scale %.3f  residual %.2e m/s\n",
               inhand::toString(r.status), int(r.damped), r.lambda * 1e3, r.velocity_scale, r.residual);
-  std::printf("    singular values [mm/rad] %.3f %.3f %.3f  manipulability %.3e\n",
-              r.singular_values[0] * 1e3, r.singular_values[1] * 1e3, r.singular_values[2] * 1e3,
-              r.manipulability);
+  std::printf("    singular values [mm/rad] %.3f %.3f %.3f  manipulability %.3e\n", r.singular_values[0] * 1e3,
+              r.singular_values[1] * 1e3, r.singular_values[2] * 1e3, r.manipulability);
   std::printf("    q_dot (J4 J3 J2 J1) [rad/s]");
   for (Eigen::Index k = 0; k < qdot.size(); ++k) std::printf(" %8.4f", qdot[k]);
   std::printf("   |q_dot| %.3f\n", qdot.norm());

@@ -93,12 +93,10 @@ int main() {
   check(s_moment == inhand::Status::kOk, "general with moments kOk");
   // balance_weight (1e4) trades exactness for closeness to the desired forces:
   // what is left is a small fraction of the imbalance.
-  check(box.residual_moment.norm() < 1e-2 * moment_before,
-        "the moment about the object origin is balanced (to 1 %)");
+  check(box.residual_moment.norm() < 1e-2 * moment_before, "the moment about the object origin is balanced (to 1 %)");
   check(box.residual_force.norm() < 1e-2, "... and the force still is (to 10 mN)");
   for (std::size_t f = 0; f < 5; ++f)
-    if (box.active[f] && box.target[f] < box.desired[f] - 1e-9)
-      check(false, "no finger grips less than desired");
+    if (box.active[f] && box.target[f] < box.desired[f] - 1e-9) check(false, "no finger grips less than desired");
 
   // --- 2. A sphere (r = 30 mm) with non-collinear normals toward its centre. ----
   // Fingers spread along x over the +y half, thumb on the -y side 4 mm off

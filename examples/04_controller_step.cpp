@@ -48,7 +48,8 @@ void check(bool ok, const char* what) {
 std::string flagNames(std::uint32_t flags) {
   std::string out;
   for (int i = 0; i < inhand::kControllerFlagCount; ++i)
-    if (flags & (1u << i)) out += (out.empty() ? "" : "|") + std::string(inhand::toString(inhand::ControllerFlag(1u << i)));
+    if (flags & (1u << i))
+      out += (out.empty() ? "" : "|") + std::string(inhand::toString(inhand::ControllerFlag(1u << i)));
   return out.empty() ? "-" : out;
 }
 
@@ -148,9 +149,8 @@ int main() {
   }
 
   // ---- the loop ------------------------------------------------------------------
-  std::printf(
-      "cycle  t [ms]  status        %-26s  desired dy [um]  object dy [um]  |u_FF| [mm/s]  TH target [N]\n",
-      "flags");
+  std::printf("cycle  t [ms]  status        %-26s  desired dy [um]  object dy [um]  |u_FF| [mm/s]  TH target [N]\n",
+              "flags");
   bool all_ok = true;
   double t = 0;
   const int cycles = 40;
@@ -160,9 +160,8 @@ int main() {
     hand.write(out);
     all_ok = all_ok && status == inhand::Status::kOk && outputSafe(model, out);
     if (k % 4 == 0 || k == cycles - 1 || status != inhand::Status::kOk)
-      std::printf("%5d  %6.1f  %-12s  %-26s  %15.1f  %14.1f  %13.3f  %13.3f\n", k, t * 1e3,
-                  inhand::toString(status), flagNames(out.flags).c_str(),
-                  (out.desired.pose.translation.y() - start.translation.y()) * 1e6,
+      std::printf("%5d  %6.1f  %-12s  %-26s  %15.1f  %14.1f  %13.3f  %13.3f\n", k, t * 1e3, inhand::toString(status),
+                  flagNames(out.flags).c_str(), (out.desired.pose.translation.y() - start.translation.y()) * 1e6,
                   (in.object_pose.translation.y() - start.translation.y()) * 1e6,
                   out.finger[inhand::kShadowFF].velocity.total.norm() * 1e3,
                   out.finger[inhand::kShadowTH].force_target);
@@ -180,31 +179,27 @@ int main() {
     // LF rests with LFJ5 on its lower limit (0 rad): reported here, but no LimitNear flag,
     // which is raised for fingers in contact only.
     const int closest = fo.monitor.closest_joint;
-    const std::string near =
-        fo.monitor.limit_near && closest >= 0
-            ? "  <- limit near: " + model.fingers[std::size_t(f)].joints[std::size_t(closest)].name
-            : "";
+    const std::string near = fo.monitor.limit_near && closest >= 0
+                                 ? "  <- limit near: " + model.fingers[std::size_t(f)].joints[std::size_t(closest)].name
+                                 : "";
     std::printf("  %-6s %6d  %9.3f  %9.3f  %11.2f  %14.3f  %16.3f  %-8s  %16.3f  %14.2f%s\n",
-                model.fingers[std::size_t(f)].name.c_str(), int(fo.active), fo.force_measured,
-                fo.force_target, fo.active ? (fo.contact_target - c).norm() * 1e6 : 0.0,
-                fo.velocity.position_part.norm() * 1e3, fo.velocity.force_part.norm() * 1e3,
-                inhand::toString(fo.ik.status), fo.monitor.joint_limit_distance,
+                model.fingers[std::size_t(f)].name.c_str(), int(fo.active), fo.force_measured, fo.force_target,
+                fo.active ? (fo.contact_target - c).norm() * 1e6 : 0.0, fo.velocity.position_part.norm() * 1e3,
+                fo.velocity.force_part.norm() * 1e3, inhand::toString(fo.ik.status), fo.monitor.joint_limit_distance,
                 fo.monitor.min_singular_value * 1e3, near.c_str());
   }
   // The paper's planner: the thumb takes the others' forces projected on its
   // normal; with these normals (not collinear) a residual force remains.
   double thumb_share = 0;
   for (int k = 0; k < 3; ++k) thumb_share -= 1.0 * hand.normal[k].dot(hand.normal[3]);
-  std::printf(
-      "  thumb target %.3f N = -sum_i f_i n_i . n_TH; residual force of the planner %.3f N; %d contacts\n",
-      out.finger[inhand::kShadowTH].force_target, out.residual_force.norm(), out.active_contacts);
+  std::printf("  thumb target %.3f N = -sum_i f_i n_i . n_TH; residual force of the planner %.3f N; %d contacts\n",
+              out.finger[inhand::kShadowTH].force_target, out.residual_force.norm(), out.active_contacts);
 
   check(all_ok, "every cycle kOk, q_target finite and inside the joint limits");
   check(out.active_contacts == 4, "four contacts controlled");
   check(std::abs(out.finger[inhand::kShadowTH].force_target - thumb_share) < 1e-9,
         "the thumb's target is the fingers' 1 N projected on its normal");
-  check(std::abs(out.finger[inhand::kShadowTH].force_measured - out.finger[inhand::kShadowTH].force_target) <
-            1e-9,
+  check(std::abs(out.finger[inhand::kShadowTH].force_measured - out.finger[inhand::kShadowTH].force_target) < 1e-9,
         "measured forces at their targets (force errors zero)");
   check(std::abs(final_dy - amplitude) < 0.05e-3, "the pads' centroid moved 0.5 mm along y (within 50 um)");
 
@@ -219,15 +214,13 @@ int main() {
   check(bad == inhand::Status::kInvalidContact, "step() names it: kInvalidContact");
   check((out.flags & inhand::kFlagInvalidContact) && (out.flags & inhand::kFlagContactLost),
         "flags InvalidContact and ContactLost");
-  check(!out.finger[inhand::kShadowFF].active && out.active_contacts == 3,
-        "FF is left out, the other three go on");
+  check(!out.finger[inhand::kShadowFF].active && out.active_contacts == 3, "FF is left out, the other three go on");
   check(outputSafe(model, out), "q_target still finite and inside the joint limits");
 
   t += dt;
   hand.read(in, t);
   const inhand::Status again = controller.step(in, out);
-  std::printf("next cycle, good input: status %s, flags %s\n", inhand::toString(again),
-              flagNames(out.flags).c_str());
+  std::printf("next cycle, good input: status %s, flags %s\n", inhand::toString(again), flagNames(out.flags).c_str());
   check(again == inhand::Status::kOk && (out.flags & inhand::kFlagContactAcquired), "FF re-acquired, kOk");
 
   std::printf("\n%s\n", failures == 0 ? "all checks passed" : "SOME CHECKS FAILED");

@@ -64,9 +64,8 @@ double largestDifference(const ModelA& a, const ModelB& b, const Eigen::VectorXd
   inhand::computeContactJacobians(a, da);
   inhand::computeContactJacobians(b, db);
   for (int f = 0; f < a.numFingers(); ++f)
-    worst = std::max(
-        worst,
-        (da.finger[std::size_t(f)].jacobian - db.finger[std::size_t(f)].jacobian).cwiseAbs().maxCoeff());
+    worst = std::max(worst,
+                     (da.finger[std::size_t(f)].jacobian - db.finger[std::size_t(f)].jacobian).cwiseAbs().maxCoeff());
   return worst;
 }
 
@@ -85,9 +84,9 @@ int main() {
     std::printf("loading failed: %s\n", e.what());
     return 1;
   }
-  std::printf("  model '%s': %d fingers, %d joints, %zu couplings, root '%s', palm '%s'\n",
-              loaded.name.c_str(), loaded.numFingers(), loaded.nq(), loaded.couplings.size(),
-              loaded.root_name.c_str(), loaded.palm_name.c_str());
+  std::printf("  model '%s': %d fingers, %d joints, %zu couplings, root '%s', palm '%s'\n", loaded.name.c_str(),
+              loaded.numFingers(), loaded.nq(), loaded.couplings.size(), loaded.root_name.c_str(),
+              loaded.palm_name.c_str());
   for (int f = 0; f < loaded.numFingers(); ++f) {
     const auto& chain = loaded.fingers[std::size_t(f)];
     std::printf("  %-2s:", chain.name.c_str());
@@ -106,8 +105,7 @@ int main() {
     }
   }
   check(same_joints, "same fingers, joints (names, order) and limits as shadowHand()");
-  check(loaded.couplings.size() == builtin.couplings.size(),
-        "the J1-mimics-J2 joints became the J0 couplings");
+  check(loaded.couplings.size() == builtin.couplings.size(), "the J1-mimics-J2 joints became the J0 couplings");
 
   // --- 2. One forward kinematics beside the built-in model. -----------------------
   Eigen::VectorXd q = builtin.neutralConfiguration();
@@ -145,8 +143,7 @@ int main() {
   std::printf("  fits<5, 4>() = %d: %s\n", int(loaded.fits<5, 4>()), why.c_str());
   check(!loaded.fits<5, 4>() && !why.empty(), "4 joints per chain is too few (LF and TH have 5)");
   check(loaded.fits<5, 5>(), "fits<5, 5>()");
-  const inhand::HandModel<double, 5, 5> fixed =
-      loaded.resized<5, 5>();  // the controller's type for this hand
+  const inhand::HandModel<double, 5, 5> fixed = loaded.resized<5, 5>();  // the controller's type for this hand
   const double fixed_difference = largestDifference(fixed, builtin, q);
   std::printf("  HandModel<double, 5, 5>: largest difference to shadowHand() %.2e\n", fixed_difference);
   check(fixed_difference < 1e-12, "the compile-time-sized copy is the same hand");

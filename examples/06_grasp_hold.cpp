@@ -81,11 +81,16 @@ int main(int argc, char** argv) {
       return fail("unknown option or missing value: " + arg);
     } else if (arg == "--object") {
       const std::string s = value;
-      if (s == "sphere") config.object.shape = inhand_sim::ObjectShape::kSphere;
-      else if (s == "cylinder") config.object.shape = inhand_sim::ObjectShape::kCylinder;
-      else if (s == "box") config.object.shape = inhand_sim::ObjectShape::kBox;
-      else if (s == "ellipsoid") config.object.shape = inhand_sim::ObjectShape::kEllipsoid;
-      else return fail("unknown object '" + s + "'");
+      if (s == "sphere")
+        config.object.shape = inhand_sim::ObjectShape::kSphere;
+      else if (s == "cylinder")
+        config.object.shape = inhand_sim::ObjectShape::kCylinder;
+      else if (s == "box")
+        config.object.shape = inhand_sim::ObjectShape::kBox;
+      else if (s == "ellipsoid")
+        config.object.shape = inhand_sim::ObjectShape::kEllipsoid;
+      else
+        return fail("unknown object '" + s + "'");
     } else if (arg == "--radius" || arg == "--height" || arg == "--mass" || arg == "--grip" || arg == "--hold") {
       if (!parseNumber(value, &x) || !(x > 0)) return fail(arg + " needs a positive number, got '" + value + "'");
       if (arg == "--radius") config.object.radius = x;
@@ -128,10 +133,11 @@ int main(int argc, char** argv) {
     if (!log->ok()) return fail("cannot write " + csv);
   }
 
-  std::printf("object %s, mass %.3f kg, at (%.1f, %.1f, %.1f) mm in the palm frame; grasp axis y_r = (%.2f, %.2f, %.2f)\n",
-              inhand_sim::toString(config.object.shape), config.object.mass, 1e3 * plan.object_pose.translation.x(),
-              1e3 * plan.object_pose.translation.y(), 1e3 * plan.object_pose.translation.z(), plan.reference(0, 1),
-              plan.reference(1, 1), plan.reference(2, 1));
+  std::printf(
+      "object %s, mass %.3f kg, at (%.1f, %.1f, %.1f) mm in the palm frame; grasp axis y_r = (%.2f, %.2f, %.2f)\n",
+      inhand_sim::toString(config.object.shape), config.object.mass, 1e3 * plan.object_pose.translation.x(),
+      1e3 * plan.object_pose.translation.y(), 1e3 * plan.object_pose.translation.z(), plan.reference(0, 1),
+      plan.reference(1, 1), plan.reference(2, 1));
   std::printf("plan: joint margin %.3f rad, link clearance %.1f mm, dexterity %.4f m/rad\n", plan.joint_margin,
               1e3 * plan.clearance, plan.dexterity);
   const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan, grasp_options, log.get());
@@ -142,18 +148,23 @@ int main(int argc, char** argv) {
   sim.unfreezeObject();
   const auto release = sim.objectPose();
   double worst = 0, worst_rotation = 0;
-  loop.runUntil(sim.time() + hold, [&](inhand_sim::Cycle& c) {
-    c.q_target = grasp.q_target;
-    worst = std::max(worst, (c.object_pose.translation - release.translation).norm());
-    worst_rotation = std::max(worst_rotation, inhand::logSO3<double>(c.object_pose.rotation * release.rotation.transpose()).norm());
-  }, 1, log.get());
+  loop.runUntil(
+      sim.time() + hold,
+      [&](inhand_sim::Cycle& c) {
+        c.q_target = grasp.q_target;
+        worst = std::max(worst, (c.object_pose.translation - release.translation).norm());
+        worst_rotation = std::max(worst_rotation,
+                                  inhand::logSO3<double>(c.object_pose.rotation * release.rotation.transpose()).norm());
+      },
+      1, log.get());
 
   const auto contacts = sim.contacts();
   std::printf("\n%-6s %-8s %-10s %-10s %-12s\n", "finger", "contact", "force [N]", "target [N]", "tangential [N]");
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto& c = contacts[std::size_t(f)];
-    std::printf("%-6s %-8s %-10.3f %-10.3f %-12.3f\n", model.fingers[std::size_t(f)].name.c_str(), c.in_contact ? "yes" : "no",
-                c.normal_force, grasp.force_target[std::size_t(f)], c.tangential_force.norm());
+    std::printf("%-6s %-8s %-10.3f %-10.3f %-12.3f\n", model.fingers[std::size_t(f)].name.c_str(),
+                c.in_contact ? "yes" : "no", c.normal_force, grasp.force_target[std::size_t(f)],
+                c.tangential_force.norm());
   }
   const auto now = sim.objectPose();
   const bool held = worst < 2e-3;

@@ -23,6 +23,7 @@ packages=(
   doxygen                # the API reference (CMake target inhand_docs)
   pkgconf                # the pkg-config packaging test
   clang libclang-rt-14-dev  # the libFuzzer target and its corpus replay
+  clang-format-14        # the style check (scripts/check_format.sh, ctest style.clang_format)
   xvfb xauth             # a virtual display for the --visualize test (xvfb-run)
 )
 

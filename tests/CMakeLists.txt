@@ -94,3 +94,7 @@ if(NOT TARGET inhand_sim)
            COMMAND bash -c "! grep -rilE 'simbody|simtk' --include=flags.make --include=link.txt '${PROJECT_BINARY_DIR}'")
   set_tests_properties(build.without_simulator PROPERTIES LABELS unit)
 endif()
+
+# --- style: every C++ file is clang-formatted (.clang-format, clang-format-14) --
+add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(style.clang_format PROPERTIES LABELS style TIMEOUT 300)

@@ -77,8 +77,7 @@ Trial drawTrial(const Options& o, int index) {
     add("--radius", fmt(0.014 * scale()));
     add("--height", fmt(0.09 * scale()));
   }
-  if (t.object == "box")
-    add("--box", fmt(0.06 * scale()) + "," + fmt(0.04 * scale()) + "," + fmt(0.21 * scale()));
+  if (t.object == "box") add("--box", fmt(0.06 * scale()) + "," + fmt(0.04 * scale()) + "," + fmt(0.21 * scale()));
   if (t.object == "ellipsoid")
     add("--semi-axes", fmt(0.020 * scale()) + "," + fmt(0.025 * scale()) + "," + fmt(0.035 * scale()));
   const double mass = uni(0.01, 0.3);
@@ -122,11 +121,10 @@ Trial drawTrial(const Options& o, int index) {
     add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(written * uni(0.2, 1.0)));
   } else if (t.fault == "stuck") {
     const int fingers[] = {0, 1, 2, 4};
-    add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") +
-                       "," + fmt(uni(0.2, 1.0), "%.3f"));
+    add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") + "," +
+                       fmt(uni(0.2, 1.0), "%.3f"));
   }
   return t;
 }
-
 
 }  // namespace inhand_campaign

@@ -37,46 +37,46 @@ namespace {
 using namespace inhand_campaign;
 
 void usage(std::FILE* out) {
-  std::fprintf(
-      out,
-      "usage: campaign [options]\n"
-      "  --trials N        number of trials (default 200)\n"
-      "  --first K         index of the first trial (default 0): trial k uses seed S * 1000003 + k\n"
-      "  --seed S          campaign seed (default 1)\n"
-      "  --jobs J          parallel processes (default: the number of cores)\n"
-      "  --objects LIST    drawn from sphere,cylinder,box,ellipsoid (default all four)\n"
-      "  --tasks LIST      drawn from translate,rotate,waypoints (default all three)\n"
-      "  --noise LIST      noise levels drawn from 0,1,2 (x the paper's 0.5 cm / 0.3 N; default all)\n"
-      "  --faults LIST     drawn from none,stale,impulse,mass,stuck (default all five)\n"
-      "  --tactile LIST    drawn from off,on (default both)\n"
-      "  --dropouts LIST   drawn from off,on (on: P 0.002, 5 cycles; default both)\n"
-      "  --out DIR         writes DIR/trials.csv and DIR/summary.md (default campaign)\n"
-      "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
-      "  --setup NAME      the hand and grip of every trial (default rated):\n"
-      "                    rated: --servo 8,0.06 --grip 2.5 (servo stiffness four times the harness's,\n"
-      "                      damping twice, and a grip rated for the drawn loads: a friction margin\n"
-      "                      mu 6 F / (m g) of 2 at their corner, 300 g and mu 0.4)\n"
-      "                    demo: paper_experiment's defaults (servos of 2 N m/rad, the paper's 1 N;\n"
-      "                      the campaigns before the rated setup)\n"
-      "                    the options below come later on each trial's command line and win\n"
-      "  --grip-adapt      every trial with paper_experiment --grip-adapt (grip adaptation)\n"
-      "  --cold-start      every trial with paper_experiment --cold-start (the controller starts from the measured angles)\n"
-      "  --grip F          every trial with paper_experiment --grip F (desired force per finger [N];\n"
-      "                    default: the setup's)\n"
-      "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"
-      "                    friction mu, max(1, M m g / (6 mu)) N, for a friction margin mu 6 F / (m g) of at\n"
-      "                    least M: what a grip that knew the load would keep (overrides --grip and the\n"
-      "                    setup's grip, down to 1 N for light objects; a --grip in --demo-args comes\n"
-      "                    later and wins; the weight a mass fault adds is not counted)\n"
-      "  --demo-args 'A B'  more paper_experiment options for every trial, e.g. '--load-comp'\n"
-      "                    (checked by the demo's parser first; the draws do not change)\n"
-      "  --help\n"
-      "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
-      "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
-      "noise, 2 mm with the tactile array; rotate: angle RMS 0.02 rad; waypoints: position RMS as\n"
-      "translate and orientation RMS 0.02 rad). Exit status 1 also when any trial crashes,\n"
-      "commands a NaN or a target outside the limits, or its controller does not name a fault it\n"
-      "can detect (stale data beyond max_sensor_age: kStaleInput; dropouts: kFlagContactLost).\n");
+  std::fprintf(out,
+               "usage: campaign [options]\n"
+               "  --trials N        number of trials (default 200)\n"
+               "  --first K         index of the first trial (default 0): trial k uses seed S * 1000003 + k\n"
+               "  --seed S          campaign seed (default 1)\n"
+               "  --jobs J          parallel processes (default: the number of cores)\n"
+               "  --objects LIST    drawn from sphere,cylinder,box,ellipsoid (default all four)\n"
+               "  --tasks LIST      drawn from translate,rotate,waypoints (default all three)\n"
+               "  --noise LIST      noise levels drawn from 0,1,2 (x the paper's 0.5 cm / 0.3 N; default all)\n"
+               "  --faults LIST     drawn from none,stale,impulse,mass,stuck (default all five)\n"
+               "  --tactile LIST    drawn from off,on (default both)\n"
+               "  --dropouts LIST   drawn from off,on (on: P 0.002, 5 cycles; default both)\n"
+               "  --out DIR         writes DIR/trials.csv and DIR/summary.md (default campaign)\n"
+               "  --require-success exit 1 unless every trial succeeds (regression tests)\n"
+               "  --setup NAME      the hand and grip of every trial (default rated):\n"
+               "                    rated: --servo 8,0.06 --grip 2.5 (servo stiffness four times the harness's,\n"
+               "                      damping twice, and a grip rated for the drawn loads: a friction margin\n"
+               "                      mu 6 F / (m g) of 2 at their corner, 300 g and mu 0.4)\n"
+               "                    demo: paper_experiment's defaults (servos of 2 N m/rad, the paper's 1 N;\n"
+               "                      the campaigns before the rated setup)\n"
+               "                    the options below come later on each trial's command line and win\n"
+               "  --grip-adapt      every trial with paper_experiment --grip-adapt (grip adaptation)\n"
+               "  --cold-start      every trial with paper_experiment --cold-start (the controller starts from the "
+               "measured angles)\n"
+               "  --grip F          every trial with paper_experiment --grip F (desired force per finger [N];\n"
+               "                    default: the setup's)\n"
+               "  --oracle-grip M   a diagnostic, not a controller: each trial's --grip from its drawn mass m and\n"
+               "                    friction mu, max(1, M m g / (6 mu)) N, for a friction margin mu 6 F / (m g) of at\n"
+               "                    least M: what a grip that knew the load would keep (overrides --grip and the\n"
+               "                    setup's grip, down to 1 N for light objects; a --grip in --demo-args comes\n"
+               "                    later and wins; the weight a mass fault adds is not counted)\n"
+               "  --demo-args 'A B'  more paper_experiment options for every trial, e.g. '--load-comp'\n"
+               "                    (checked by the demo's parser first; the draws do not change)\n"
+               "  --help\n"
+               "Success: grasped, never dropped, every command finite and inside the joint limits, and\n"
+               "tracking within twice the experiments' tolerances (translate: y RMS 1 mm exact, 3 mm with\n"
+               "noise, 2 mm with the tactile array; rotate: angle RMS 0.02 rad; waypoints: position RMS as\n"
+               "translate and orientation RMS 0.02 rad). Exit status 1 also when any trial crashes,\n"
+               "commands a NaN or a target outside the limits, or its controller does not name a fault it\n"
+               "can detect (stale data beyond max_sensor_age: kStaleInput; dropouts: kFlagContactLost).\n");
 }
 
 /// The command line as typed, each argument quoted where a shell would split or glob it.
@@ -141,7 +141,8 @@ int main(int argc, char** argv) {
     }
     if (arg == "--oracle-grip") {
       const double m = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(m > 0 && m <= 10)) return fail("--oracle-grip needs a margin in (0, 10]");
+      if (end == v.c_str() || *end != '\0' || !(m > 0 && m <= 10))
+        return fail("--oracle-grip needs a margin in (0, 10]");
       o.oracle_margin = m;
       continue;
     }
@@ -159,8 +160,7 @@ int main(int argc, char** argv) {
       o.jobs = int(n);
     } else if (arg == "--objects") {
       o.objects = split(v);
-      if (!subsetOf(o.objects, {"sphere", "cylinder", "box", "ellipsoid"}))
-        return fail("--objects: unknown object");
+      if (!subsetOf(o.objects, {"sphere", "cylinder", "box", "ellipsoid"})) return fail("--objects: unknown object");
     } else if (arg == "--tasks") {
       o.tasks = split(v);
       if (!subsetOf(o.tasks, {"translate", "rotate", "waypoints"})) return fail("--tasks: unknown task");
@@ -169,12 +169,10 @@ int main(int argc, char** argv) {
       if (!subsetOf(o.noise, {"0", "1", "2"})) return fail("--noise needs levels from 0,1,2");
     } else if (arg == "--faults") {
       o.faults = split(v);
-      if (!subsetOf(o.faults, {"none", "stale", "impulse", "mass", "stuck"}))
-        return fail("--faults: unknown fault");
+      if (!subsetOf(o.faults, {"none", "stale", "impulse", "mass", "stuck"})) return fail("--faults: unknown fault");
     } else if (arg == "--tactile" || arg == "--dropouts") {
       (arg == "--tactile" ? o.tactile : o.dropouts) = split(v);
-      if (!subsetOf(arg == "--tactile" ? o.tactile : o.dropouts, {"off", "on"}))
-        return fail(arg + " needs off,on");
+      if (!subsetOf(arg == "--tactile" ? o.tactile : o.dropouts, {"off", "on"})) return fail(arg + " needs off,on");
     } else if (arg == "--setup") {
       if (v != "rated" && v != "demo") return fail("--setup needs rated or demo");
       o.setup = v;
@@ -188,14 +186,13 @@ int main(int argc, char** argv) {
   struct stat st {};
   if (stat(o.out.c_str(), &st) != 0 && mkdir(o.out.c_str(), 0755) != 0) return fail("cannot create " + o.out);
   const std::string rows_dir = o.out + "/rows";
-  if (stat(rows_dir.c_str(), &st) != 0 && mkdir(rows_dir.c_str(), 0755) != 0)
-    return fail("cannot create " + rows_dir);
+  if (stat(rows_dir.c_str(), &st) != 0 && mkdir(rows_dir.c_str(), 0755) != 0) return fail("cannot create " + rows_dir);
 
   // Draw.
   std::vector<Trial> trials;
   for (int k = 0; k < o.trials; ++k) trials.push_back(drawTrial(o, o.first + k));
-  std::printf("campaign: %d trials (first %d, seed %llu) on %d processes -> %s\n", o.trials, o.first, o.seed,
-              o.jobs, o.out.c_str());
+  std::printf("campaign: %d trials (first %d, seed %llu) on %d processes -> %s\n", o.trials, o.first, o.seed, o.jobs,
+              o.out.c_str());
   std::fflush(stdout);
 
   // Run: a pool of child processes, one trial each.

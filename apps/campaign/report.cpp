@@ -88,10 +88,10 @@ std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector
       r.trial = trials[i];
       r.crashed = true;
       r.reason = "crashed (exit " + std::to_string(exit_code[i]) + ")";
-      csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task
-          << "," << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
-          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 10, ',') << "\""
-          << quoted(trials[i].args) << "\"\n";
+      csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task << ","
+          << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
+          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 10, ',') << "\"" << quoted(trials[i].args)
+          << "\"\n";
     }
     rows.push_back(r);
   }
@@ -113,8 +113,7 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
     ok += r.success;
     crashes += r.crashed;
     bad += r.bad_outputs > 0;
-    if (r.stale_injected >
-        10) {  // older than max_sensor_age (10 ms) from the 11th cycle on (the 10th: rounding)
+    if (r.stale_injected > 10) {  // older than max_sensor_age (10 ms) from the 11th cycle on (the 10th: rounding)
       ++stale_expected;
       stale_named += std::abs(r.stale_reported - (r.stale_injected - 10)) <= 1;
     }
@@ -137,8 +136,8 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   md << "- trials given stale data for more than max_sensor_age (10 cycles) whose every cycle beyond it "
         "returned kStaleInput (within one cycle): "
      << stale_named << " / " << stale_expected << "\n";
-  md << "- trials with a contact unreported after the grasp (dropouts) that raised kFlagContactLost: "
-     << lost_named << " / " << lost_expected << "\n";
+  md << "- trials with a contact unreported after the grasp (dropouts) that raised kFlagContactLost: " << lost_named
+     << " / " << lost_expected << "\n";
   md << "- wall time " << fmt(wall, "%.0f") << " s on " << o.jobs << " processes\n";
   {
     int dropped = 0, tracking = 0, unsettled = 0, other = 0;
@@ -154,8 +153,7 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
       }
     }
     md << "- failures: " << dropped << " dropped; " << tracking << " tracking, of which " << unsettled
-       << " had the object more than " << fmt(1e3 * kSettledPosition, "%.0f") << " mm or "
-       << fmt(kSettledAngle, "%.1f")
+       << " had the object more than " << fmt(1e3 * kSettledPosition, "%.0f") << " mm or " << fmt(kSettledAngle, "%.1f")
        << " rad off its held pose at the end of the stabilisation (moved at the release and not brought "
           "back); "
        << other << " other\n\n";
@@ -214,9 +212,8 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   md << "\n### Failed trials (replay: `build/apps/paper_experiment ARGS --out DIR`)\n\n";
   for (const auto& r : rows)
     if (!r.success)
-      md << "- trial " << r.trial.index << " (" << r.trial.object << ", " << r.trial.task << ", noise "
-         << r.trial.noise << "x, fault " << r.trial.fault << "): " << r.reason << " — `"
-         << quoted(r.trial.args) << "`\n";
+      md << "- trial " << r.trial.index << " (" << r.trial.object << ", " << r.trial.task << ", noise " << r.trial.noise
+         << "x, fault " << r.trial.fault << "): " << r.reason << " — `" << quoted(r.trial.args) << "`\n";
   s.markdown = md.str();
   return s;
 }

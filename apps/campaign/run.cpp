@@ -72,14 +72,14 @@ std::string runTrial(const Trial& t) {
   std::string args = quoted(t.args);
   for (char& c : args)
     if (c == '"') c = '\'';
-  row << t.index << "," << t.seed << "," << t.object << "," << t.task << "," << t.noise << ","
-      << int(t.tactile) << "," << int(t.dropouts) << "," << t.fault << "," << int(success) << ","
-      << (success ? "" : reason) << "," << int(r.dropped) << "," << fmt(metric) << "," << fmt(bound) << ","
-      << fmt(1e3 * max_pos) << "," << fmt(max_angle) << "," << r.stale_cycles_injected << ","
-      << r.stale_cycles_reported << "," << r.hidden_contacts << ","
-      << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status
-      << "," << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
-      << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f") << ",\"" << args << "\"";
+  row << t.index << "," << t.seed << "," << t.object << "," << t.task << "," << t.noise << "," << int(t.tactile) << ","
+      << int(t.dropouts) << "," << t.fault << "," << int(success) << "," << (success ? "" : reason) << ","
+      << int(r.dropped) << "," << fmt(metric) << "," << fmt(bound) << "," << fmt(1e3 * max_pos) << "," << fmt(max_angle)
+      << "," << r.stale_cycles_injected << "," << r.stale_cycles_reported << "," << r.hidden_contacts << ","
+      << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status << ","
+      << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
+      << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f")
+      << ",\"" << args << "\"";
   return row.str();
 }
 

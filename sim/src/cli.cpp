@@ -34,7 +34,8 @@ bool numbers(const std::string& text, std::vector<double>* out, std::size_t coun
 }  // namespace
 
 void printExperimentUsage(std::FILE* out) {
-  std::fprintf(out,
+  std::fprintf(
+      out,
       "usage: paper_experiment [options]\n"
       "object:\n"
       "  --object NAME        sphere | cylinder | box | ellipsoid (default cylinder)\n"
@@ -46,7 +47,8 @@ void printExperimentUsage(std::FILE* out) {
       "  --friction MS,MD     static, dynamic friction (default 1.0,0.8)\n"
       "  --mesh-edge E        mean face edge of meshed objects (cylinder, box) [m] (default 0.002)\n"
       "  --soft-finger S      fingertip torsional friction, S times a Hertz patch's (default 0: point contacts)\n"
-      "  --slip-velocity V    friction's transition velocity: below it friction is smoothed and objects creep [m/s] (default 0.001)\n"
+      "  --slip-velocity V    friction's transition velocity: below it friction is smoothed and objects creep [m/s] "
+      "(default 0.001)\n"
       "task:\n"
       "  --task NAME          translate | rotate | translate+rotate | hold | waypoints (default translate+rotate)\n"
       "  --amplitude A        translation along y [m] (default 0.005)\n"
@@ -193,11 +195,16 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       return true;
     };
     if (arg == "--object") {
-      if (value == "sphere") config.sim.object.shape = inhand_sim::ObjectShape::kSphere;
-      else if (value == "cylinder") config.sim.object.shape = inhand_sim::ObjectShape::kCylinder;
-      else if (value == "box") config.sim.object.shape = inhand_sim::ObjectShape::kBox;
-      else if (value == "ellipsoid") config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
-      else return fail("unknown object '" + value + "'");
+      if (value == "sphere")
+        config.sim.object.shape = inhand_sim::ObjectShape::kSphere;
+      else if (value == "cylinder")
+        config.sim.object.shape = inhand_sim::ObjectShape::kCylinder;
+      else if (value == "box")
+        config.sim.object.shape = inhand_sim::ObjectShape::kBox;
+      else if (value == "ellipsoid")
+        config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
+      else
+        return fail("unknown object '" + value + "'");
     } else if (arg == "--radius") {
       if (!positive(&config.sim.object.radius)) return fail("--radius needs a positive number");
     } else if (arg == "--height") {
@@ -221,12 +228,18 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       config.sim.contact.static_friction = v[0];
       config.sim.contact.dynamic_friction = v[1];
     } else if (arg == "--task") {
-      if (value == "translate") config.task.kind = inhand_sim::Task::kTranslate;
-      else if (value == "rotate") config.task.kind = inhand_sim::Task::kRotate;
-      else if (value == "translate+rotate") config.task.kind = inhand_sim::Task::kTranslateAndRotate;
-      else if (value == "hold") config.task.kind = inhand_sim::Task::kHold;
-      else if (value == "waypoints") config.task.kind = inhand_sim::Task::kWaypoints;
-      else return fail("unknown task '" + value + "'");
+      if (value == "translate")
+        config.task.kind = inhand_sim::Task::kTranslate;
+      else if (value == "rotate")
+        config.task.kind = inhand_sim::Task::kRotate;
+      else if (value == "translate+rotate")
+        config.task.kind = inhand_sim::Task::kTranslateAndRotate;
+      else if (value == "hold")
+        config.task.kind = inhand_sim::Task::kHold;
+      else if (value == "waypoints")
+        config.task.kind = inhand_sim::Task::kWaypoints;
+      else
+        return fail("unknown task '" + value + "'");
     } else if (arg == "--amplitude") {
       if (!is_number || std::abs(x) > 0.03) return fail("--amplitude needs a number within +-0.03 m");
       config.task.translation = x;
@@ -243,7 +256,8 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       while (start < value.size()) {
         const std::size_t semi = value.find(';', start);
         const std::string item = value.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
-        if (!numbers(item, &v, 7) || !(v[6] > 0)) return fail("--waypoints: each item needs x,y,z,rx,ry,rz,T with T > 0");
+        if (!numbers(item, &v, 7) || !(v[6] > 0))
+          return fail("--waypoints: each item needs x,y,z,rx,ry,rz,T with T > 0");
         inhand_sim::Waypoint w;
         w.translation = Eigen::Vector3d(v[0], v[1], v[2]);
         w.rotation = Eigen::Vector3d(v[3], v[4], v[5]);
@@ -268,7 +282,8 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
         return fail("--noise needs none, paper or SIGMA_POS,SIGMA_FORCE");
       }
     } else if (arg == "--dropout") {
-      if (!numbers(value, &v, 2) || v[0] < 0 || v[0] > 1 || v[1] < 1) return fail("--dropout needs P,K with 0 <= P <= 1, K >= 1");
+      if (!numbers(value, &v, 2) || v[0] < 0 || v[0] > 1 || v[1] < 1)
+        return fail("--dropout needs P,K with 0 <= P <= 1, K >= 1");
       config.sensing.noise.dropout_probability = v[0];
       config.sensing.noise.dropout_cycles = int(v[1]);
     } else if (arg == "--seed") {
@@ -290,10 +305,14 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       if (value != "paper" && value != "general") return fail("--planner needs paper or general");
       config.controller.paper_planner = value == "paper";
     } else if (arg == "--grasp-on-pose") {
-      if (value == "carry") config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
-      else if (value == "replan") config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
-      else if (value == "off") config.grasp.on_pose = inhand_sim::GraspOnPose::kOff;
-      else return fail("--grasp-on-pose needs carry, replan or off");
+      if (value == "carry")
+        config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
+      else if (value == "replan")
+        config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
+      else if (value == "off")
+        config.grasp.on_pose = inhand_sim::GraspOnPose::kOff;
+      else
+        return fail("--grasp-on-pose needs carry, replan or off");
     } else if (arg == "--joint-limit") {
       const std::size_t eq = value.find('=');
       const std::string name = eq == std::string::npos ? std::string() : value.substr(0, eq);

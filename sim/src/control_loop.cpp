@@ -12,8 +12,10 @@ CsvLog::CsvLog(const std::string& path, int fingers, int joints, const std::vect
   std::fprintf(file_, "time,phase,obj_x,obj_y,obj_z,obj_rx,obj_ry,obj_rz");
   for (int f = 0; f < fingers; ++f) {
     std::fprintf(file_, ",f%d_valid,f%d_px,f%d_py,f%d_pz,f%d_nx,f%d_ny,f%d_nz,f%d_force", f, f, f, f, f, f, f, f);
-    std::fprintf(file_, ",f%d_true_contact,f%d_true_px,f%d_true_py,f%d_true_pz,f%d_true_nx,f%d_true_ny,f%d_true_nz,"
-                        "f%d_true_force,f%d_true_tangential", f, f, f, f, f, f, f, f, f);
+    std::fprintf(file_,
+                 ",f%d_true_contact,f%d_true_px,f%d_true_py,f%d_true_pz,f%d_true_nx,f%d_true_ny,f%d_true_nz,"
+                 "f%d_true_force,f%d_true_tangential",
+                 f, f, f, f, f, f, f, f, f);
   }
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q%d", j);
   for (int j = 0; j < joints; ++j) std::fprintf(file_, ",q_target%d", j);
@@ -41,7 +43,8 @@ void CsvLog::write(const Cycle& c) {
   }
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q[j]);
   for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q_target.size() > j ? c.q_target[j] : 0.0);
-  for (int k = 0; k < extra_; ++k) std::fprintf(file_, ",%.9g", std::size_t(k) < c.extra.size() ? c.extra[std::size_t(k)] : 0.0);
+  for (int k = 0; k < extra_; ++k)
+    std::fprintf(file_, ",%.9g", std::size_t(k) < c.extra.size() ? c.extra[std::size_t(k)] : 0.0);
   std::fprintf(file_, "\n");
   ++rows_;
 }

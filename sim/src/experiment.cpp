@@ -79,11 +79,16 @@ struct Accumulator {
 
 const char* toString(Task t) {
   switch (t) {
-    case Task::kTranslate: return "translate";
-    case Task::kRotate: return "rotate";
-    case Task::kTranslateAndRotate: return "translate+rotate";
-    case Task::kHold: return "hold";
-    case Task::kWaypoints: return "waypoints";
+    case Task::kTranslate:
+      return "translate";
+    case Task::kRotate:
+      return "rotate";
+    case Task::kTranslateAndRotate:
+      return "translate+rotate";
+    case Task::kHold:
+      return "hold";
+    case Task::kWaypoints:
+      return "waypoints";
   }
   return "unknown";
 }
@@ -101,13 +106,18 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
     moves.push_back(m);
   };
   switch (config.task.kind) {
-    case Task::kTranslate: translation(); break;
-    case Task::kRotate: rotation(); break;
+    case Task::kTranslate:
+      translation();
+      break;
+    case Task::kRotate:
+      rotation();
+      break;
     case Task::kTranslateAndRotate:
       translation();
       rotation();
       break;
-    case Task::kHold: break;
+    case Task::kHold:
+      break;
     case Task::kWaypoints:
       for (std::size_t k = 0; k < std::min(config.task.waypoints.size(), kMaxWaypoints); ++k) {
         inhand::Pose<double> m;
@@ -146,7 +156,8 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   const GraspPlan& plan = result.plan;
   SimConfig sim_config = config.sim;
-  result.palm_shift = placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
+  result.palm_shift =
+      placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.hand.coupled;
   HandSimulation sim(model, sim_config);
   result.visualizer = sim.visualizerStatus();
@@ -196,8 +207,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
   for (auto& f : cc.desired_force) f = config.grasp.options.grip_force;
   if (config.grasp.options.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
-    for (int f : plan.fingers) cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)] / release_scale;
-  cc.planner.type = config.controller.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
+    for (int f : plan.fingers)
+      cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)] / release_scale;
+  cc.planner.type =
+      config.controller.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.controller.balance_weight;
   cc.planner.balance_moment = config.controller.balance_moment;
   cc.force_rigid_rejection = config.controller.force_rigid_rejection;
@@ -356,19 +369,25 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   run_phase("stabilise", hold, Measure::kHold, 1);
   const auto translate = [&] {
     if (result.dropped) return;
-    run_phase("translate", inhand::reciprocatingTranslation<double>(p0, sim.time(), y_r, config.task.translation,
-                                                                    config.task.move_time, config.task.pause),
+    run_phase("translate",
+              inhand::reciprocatingTranslation<double>(p0, sim.time(), y_r, config.task.translation,
+                                                       config.task.move_time, config.task.pause),
               Measure::kTranslate, 2);
   };
   const auto rotate = [&] {
     if (result.dropped) return;
-    run_phase("rotate", inhand::rotateAndReturn<double>(p0, sim.time(), x_r, p0.translation, config.task.rotation,
-                                                        config.task.move_time, config.task.pause),
+    run_phase("rotate",
+              inhand::rotateAndReturn<double>(p0, sim.time(), x_r, p0.translation, config.task.rotation,
+                                              config.task.move_time, config.task.pause),
               Measure::kRotate, 2);
   };
   switch (config.task.kind) {
-    case Task::kTranslate: translate(); break;
-    case Task::kRotate: rotate(); break;
+    case Task::kTranslate:
+      translate();
+      break;
+    case Task::kRotate:
+      rotate();
+      break;
     case Task::kTranslateAndRotate:
       translate();
       rotate();
@@ -410,12 +429,13 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "{\n  \"object\": \"" << toString(config.sim.object.shape) << "\",\n";
   o << "  \"mass\": " << config.sim.object.mass << ",\n";
   o << "  \"task\": \"" << toString(config.task.kind) << "\",\n";
-  o << "  \"noise\": {\"position_sigma\": " << config.sensing.noise.position_sigma << ", \"force_sigma\": "
-    << config.sensing.noise.force_sigma << ", \"dropout_probability\": " << config.sensing.noise.dropout_probability
-    << ", \"tactile_array\": " << (config.sensing.noise.tactile_array ? "true" : "false") << ", \"seed\": " << config.sensing.noise.seed
-    << "},\n";
-  o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf << ", \"kIf\": " << config.controller.kIf
-    << "},\n";
+  o << "  \"noise\": {\"position_sigma\": " << config.sensing.noise.position_sigma
+    << ", \"force_sigma\": " << config.sensing.noise.force_sigma
+    << ", \"dropout_probability\": " << config.sensing.noise.dropout_probability
+    << ", \"tactile_array\": " << (config.sensing.noise.tactile_array ? "true" : "false")
+    << ", \"seed\": " << config.sensing.noise.seed << "},\n";
+  o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf
+    << ", \"kIf\": " << config.controller.kIf << "},\n";
   o << "  \"planner\": \"" << (config.controller.paper_planner ? "paper" : "general") << "\",\n";
   o << "  \"balance_weight\": " << config.controller.balance_weight << ",\n";
   o << "  \"balance_moment\": " << (config.controller.balance_moment ? "true" : "false") << ",\n";
@@ -424,14 +444,16 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << ", \"end_share\": " << config.grasp.options.end_share << "},\n";
   o << "  \"force_rigid_rejection\": " << config.controller.force_rigid_rejection << ",\n";
   o << "  \"velocity_feedforward\": " << (config.controller.velocity_feedforward ? "true" : "false") << ",\n";
-  o << "  \"max_speed\": [" << config.controller.motion.max_linear_speed << ", " << config.controller.motion.max_angular_speed << "],\n";
+  o << "  \"max_speed\": [" << config.controller.motion.max_linear_speed << ", "
+    << config.controller.motion.max_angular_speed << "],\n";
   o << "  \"coupled\": " << (config.hand.coupled ? "true" : "false") << ",\n";
   o << "  \"grip_adaptation\": " << (config.controller.grip_adaptation ? "true" : "false") << ",\n";
   o << "  \"release_grip\": {\"scale\": " << config.controller.releaseScale()
     << ", \"relax_delay\": " << config.controller.relax_delay << ", \"relax_rate\": " << config.controller.relax_rate
     << ", \"relax_once\": " << (config.controller.relax_once ? "true" : "false") << "},\n";
   o << "  \"load_compensation\": {\"enabled\": " << (config.controller.load.enabled ? "true" : "false")
-    << ", \"stiffness\": " << config.controller.load.stiffness << ", \"integral_gain\": " << config.controller.load.integral_gain
+    << ", \"stiffness\": " << config.controller.load.stiffness
+    << ", \"integral_gain\": " << config.controller.load.integral_gain
     << ", \"max_force\": " << config.controller.load.max_force << "},\n";
   o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
   o << "  \"contact\": {\"soft_finger\": " << config.sim.contact.soft_finger
@@ -444,8 +466,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
     << ", \"stuck_duration\": " << f.stuck_duration << "},\n";
   o << "  \"phase2_start\": " << r.phase2_start << ", \"stale_cycles_injected\": " << r.stale_cycles_injected
     << ", \"stale_cycles_reported\": " << r.stale_cycles_reported << ", \"hidden_contacts\": " << r.hidden_contacts
-    << ", \"bad_outputs\": " << r.bad_outputs
-    << ", \"flags_seen\": " << r.flags_seen << ",\n";
+    << ", \"bad_outputs\": " << r.bad_outputs << ", \"flags_seen\": " << r.flags_seen << ",\n";
   o << "  \"palm_shift\": " << r.palm_shift << ", \"release_speed\": " << r.release_speed << ",\n";
   o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
   o << "  \"message\": \"" << r.message << "\",\n";
@@ -454,15 +475,15 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"real_time_factor\": " << r.real_time_factor << ",\n";
   o << "  \"reference\": [";
   for (int i = 0; i < 3; ++i)
-    o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", " << r.plan.reference(i, 2) << "]";
+    o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", "
+      << r.plan.reference(i, 2) << "]";
   o << "],\n";
   o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
   o << "  \"grasp_on_pose\": {\"mode\": \""
     << (config.grasp.on_pose == GraspOnPose::kCarry    ? "carry"
         : config.grasp.on_pose == GraspOnPose::kReplan ? "replan"
                                                        : "off")
-    << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried
-    << "},\n";
+    << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried << "},\n";
   o << "  \"task_aware_grasp\": {\"on\": " << (config.grasp.task_aware ? "true" : "false")
     << ", \"joint_margin\": " << r.plan.joint_margin << ", \"task_margin\": " << r.plan.task_margin
     << ", \"task_shortfall\": " << r.plan.task_shortfall << "},\n";
@@ -472,10 +493,11 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   for (std::size_t k = 0; k < r.phases.size(); ++k) {
     const PhaseMetrics& p = r.phases[k];
     o << (k ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"start\": " << p.start << ", \"end\": " << p.end
-      << ", \"rms_task\": " << p.rms_task << ", \"max_task\": " << p.max_task << ", \"max_off_axis\": "
-      << p.max_off_axis << ", \"rms_position\": " << p.rms_position << ", \"max_position\": " << p.max_position
-      << ", \"rms_angle\": " << p.rms_angle << ", \"max_angle\": " << p.max_angle << ", \"final_position\": "
-      << p.final_position << ", \"final_angle\": " << p.final_angle << ", \"rms_force_error\": [";
+      << ", \"rms_task\": " << p.rms_task << ", \"max_task\": " << p.max_task
+      << ", \"max_off_axis\": " << p.max_off_axis << ", \"rms_position\": " << p.rms_position
+      << ", \"max_position\": " << p.max_position << ", \"rms_angle\": " << p.rms_angle
+      << ", \"max_angle\": " << p.max_angle << ", \"final_position\": " << p.final_position
+      << ", \"final_angle\": " << p.final_angle << ", \"rms_force_error\": [";
     for (std::size_t f = 0; f < p.rms_force_error.size(); ++f) o << (f ? ", " : "") << p.rms_force_error[f];
     o << "]}";
   }

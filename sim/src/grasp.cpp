@@ -83,13 +83,16 @@ double localSignedDistance(const ObjectParams& o, const Eigen::Vector3d& p, Eige
 double extentAlongY(const ObjectParams& o, const Eigen::Matrix3d& rotation) {
   const Eigen::Vector3d ey = rotation.transpose().col(1);  // palm y in object coordinates
   switch (o.shape) {
-    case ObjectShape::kSphere: return o.effectiveRadius();
-    case ObjectShape::kEllipsoid: return ey.cwiseProduct(o.semi_axes).norm();
+    case ObjectShape::kSphere:
+      return o.effectiveRadius();
+    case ObjectShape::kEllipsoid:
+      return ey.cwiseProduct(o.semi_axes).norm();
     case ObjectShape::kCylinder: {
       const double c = std::abs(ey.z());
       return c * o.height / 2 + o.effectiveRadius() * std::sqrt(std::max(0.0, 1 - c * c));
     }
-    case ObjectShape::kBox: return ey.cwiseAbs().dot(o.box_size / 2);
+    case ObjectShape::kBox:
+      return ey.cwiseAbs().dot(o.box_size / 2);
   }
   return 0;
 }
@@ -142,7 +145,8 @@ double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector
     if (inhand::forwardKinematics(model, data, q) != inhand::Status::kOk) return 1;
     worst = 0;
     for (int f : fingers) {
-      const Eigen::Vector3d now = data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
+      const Eigen::Vector3d now =
+          data.finger[std::size_t(f)].link.back().act(model.fingers[std::size_t(f)].fingertip.center);
       (void)inhand::setContact(model, data, f, now);
       Eigen::Vector3d e = centre[std::size_t(f)] - now;
       worst = std::max(worst, e.norm());
@@ -223,8 +227,8 @@ double linkClearance(const Model& model, const Data& data, const ObjectParams& o
     for (int j = 0; j < nj; ++j) {
       const Eigen::Vector3d a = fd.link[std::size_t(j)].translation;
       const bool distal = j + 1 == nj;
-      const Eigen::Vector3d b = distal ? fd.link[std::size_t(j)].act(chain.fingertip.center)
-                                       : fd.link[std::size_t(j + 1)].translation;
+      const Eigen::Vector3d b =
+          distal ? fd.link[std::size_t(j)].act(chain.fingertip.center) : fd.link[std::size_t(j + 1)].translation;
       for (int k = 0; k <= 8; ++k) {
         const Eigen::Vector3d p = a + (b - a) * (k / 8.0);
         // The distal link's pad is the contact sphere: skip its neighbourhood.
@@ -245,7 +249,8 @@ double palmOverlap(const ObjectParams& object, double palm_face_y) {
 double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
   config.object.pose = plan.object_pose;
   config.object.pose.translation += plan.reference * offset.translation;
-  config.object.pose.rotation = plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
+  config.object.pose.rotation =
+      plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
   // Not inside the palm: frozen there, its face would kick the object away at
   // the release (a box 7 mm in left at 0.9 m/s, before any finger could act).
@@ -376,8 +381,8 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
       plan.reference = referenceRotation(k.theta);
       plan.object_pose.rotation = plan.reference * r_object;
       const double ext_y = extentAlongY(object, plan.object_pose.rotation);
-      plan.object_pose.translation = Eigen::Vector3d(
-          knuckle_x[inhand::kShadowMF], options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+      plan.object_pose.translation = Eigen::Vector3d(knuckle_x[inhand::kShadowMF],
+                                                     options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
     }
     ObjectParams placed = object;
     placed.pose = plan.object_pose;
@@ -468,8 +473,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
     const double imbalance = oppositionImbalance(sum, plan.contact_normal[inhand::kShadowTH]);
     plan.imbalance = imbalance;
     return std::min(reach.margin, 0.25) - options.task_shortfall_penalty * reach.shortfall +
-           0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) -
-           options.tilt_penalty * std::abs(k.theta) -
+           0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) - options.tilt_penalty * std::abs(k.theta) -
            0.1 * misalignment - 10 * std::abs(k.thumb_dx) -
            options.imbalance_penalty * std::max(0.0, imbalance - options.imbalance_tolerance);
   };
@@ -509,7 +513,8 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
       for (double thumb_dx : {0.0, 0.005, 0.01})
         for (double cz = 0.06; cz <= 0.1501; cz += 0.015 * h)
           for (double gap = 0.002; gap <= 0.0301; gap += 0.007 * h)
-            for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h) consider({cz, gap, theta, spread, thumb_dx, 0, 0});
+            for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h)
+              consider({cz, gap, theta, spread, thumb_dx, 0, 0});
   };
   grid(1.0);
   if (!best.ok) grid(0.5);
@@ -575,22 +580,27 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
   const double rate = options.close_speed / std::max(1e-3, plan.approach);  // fraction of the approach per second
   const double t0 = sim.time();
   bool all = false;
-  loop.runUntil(t0 + options.max_close_time, [&](Cycle& c) {
-    all = true;
-    for (int f : plan.fingers) {
-      const std::size_t i = std::size_t(f);
-      if (!touching[i] && c.truth[i].in_contact) touching[i] = true;
-      if (!touching[i]) s[i] = std::min(2.0, s[i] + rate * loop.period());
-      all = all && touching[i];
-      const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
-      if (s[i] <= 1 || plan.q_through.size() != plan.q_contact.size())
-        q_target.segment(o, n) = plan.q_pregrasp.segment(o, n) + s[i] * (plan.q_contact - plan.q_pregrasp).segment(o, n);
-      else  // past the planned contact: on toward q_through
-        q_target.segment(o, n) = plan.q_contact.segment(o, n) + (s[i] - 1) * (plan.q_through - plan.q_contact).segment(o, n);
-    }
-    c.q_target = q_target;
-    if (all && result.contact_time == 0) result.contact_time = c.time;
-  }, 0, log, [&](const Cycle&) { return all; });
+  loop.runUntil(
+      t0 + options.max_close_time,
+      [&](Cycle& c) {
+        all = true;
+        for (int f : plan.fingers) {
+          const std::size_t i = std::size_t(f);
+          if (!touching[i] && c.truth[i].in_contact) touching[i] = true;
+          if (!touching[i]) s[i] = std::min(2.0, s[i] + rate * loop.period());
+          all = all && touching[i];
+          const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
+          if (s[i] <= 1 || plan.q_through.size() != plan.q_contact.size())
+            q_target.segment(o, n) =
+                plan.q_pregrasp.segment(o, n) + s[i] * (plan.q_contact - plan.q_pregrasp).segment(o, n);
+          else  // past the planned contact: on toward q_through
+            q_target.segment(o, n) =
+                plan.q_contact.segment(o, n) + (s[i] - 1) * (plan.q_through - plan.q_contact).segment(o, n);
+        }
+        c.q_target = q_target;
+        if (all && result.contact_time == 0) result.contact_time = c.time;
+      },
+      0, log, [&](const Cycle&) { return all; });
   for (int f : plan.fingers) {
     if (!touching[std::size_t(f)]) {
       result.message = std::string("finger ") + model.fingers[std::size_t(f)].name + " did not reach the object";
@@ -674,40 +684,45 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
   }
 
   Data data(model);
-  loop.runUntil(sim.time() + options.squeeze_time, [&](Cycle& c) {
-    (void)inhand::forwardKinematics(model, data, c.q);
-    for (int f : plan.fingers) {
-      const std::size_t i = std::size_t(f);
-      const Eigen::Vector3d point = c.truth[i].in_contact ? c.truth[i].point : plan.contact_point[i];
-      (void)inhand::setContact(model, data, f, point);
-    }
-    (void)inhand::computeContactJacobians(model, data);
-    for (int f : plan.fingers) {
-      const std::size_t i = std::size_t(f);
-      const Eigen::Vector3d n = c.truth[i].in_contact ? c.truth[i].normal : Eigen::Vector3d(-plan.contact_normal[i]);
-      const double measured = c.truth[i].in_contact ? c.truth[i].normal_force : 0.0;
-      const double error = (result.force_target[i] - measured) / result.force_target[i];
-      const int o = model.fingerOffset(f), nj = model.fingers[i].numJoints();
-      // A rigid contact turns a target change dq into a force change kp J^+T dq:
-      // step the targets along J^T n so the force moves toward its share.
-      const Eigen::VectorXd jn = data.finger[i].jacobian.transpose() * n;
-      const double scale = jn.squaredNorm() > 0 ? 1.0 / jn.squaredNorm() : 0.0;
-      q_target.segment(o, nj) += jn * (scale * options.force_gain * loop.period() * error);
-    }
-    if (plan.coupled) {  // one actuator per coupling: keep the split ratio
-      inhand::Actuation<double, 5, 5>::JointVector v = q_target;
-      (void)sim.actuation().project(v);
-      q_target = v;
-    }
-    c.q_target = q_target;
-  }, 0, log);
+  loop.runUntil(
+      sim.time() + options.squeeze_time,
+      [&](Cycle& c) {
+        (void)inhand::forwardKinematics(model, data, c.q);
+        for (int f : plan.fingers) {
+          const std::size_t i = std::size_t(f);
+          const Eigen::Vector3d point = c.truth[i].in_contact ? c.truth[i].point : plan.contact_point[i];
+          (void)inhand::setContact(model, data, f, point);
+        }
+        (void)inhand::computeContactJacobians(model, data);
+        for (int f : plan.fingers) {
+          const std::size_t i = std::size_t(f);
+          const Eigen::Vector3d n =
+              c.truth[i].in_contact ? c.truth[i].normal : Eigen::Vector3d(-plan.contact_normal[i]);
+          const double measured = c.truth[i].in_contact ? c.truth[i].normal_force : 0.0;
+          const double error = (result.force_target[i] - measured) / result.force_target[i];
+          const int o = model.fingerOffset(f), nj = model.fingers[i].numJoints();
+          // A rigid contact turns a target change dq into a force change kp J^+T dq:
+          // step the targets along J^T n so the force moves toward its share.
+          const Eigen::VectorXd jn = data.finger[i].jacobian.transpose() * n;
+          const double scale = jn.squaredNorm() > 0 ? 1.0 / jn.squaredNorm() : 0.0;
+          q_target.segment(o, nj) += jn * (scale * options.force_gain * loop.period() * error);
+        }
+        if (plan.coupled) {  // one actuator per coupling: keep the split ratio
+          inhand::Actuation<double, 5, 5>::JointVector v = q_target;
+          (void)sim.actuation().project(v);
+          q_target = v;
+        }
+        c.q_target = q_target;
+      },
+      0, log);
   const auto contacts = sim.contacts();
   bool all_ok = true;
   Eigen::Vector3d finger_sum = Eigen::Vector3d::Zero(), net = Eigen::Vector3d::Zero();
   for (int f : plan.fingers) {
     const std::size_t i = std::size_t(f);
     result.force[i] = contacts[i].in_contact ? contacts[i].normal_force : 0.0;
-    all_ok = all_ok && contacts[i].in_contact && std::abs(result.force[i] - result.force_target[i]) < 0.2 * result.force_target[i];
+    all_ok = all_ok && contacts[i].in_contact &&
+             std::abs(result.force[i] - result.force_target[i]) < 0.2 * result.force_target[i];
     if (!contacts[i].in_contact) continue;
     net += contacts[i].normal_force * contacts[i].normal;
     if (i != th) finger_sum += contacts[i].normal;

@@ -15,10 +15,14 @@ using namespace SimTK;
 
 const char* toString(ObjectShape s) {
   switch (s) {
-    case ObjectShape::kSphere: return "sphere";
-    case ObjectShape::kCylinder: return "cylinder";
-    case ObjectShape::kBox: return "box";
-    case ObjectShape::kEllipsoid: return "ellipsoid";
+    case ObjectShape::kSphere:
+      return "sphere";
+    case ObjectShape::kCylinder:
+      return "cylinder";
+    case ObjectShape::kBox:
+      return "box";
+    case ObjectShape::kEllipsoid:
+      return "ellipsoid";
   }
   return "unknown";
 }
@@ -38,7 +42,9 @@ Rotation toRotation(const Eigen::Matrix3d& r) {
     for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
   return Rotation(m, true);
 }
-Transform toTransform(const inhand::Pose<double>& p) { return Transform(toRotation(p.rotation), toVec3(p.translation)); }
+Transform toTransform(const inhand::Pose<double>& p) {
+  return Transform(toRotation(p.rotation), toVec3(p.translation));
+}
 inhand::Pose<double> toPose(const Transform& x) {
   inhand::Pose<double> p;
   const Mat33& m = x.R().asMat33();
@@ -56,7 +62,8 @@ double meanEdge(const PolygonalMesh& mesh) {
     const int n = mesh.getNumVerticesForFace(f);
     for (int k = 0; k < n; ++k) {
       sum += (mesh.getVertexPosition(mesh.getFaceVertex(f, k)) -
-              mesh.getVertexPosition(mesh.getFaceVertex(f, (k + 1) % n))).norm();
+              mesh.getVertexPosition(mesh.getFaceVertex(f, (k + 1) % n)))
+                 .norm();
       ++count;
     }
   }
@@ -88,7 +95,8 @@ PolygonalMesh objectMesh(const ObjectParams& object) {
     case ObjectShape::kBox:
       return meshWithEdge([&](int res) { return PolygonalMesh::createBrickMesh(toVec3(object.box_size / 2), res); },
                           object.mesh_edge);
-    default: return PolygonalMesh();
+    default:
+      return PolygonalMesh();
   }
 }
 
@@ -104,10 +112,10 @@ struct HandSimulation::Impl {
   GeneralForceSubsystem forces{system};
   ContactTrackerSubsystem tracker{system};
   CompliantContactSubsystem contact{system, tracker};
-  std::vector<MobilizedBody> joint_body;        // q order
+  std::vector<MobilizedBody> joint_body;            // q order
   std::vector<Force::MobilityLinearSpring> spring;  // q order
-  std::vector<std::vector<int>> finger_joint;   // finger -> q indices
-  std::vector<ContactSurfaceIndex> tip_surface; // finger -> fingertip surface
+  std::vector<std::vector<int>> finger_joint;       // finger -> q indices
+  std::vector<ContactSurfaceIndex> tip_surface;     // finger -> fingertip surface
   inhand::Actuation<double, 5, 5> actuation;
   Force::DiscreteForces external{forces, matter};  // faults: impulses, added weight
   MobilizedBody::Free object;
@@ -160,9 +168,9 @@ struct HandSimulation::Impl {
                                DecorativeSphere(chain.fingertip.radius).setColor(Vec3(0.85, 0.75, 0.6)));
         }
         if (j + 1 == chain.numJoints()) {
-          body.addContactSurface(Transform(toVec3(chain.fingertip.center)),
-                                 ContactSurface(ContactGeometry::Sphere(chain.fingertip.radius), material)
-                                     .joinClique(hand_clique));
+          body.addContactSurface(
+              Transform(toVec3(chain.fingertip.center)),
+              ContactSurface(ContactGeometry::Sphere(chain.fingertip.radius), material).joinClique(hand_clique));
         }
         const Rotation r_a(UnitVec3(toVec3(jt.axis)), ZAxis);
         const Transform x_pf = toTransform(jt.origin) * Transform(r_a);
@@ -198,8 +206,7 @@ struct HandSimulation::Impl {
       // The palm's front face as a half-space (ContactGeometry::HalfSpace fills
       // x > 0 of its frame): the frame's x points to palm +y, its origin on the
       // face. In the hand's clique, so only the object collides with it.
-      const Transform x_face(Rotation(UnitVec3(0, 1, 0), XAxis, UnitVec3(0, 0, 1), ZAxis),
-                             Vec3(0, c.palm_face_y, 0));
+      const Transform x_face(Rotation(UnitVec3(0, 1, 0), XAxis, UnitVec3(0, 0, 1), ZAxis), Vec3(0, c.palm_face_y, 0));
       matter.Ground().updBody().addContactSurface(
           x_face, ContactSurface(ContactGeometry::HalfSpace(), material).joinClique(hand_clique));
     }
@@ -240,16 +247,16 @@ struct HandSimulation::Impl {
         const double half = o.height / 2;
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::cylinderAlongZ(r, half)));
         const PolygonalMesh mesh = objectMesh(o);
-        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
-                                                           config.contact.mesh_layer));
+        body.addContactSurface(
+            Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material, config.contact.mesh_layer));
         break;
       }
       case ObjectShape::kBox: {
         const Vec3 h = toVec3(o.box_size / 2);
         body = Body::Rigid(MassProperties(m, Vec3(0), UnitInertia::brick(h)));
         const PolygonalMesh mesh = objectMesh(o);
-        body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material,
-                                                           config.contact.mesh_layer));
+        body.addContactSurface(
+            Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), material, config.contact.mesh_layer));
         break;
       }
     }
@@ -347,7 +354,7 @@ struct HandSimulation::Impl {
       return;
     }
     try {
-      std::signal(SIGPIPE, SIG_IGN);  // a closed window must not end the run
+      std::signal(SIGPIPE, SIG_IGN);         // a closed window must not end the run
       matter.setShowDefaultGeometry(false);  // no body-frame axes and mobilizer lines
       viz = std::make_unique<Visualizer>(system);
       viz->setMode(Visualizer::Sampling);  // drop frames rather than slow the simulation down
@@ -564,13 +571,10 @@ Eigen::Vector3d HandSimulation::totalContactForce() const {
   return sum;
 }
 
-int HandSimulation::numJoints(int finger) const {
-  return int(impl_->finger_joint[std::size_t(finger)].size());
-}
+int HandSimulation::numJoints(int finger) const { return int(impl_->finger_joint[std::size_t(finger)].size()); }
 
 inhand::Pose<double> HandSimulation::linkPose(int finger, int joint) const {
-  const MobilizedBody& b =
-      impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)][std::size_t(joint)])];
+  const MobilizedBody& b = impl_->joint_body[std::size_t(impl_->finger_joint[std::size_t(finger)][std::size_t(joint)])];
   return toPose(b.getBodyTransform(impl_->current()));
 }
 

@@ -136,19 +136,23 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
       EXPECT_LE(r.phases[0].final_angle, 0.01) << "settled orientation [rad]";
       EXPECT_LE(forceRms(t), 0.05) << "contact-force RMS [N]";
       break;
-    case 1: EXPECT_LE(t.rms_task, 1.5e-3); break;
-    default: EXPECT_LE(t.rms_task, 1e-3); break;
+    case 1:
+      EXPECT_LE(t.rms_task, 1.5e-3);
+      break;
+    default:
+      EXPECT_LE(t.rms_task, 1e-3);
+      break;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Objects, TranslateTargets,
-    ::testing::Values(TranslateCase{inhand_sim::ObjectShape::kSphere, 0}, TranslateCase{inhand_sim::ObjectShape::kBox, 0},
-                      TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 0},
-                      TranslateCase{inhand_sim::ObjectShape::kBox, 1},
-                      TranslateCase{inhand_sim::ObjectShape::kSphere, 2},
-                      TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 2}),
-    translateCaseName);
+INSTANTIATE_TEST_SUITE_P(Objects, TranslateTargets,
+                         ::testing::Values(TranslateCase{inhand_sim::ObjectShape::kSphere, 0},
+                                           TranslateCase{inhand_sim::ObjectShape::kBox, 0},
+                                           TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 0},
+                                           TranslateCase{inhand_sim::ObjectShape::kBox, 1},
+                                           TranslateCase{inhand_sim::ObjectShape::kSphere, 2},
+                                           TranslateCase{inhand_sim::ObjectShape::kEllipsoid, 2}),
+                         translateCaseName);
 
 // The experiments issue's rotate targets where this version meets them
 // (docs/results.md, `--task rotate`): angle RMS <= 0.01 rad, other angles
@@ -248,10 +252,16 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
   double rms[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
     inhand_sim::ExperimentConfig config;
-    std::vector<std::string> args{"--object", "sphere", "--radius", "0.027044", "--mass", "0.167258",
-                                  "--friction", "0.438419,0.350735", "--offset",
-                                  "-0.00448262,-0.00318702,-0.00193807,0.0737406,0.0336154,0.055894", "--task",
-                                  "rotate", "--noise", "0.005,0.3", "--tactile", "--seed", "1000132", "--grip", "1.5"};
+    std::vector<std::string> args{"--object",   "sphere",
+                                  "--radius",   "0.027044",
+                                  "--mass",     "0.167258",
+                                  "--friction", "0.438419,0.350735",
+                                  "--offset",   "-0.00448262,-0.00318702,-0.00193807,0.0737406,0.0336154,0.055894",
+                                  "--task",     "rotate",
+                                  "--noise",    "0.005,0.3",
+                                  "--tactile",  "--seed",
+                                  "1000132",    "--grip",
+                                  "1.5"};
     // The paper's law (kPp 0.3, the 1 rad/s clip), with the feed-forward
     // added or not: the experiments' defaults also lower kPp (docs/reliability.md).
     args.push_back("--paper-law");
@@ -282,13 +292,25 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
 // docs/notes/reliability_history.md, "The release grip").
 TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
   const auto model = inhand::shadowHand<double>();
-  const std::vector<std::string> trial{
-      "--object", "ellipsoid", "--semi-axes", "0.0188365,0.0201847,0.0320986", "--mass", "0.167977",
-      "--friction", "0.452591,0.362073", "--offset",
-      "-0.0028252,8.69165e-06,0.0039794,0.0188855,-0.00749732,-0.0861439", "--task", "waypoints", "--waypoints",
-      "-0.00275242,0.000621327,-0.00103395,-0.0458213,0.0171461,-0.0561945,1;"
-      "-3.30127e-05,0.00147849,0.0009752,-0.0898124,-0.0984677,-0.0569985,1",
-      "--noise", "0.005,0.3", "--seed", "1000007"};
+  const std::vector<std::string> trial{"--object",
+                                       "ellipsoid",
+                                       "--semi-axes",
+                                       "0.0188365,0.0201847,0.0320986",
+                                       "--mass",
+                                       "0.167977",
+                                       "--friction",
+                                       "0.452591,0.362073",
+                                       "--offset",
+                                       "-0.0028252,8.69165e-06,0.0039794,0.0188855,-0.00749732,-0.0861439",
+                                       "--task",
+                                       "waypoints",
+                                       "--waypoints",
+                                       "-0.00275242,0.000621327,-0.00103395,-0.0458213,0.0171461,-0.0561945,1;"
+                                       "-3.30127e-05,0.00147849,0.0009752,-0.0898124,-0.0984677,-0.0569985,1",
+                                       "--noise",
+                                       "0.005,0.3",
+                                       "--seed",
+                                       "1000007"};
   inhand_sim::ExperimentResult r[2];
   for (int on = 0; on < 2; ++on) {
     inhand_sim::ExperimentConfig config;
@@ -316,9 +338,15 @@ TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentConfig config;
   const std::vector<std::string> args{
-      "--object", "box", "--box", "0.0499518,0.0329825,0.173783", "--mass", "0.187615", "--friction",
-      "1.08727,0.869815", "--offset", "0.00214474,0.00499953,-0.000418615,0.0273342,-0.0617713,-0.0910996",
-      "--task", "hold", "--duration", "0.3", "--noise", "0.005,0.3", "--seed", "1000147"};
+      "--object",   "box",
+      "--box",      "0.0499518,0.0329825,0.173783",
+      "--mass",     "0.187615",
+      "--friction", "1.08727,0.869815",
+      "--offset",   "0.00214474,0.00499953,-0.000418615,0.0273342,-0.0617713,-0.0910996",
+      "--task",     "hold",
+      "--duration", "0.3",
+      "--noise",    "0.005,0.3",
+      "--seed",     "1000147"};
   const auto parsed = inhand_sim::parseExperimentArgs(args, config);
   ASSERT_TRUE(parsed.ok) << parsed.error;
   const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);

@@ -248,10 +248,13 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   const auto release = sim.objectPose();
   const double t0 = sim.time();
   double worst = 0;
-  loop.runUntil(t0 + 2.0, [&](inhand_sim::Cycle& c) {
-    c.q_target = grasp.q_target;
-    worst = std::max(worst, (c.object_pose.translation - release.translation).norm());
-  }, 1);
+  loop.runUntil(
+      t0 + 2.0,
+      [&](inhand_sim::Cycle& c) {
+        c.q_target = grasp.q_target;
+        worst = std::max(worst, (c.object_pose.translation - release.translation).norm());
+      },
+      1);
   EXPECT_LT(worst, 2e-3) << "drift from the release pose [m]";
   const auto contacts = sim.contacts();
   for (int f : plan.fingers) EXPECT_TRUE(contacts[std::size_t(f)].in_contact) << f;
@@ -273,7 +276,8 @@ struct SqueezedCylinder {
   inhand_sim::GraspResult grasp;
   double moment = 0;
 };
-SqueezedCylinder squeezeCylinder(const inhand::ShadowHandModel<double>& model, const inhand_sim::GraspOptions& options) {
+SqueezedCylinder squeezeCylinder(const inhand::ShadowHandModel<double>& model,
+                                 const inhand_sim::GraspOptions& options) {
   SqueezedCylinder out;
   inhand_sim::SimConfig config;
   config.object = objectOf(ObjectShape::kCylinder);
@@ -400,7 +404,8 @@ TEST(PalmOverlap, IsTheReachOfTheNearestCornerOrRimPoint) {
     const double a = 2 * std::acos(-1.0) * k / 36000;
     for (double z : {-0.5 * cylinder.height, 0.5 * cylinder.height})
       reach = std::max(reach, (cylinder.pose.translation +
-                               cylinder.pose.rotation * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z)).y());
+                               cylinder.pose.rotation * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z))
+                                  .y());
   }
   EXPECT_NEAR(inhand_sim::palmOverlap(cylinder, face), reach - face, 1e-8);
 }

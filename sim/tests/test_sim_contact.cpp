@@ -203,12 +203,15 @@ TEST(ControlLoop, RunsWholePeriodsAppliesTargetsAndLogs) {
   {
     inhand_sim::CsvLog log(path, 5, model.nq());
     ASSERT_TRUE(log.ok());
-    const int cycles = loop.runUntil(0.1, [&](inhand_sim::Cycle& c) {
-      ++calls;
-      EXPECT_EQ(c.q.size(), model.nq());
-      c.q_target = model.neutralConfiguration();
-      c.q_target[model.jointIndex("MFJ3")] = 0.5;  // bend the middle finger
-    }, 1, &log);
+    const int cycles = loop.runUntil(
+        0.1,
+        [&](inhand_sim::Cycle& c) {
+          ++calls;
+          EXPECT_EQ(c.q.size(), model.nq());
+          c.q_target = model.neutralConfiguration();
+          c.q_target[model.jointIndex("MFJ3")] = 0.5;  // bend the middle finger
+        },
+        1, &log);
     EXPECT_EQ(cycles, 100);
     EXPECT_EQ(log.rows(), 100);
   }

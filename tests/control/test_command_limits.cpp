@@ -40,23 +40,20 @@ TEST(ControllerFlags, MostSevereStatusFollowsTheOrderOfSeverity) {
   using inhand::Status;
   EXPECT_EQ(inhand::mostSevereStatus(0, Status::kOk), Status::kOk);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded, Status::kOk), Status::kDamped);
-  EXPECT_EQ(
-      inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkFailure, Status::kNonFiniteInput),
-      Status::kNonFiniteInput);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkFailure | inhand::kFlagJointsOutOfLimits,
-                                     Status::kSizeMismatch),
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkFailure, Status::kNonFiniteInput),
+            Status::kNonFiniteInput);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkFailure | inhand::kFlagJointsOutOfLimits, Status::kSizeMismatch),
             Status::kJointOutOfLimits);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagJointsOutOfLimits, Status::kOk),
             Status::kContactLost);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagInvalidContact, Status::kOk),
             Status::kInvalidContact);
-  EXPECT_EQ(
-      inhand::mostSevereStatus(inhand::kFlagInvalidObjectPose | inhand::kFlagInvalidContact, Status::kOk),
-      Status::kInvalidObjectPose);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagInvalidObjectPose | inhand::kFlagInvalidContact, Status::kOk),
+            Status::kInvalidObjectPose);
   // Flags that are reported but not a status of their own.
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagSlip | inhand::kFlagMotionClipped | inhand::kFlagLimitNear,
-                                     Status::kOk),
-            Status::kOk);
+  EXPECT_EQ(
+      inhand::mostSevereStatus(inhand::kFlagSlip | inhand::kFlagMotionClipped | inhand::kFlagLimitNear, Status::kOk),
+      Status::kOk);
   static_assert(inhand::mostSevereStatus(0, Status::kOk) == Status::kOk, "usable at compile time");
 }
 

@@ -50,7 +50,8 @@ TYPED_TEST(ControlParts, ExpLogRoundTripIncludingSmallAndNearPiAngles) {
       EXPECT_LT((toDouble(rs) - r).cwiseAbs().maxCoeff(), 10 * this->tol());
       const Eigen::Vector3d back = toDouble(inhand::logSO3<S>(r.cast<S>()));
       // Near pi the log is defined up to the sign of the axis: compare rotations.
-      const Eigen::Matrix3d rr = Eigen::AngleAxisd(back.norm(), back.norm() > 0 ? back.normalized() : axis).toRotationMatrix();
+      const Eigen::Matrix3d rr =
+          Eigen::AngleAxisd(back.norm(), back.norm() > 0 ? back.normalized() : axis).toRotationMatrix();
       const double tol = pick<S>(2e-3, 1e-8);  // the near-pi branch loses digits in float
       EXPECT_LT((rr - r).cwiseAbs().maxCoeff(), tol) << "angle " << angle;
       if (angle < 3.0) {
@@ -89,8 +90,7 @@ TYPED_TEST(ControlParts, TrajectoriesAreSmoothAndReachTheirWaypoints) {
   inhand::Pose<S> start;
   start.translation = inhand::Vector3<S>(S(0.03), S(-0.04), S(0.12));
   // The paper's reciprocating translation: +5 mm along y and back.
-  const auto tr = inhand::reciprocatingTranslation<S>(start, S(1), inhand::Vector3<S>::UnitY(), S(0.005), S(1),
-                                                      S(0.5));
+  const auto tr = inhand::reciprocatingTranslation<S>(start, S(1), inhand::Vector3<S>::UnitY(), S(0.005), S(1), S(0.5));
   EXPECT_NEAR(double(tr.duration()), 3.0, 1e-6);
   EXPECT_LT(toDouble(tr.evaluate(S(0.5)).pose.translation - start.translation).norm(), 1e-7);
   EXPECT_NEAR(double(tr.evaluate(S(2)).pose.translation.y() - start.translation.y()), 0.005, 1e-7);
@@ -100,10 +100,9 @@ TYPED_TEST(ControlParts, TrajectoriesAreSmoothAndReachTheirWaypoints) {
   // Velocity equals the derivative of the position (central differences), everywhere.
   for (double t = 0.9; t < 4.1; t += 0.01) {
     const double h = 1e-3;
-    const Eigen::Vector3d fd = (toDouble(tr.evaluate(S(t + h)).pose.translation) -
-                                toDouble(tr.evaluate(S(t - h)).pose.translation)) / (2 * h);
-    EXPECT_LT((fd - toDouble(tr.evaluate(S(t)).linear_velocity)).norm(), pick<S>(2e-4, 1e-6))
-        << "t " << t;
+    const Eigen::Vector3d fd =
+        (toDouble(tr.evaluate(S(t + h)).pose.translation) - toDouble(tr.evaluate(S(t - h)).pose.translation)) / (2 * h);
+    EXPECT_LT((fd - toDouble(tr.evaluate(S(t)).linear_velocity)).norm(), pick<S>(2e-4, 1e-6)) << "t " << t;
   }
   // Rotate and return about x through a pivot: the pivot stays, angle 0 -> -0.2 -> 0.
   const inhand::Vector3<S> pivot(S(0.03), S(-0.02), S(0.12));
@@ -298,7 +297,8 @@ TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
   const auto sum = [&](const inhand::ForcePlan<S, 5>& p) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     for (int i = 0; i < 5; ++i)
-      if (p.active[std::size_t(i)]) f += double(p.target[std::size_t(i)]) * Eigen::Vector3d(toDouble(p.normal[std::size_t(i)]));
+      if (p.active[std::size_t(i)])
+        f += double(p.target[std::size_t(i)]) * Eigen::Vector3d(toDouble(p.normal[std::size_t(i)]));
     return f;
   };
   const auto residual = [&] { return Eigen::Vector3d(toDouble(plan.residual_force)); };
@@ -413,7 +413,7 @@ TYPED_TEST(ControlParts, StateMonitorFlagsLimitsAndSingularities) {
   inhand::monitorFinger(model.fingers[0], q, true, ik, opt, m);
   EXPECT_FALSE(m.limit_near);
   EXPECT_NEAR(double(m.joint_limit_distance), 0.349066, 1e-6);  // FFJ4 at 0: 20 deg from each limit
-  q[3] = S(1.55);                                                 // FFJ1 near 90 deg
+  q[3] = S(1.55);                                               // FFJ1 near 90 deg
   inhand::monitorFinger(model.fingers[0], q, true, ik, opt, m);
   EXPECT_TRUE(m.limit_near);
   EXPECT_EQ(m.closest_joint, 3);

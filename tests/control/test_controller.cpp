@@ -102,8 +102,8 @@ TEST(ControllerClosedLoop, RigidRejectionKeepsTheObjectStillWhileTheGripChanges)
     for (int k = 0; k < 2000; ++k) {
       ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
       peak_position[on] = std::max(peak_position[on], (loop.grasp.object.translation - hold.translation).norm());
-      peak_angle[on] = std::max(
-          peak_angle[on], inhand::logSO3<double>(loop.grasp.object.rotation * hold.rotation.transpose()).norm());
+      peak_angle[on] = std::max(peak_angle[on],
+                                inhand::logSO3<double>(loop.grasp.object.rotation * hold.rotation.transpose()).norm());
     }
     force_error[on] = loop.forceError();
   }
@@ -132,7 +132,8 @@ TEST(ControllerClosedLoop, FollowsThePapersTranslation) {
     ASSERT_TRUE(inhand::isUsable(loop.cycle()));
     const auto want = traj.evaluate(loop.t);
     worst_p = std::max(worst_p, (loop.grasp.object.translation - want.pose.translation).norm());
-    worst_r = std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+    worst_r =
+        std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
     worst_f = std::max(worst_f, loop.forceError());
   }
   EXPECT_LT(worst_p, 0.2e-3);
@@ -145,15 +146,16 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   ClosedLoop loop;
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
   const inhand::Pose<double> start = loop.grasp.object;
-  const auto traj = inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2,
-                                                    1.0, 0.5);
+  const auto traj =
+      inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5);
   loop.controller->setTrajectory(traj);
   double worst_p = 0, worst_r = 0;
   while (loop.t < traj.startTime() + traj.duration() + 0.5) {
     ASSERT_TRUE(inhand::isUsable(loop.cycle()));
     const auto want = traj.evaluate(loop.t);
     worst_p = std::max(worst_p, (loop.grasp.object.translation - want.pose.translation).norm());
-    worst_r = std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+    worst_r =
+        std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
   }
   EXPECT_LT(worst_p, 0.2e-3);
   EXPECT_LT(worst_r, 0.005);
@@ -174,15 +176,15 @@ TEST(ControllerClosedLoop, FeedForwardRemovesTheLagOfALowPositionGain) {
     config.velocity_feedforward = on;
     for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
     const inhand::Pose<double> start = loop.grasp.object;
-    const auto traj = inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation,
-                                                      -0.2, 1.0, 0.5);
+    const auto traj =
+        inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5);
     loop.controller->setTrajectory(traj);
     double planned = 0;
     while (loop.t < traj.startTime() + traj.duration() + 0.5) {
       ASSERT_TRUE(inhand::isUsable(loop.cycle()));
       const auto want = traj.evaluate(loop.t);
-      worst[on] = std::max(
-          worst[on], inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+      worst[on] = std::max(worst[on],
+                           inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
       planned = std::max(planned, loop.out.planned_step.rotation.norm());
     }
     if (on) {
@@ -210,8 +212,8 @@ TEST(ControllerClosedLoop, FeedForwardIsClippedToTheSpeedLimits) {
   config.motion.max_angular_speed = 0.1;  // the plan peaks at 0.375 rad/s
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
   const inhand::Pose<double> start = loop.grasp.object;
-  loop.controller->setTrajectory(inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(),
-                                                                 start.translation, -0.2, 1.0, 0.5));
+  loop.controller->setTrajectory(
+      inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5));
   bool clipped = false;
   double planned = 0;
   for (int k = 0; k < 600; ++k) {
@@ -250,18 +252,17 @@ TEST(ControllerClosedLoop, CoupledHandTracksThePapersTrajectories) {
     };
     for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(cycle()));
     const inhand::Pose<double> start = grasp.object;
-    const auto traj = rotate ? inhand::rotateAndReturn<double>(start, t, Eigen::Vector3d::UnitX(), start.translation,
-                                                               -0.2, 1.0, 0.5)
-                             : inhand::reciprocatingTranslation<double>(start, t, Eigen::Vector3d::UnitY(), 0.005,
-                                                                        1.0, 0.5);
+    const auto traj =
+        rotate ? inhand::rotateAndReturn<double>(start, t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5)
+               : inhand::reciprocatingTranslation<double>(start, t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
     ASSERT_TRUE(controller.setTrajectory(traj));
     double worst_p = 0, worst_r = 0, worst_ratio = 0, worst_a = 0;
     while (t < traj.startTime() + traj.duration() + 0.5) {
       ASSERT_TRUE(inhand::isUsable(cycle()));
       const auto want = traj.evaluate(t);
       worst_p = std::max(worst_p, (grasp.object.translation - want.pose.translation).norm());
-      worst_r = std::max(worst_r,
-                         inhand::logSO3<double>(grasp.object.rotation * want.pose.rotation.transpose()).norm());
+      worst_r =
+          std::max(worst_r, inhand::logSO3<double>(grasp.object.rotation * want.pose.rotation.transpose()).norm());
       for (const char* f : {"FF", "MF", "RF", "LF"}) {
         const int j1 = model.jointIndex(std::string(f) + "J1"), j2 = model.jointIndex(std::string(f) + "J2");
         worst_ratio = std::max(worst_ratio, std::abs(out.q_target[j1] - out.q_target[j2]));
@@ -312,9 +313,12 @@ void closedLoopHold(double* force_error, double* position_error) {
   *force_error = 0;
   for (int f : grasp.fingers) {
     const auto& fo = out.finger[std::size_t(f)];
-    *force_error = std::max(*force_error, std::abs(double(fo.force_measured - fo.force_target) / double(fo.force_target)));
+    *force_error =
+        std::max(*force_error, std::abs(double(fo.force_measured - fo.force_target) / double(fo.force_target)));
   }
-  *position_error = (grasp.object.translation - controller.trajectory().evaluate(Scalar(3)).pose.translation.template cast<double>()).norm();
+  *position_error =
+      (grasp.object.translation - controller.trajectory().evaluate(Scalar(3)).pose.translation.template cast<double>())
+          .norm();
 }
 
 // Load compensation, closed loop: a 300 g object whose weight presses it onto
@@ -739,8 +743,7 @@ TEST_F(ControllerBadInput, SlipSpeedIsTheTangentialMotionOfTheObjectOverTheTips)
     return p;
   });
   run(60);
-  for (int f : fingers)
-    EXPECT_NEAR(loop.out.finger[std::size_t(f)].slip_speed, expected(v, f), 1e-5) << "finger " << f;
+  for (int f : fingers) EXPECT_NEAR(loop.out.finger[std::size_t(f)].slip_speed, expected(v, f), 1e-5) << "finger " << f;
   EXPECT_TRUE(loop.out.flags & inhand::kFlagSlip);
   EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised) << "grip adaptation is off: flagged, not acted on";
   EXPECT_EQ(loop.out.grip_scale, 1.0);
@@ -893,10 +896,10 @@ TEST_F(ControllerBadInput, InvalidTrajectoriesAreRefused) {
   const auto& before = loop.controller->trajectory();
   const int segments = before.numSegments();
   inhand::Pose<double> start = loop.in.object_pose;
-  EXPECT_FALSE(loop.controller->setTrajectory(inhand::reciprocatingTranslation<double>(
-      start, loop.t, Eigen::Vector3d::UnitY(), kNaN, 1.0, 0.5)));
-  EXPECT_FALSE(loop.controller->setTrajectory(inhand::reciprocatingTranslation<double>(
-      start, loop.t, Eigen::Vector3d::UnitY(), 0.005, -1.0, 0.5)));
+  EXPECT_FALSE(loop.controller->setTrajectory(
+      inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), kNaN, 1.0, 0.5)));
+  EXPECT_FALSE(loop.controller->setTrajectory(
+      inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, -1.0, 0.5)));
   start.rotation(0, 0) = 2.0;
   EXPECT_FALSE(loop.controller->holdPose(start));
   EXPECT_EQ(loop.controller->trajectory().numSegments(), segments) << "the previous trajectory stays";
@@ -927,7 +930,7 @@ TEST_F(ControllerBadInput, BadContactMeasurementsAreRejected) {
   EXPECT_FALSE(loop.out.finger[0].active);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() = 1e300; }), Status::kInvalidContact);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), Status::kInvalidContact);  // absurd
-  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));  // noise: used as 0
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));      // noise: used as 0
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNegativeForce);
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].normal *= 3.0; })));
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNonUnitNormal);

@@ -13,7 +13,7 @@ TEST(ControllerOwnership, StepNeverWritesTheSettings) {
   const inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
   inhand_test::SpringGrasp grasp{model, inhand_test::shadowGraspPose(model), {0, 1, 2, 4}, 0.5};
   Controller::Config config(model);
-  config.ik.enabled[2] = false;  // the ring finger touches but is kept out of the IK
+  config.ik.enabled[2] = false;                             // the ring finger touches but is kept out of the IK
   config.ik.actuation = inhand::Actuation<double, 5, 5>();  // not read by the controller
   Controller controller(model, config);
   Controller::Input in(model);

@@ -30,8 +30,7 @@ TYPED_TEST_SUITE(GraspForces, Scalars);
 TYPED_TEST(GraspForces, ScaledDesiredForcesAndZeroResultant) {
   using S = TypeParam;
   this->out.grip_scale = S(2);
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
-                                    this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
             0u);
   EXPECT_NEAR(double(this->out.finger[0].force_target), 2.0, 1e-6);
   EXPECT_NEAR(double(this->out.finger[4].force_target), 2.0, 1e-6);
@@ -43,8 +42,7 @@ TYPED_TEST(GraspForces, TheLoadIsCarriedByTheOpposingFinger) {
   using S = TypeParam;
   this->config.planner.min_force_ratio = S(0);  // the thumb may grip less than asked
   this->out.load_force = inhand::Vector3<S>(S(0.5), S(0), S(0));
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
-                                    this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
             0u);
   EXPECT_NEAR(double(this->out.finger[0].force_target), 1.0, 1e-6);
   EXPECT_NEAR(double(this->out.finger[4].force_target), 0.5, 1e-6);  // 1 N against, 0.5 N of load along +x
@@ -56,8 +54,7 @@ TYPED_TEST(GraspForces, APlannerRejectionIsFlagged) {
   this->out.finger[4].active = false;  // the opposing finger without contact
   this->out.finger[1].active = true;
   this->data.finger[1].contact_normal = inhand::Vector3<S>(S(-1), S(0), S(0));
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
-                                    this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
             std::uint32_t(inhand::kFlagForcePlanner));
   EXPECT_NEAR(double(this->out.finger[0].force_target), 1.0, 1e-6);  // the desired forces
 }

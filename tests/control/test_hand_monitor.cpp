@@ -31,8 +31,7 @@ TYPED_TEST_SUITE(HandMonitor, Scalars);
 
 TYPED_TEST(HandMonitor, QuietHand) {
   this->finger[0].active = true;
-  EXPECT_EQ(inhand::monitorHand(this->model, this->q, this->ik, this->options, this->state, this->finger),
-            0u);
+  EXPECT_EQ(inhand::monitorHand(this->model, this->q, this->ik, this->options, this->state, this->finger), 0u);
   EXPECT_TRUE(this->finger[0].monitor.in_contact);
   EXPECT_EQ(this->finger[2].ik.status, inhand::Status::kOk);
 }
@@ -52,8 +51,7 @@ TYPED_TEST(HandMonitor, DegradedIkAndFailures) {
 TYPED_TEST(HandMonitor, LimitNearOnlyForFingersInContact) {
   const int j = this->model.fingerOffset(2);
   this->q[j] = this->model.upperLimits()[j];
-  EXPECT_EQ(inhand::monitorHand(this->model, this->q, this->ik, this->options, this->state, this->finger),
-            0u);
+  EXPECT_EQ(inhand::monitorHand(this->model, this->q, this->ik, this->options, this->state, this->finger), 0u);
   EXPECT_TRUE(this->finger[2].monitor.limit_near);  // reported, not flagged
   this->finger[2].active = true;
   EXPECT_EQ(inhand::monitorHand(this->model, this->q, this->ik, this->options, this->state, this->finger),

@@ -9,50 +9,49 @@
 
 namespace inhand {
 
-#define INHAND_INSTANTIATE_STAGES(S, F, J)                                                                   \
-  template struct ControllerConfig<S, F, J>;                                                                 \
-  template struct ControllerInput<S, F, J>;                                                                  \
-  template struct ControllerOutput<S, F, J>;                                                                 \
-  template struct SlipState<S, F>;                                                                           \
-  template std::uint32_t validateTiming<S, F, J>(const ControllerConfig<S, F, J>&, const S&, const S&,       \
-                                                 MeasurementClock<S>&, S&);                                  \
-  template std::uint32_t validateContact<S, F, J>(const ContactMeasurement<S>&, const Vector3<S>&,           \
-                                                  const ControllerConfig<S, F, J>&, bool&, Vector3<S>&, S&); \
-  template std::uint32_t updateContacts<S, F, J>(                                                            \
-      const HandModel<S, F, J>&, HandData<S, F, J>&, const FixedOrDynamicArray<ContactMeasurement<S>, F>&,   \
-      const ControllerConfig<S, F, J>&, FixedOrDynamicArray<FingerOutput<S>, F>&);                           \
-  template std::uint32_t validateObjectPose<S, F, J>(const Pose<S>&, const HandData<S, F, J>&, const S&,     \
-                                                     Vector3<S>&);                                           \
-  template std::uint32_t validateJoints<S>(                                                                  \
-      const Eigen::MatrixBase<typename HandModel<S, F, J>::JointVector>&,                                    \
-      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,      \
-      const S&, typename HandModel<S, F, J>::JointVector&);                                                  \
-  template std::uint32_t limitCommand<S>(                                                                    \
-      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,      \
-      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,      \
-      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,      \
-      const S&, typename HandModel<S, F, J>::JointVector&, typename HandModel<S, F, J>::JointVector&);       \
-  template bool updateSlip<S, F, J>(const GripAdaptationOptions<S>&, const HandData<S, F, J>&, const S&,     \
-                                    const Pose<S>&, bool, SlipState<S, F>&);                                 \
-  template void rejectRigidForceMotion<S, F, J>(S, const HandData<S, F, J>&, const Vector3<S>&,              \
+#define INHAND_INSTANTIATE_STAGES(S, F, J)                                                                             \
+  template struct ControllerConfig<S, F, J>;                                                                           \
+  template struct ControllerInput<S, F, J>;                                                                            \
+  template struct ControllerOutput<S, F, J>;                                                                           \
+  template struct SlipState<S, F>;                                                                                     \
+  template std::uint32_t validateTiming<S, F, J>(const ControllerConfig<S, F, J>&, const S&, const S&,                 \
+                                                 MeasurementClock<S>&, S&);                                            \
+  template std::uint32_t validateContact<S, F, J>(const ContactMeasurement<S>&, const Vector3<S>&,                     \
+                                                  const ControllerConfig<S, F, J>&, bool&, Vector3<S>&, S&);           \
+  template std::uint32_t updateContacts<S, F, J>(                                                                      \
+      const HandModel<S, F, J>&, HandData<S, F, J>&, const FixedOrDynamicArray<ContactMeasurement<S>, F>&,             \
+      const ControllerConfig<S, F, J>&, FixedOrDynamicArray<FingerOutput<S>, F>&);                                     \
+  template std::uint32_t validateObjectPose<S, F, J>(const Pose<S>&, const HandData<S, F, J>&, const S&, Vector3<S>&); \
+  template std::uint32_t validateJoints<S>(const Eigen::MatrixBase<typename HandModel<S, F, J>::JointVector>&,         \
+                                           const typename HandModel<S, F, J>::JointVector&,                            \
+                                           const typename HandModel<S, F, J>::JointVector&, const S&,                  \
+                                           typename HandModel<S, F, J>::JointVector&);                                 \
+  template std::uint32_t limitCommand<S>(                                                                              \
+      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,                \
+      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&,                \
+      const typename HandModel<S, F, J>::JointVector&, const typename HandModel<S, F, J>::JointVector&, const S&,      \
+      typename HandModel<S, F, J>::JointVector&, typename HandModel<S, F, J>::JointVector&);                           \
+  template bool updateSlip<S, F, J>(const GripAdaptationOptions<S>&, const HandData<S, F, J>&, const S&,               \
+                                    const Pose<S>&, bool, SlipState<S, F>&);                                           \
+  template void rejectRigidForceMotion<S, F, J>(S, const HandData<S, F, J>&, const Vector3<S>&,                        \
                                                 FixedOrDynamicArray<FingerOutput<S>, F>&);
 
-#define INHAND_INSTANTIATE_SCALAR_STAGES(S)                                                                 \
-  template struct GripAdaptationOptions<S>;                                                                 \
-  template struct GripAdaptationState<S>;                                                                   \
-  template struct LoadCompensationOptions<S>;                                                               \
-  template struct LoadCompensationState<S>;                                                                 \
-  template struct MeasurementClock<S>;                                                                      \
-  template struct ContactMeasurement<S>;                                                                    \
-  template struct FingerOutput<S>;                                                                          \
-  template struct ContactSlip<S>;                                                                           \
-  template S gripStartScale<S>(const GripAdaptationOptions<S>&);                                            \
-  template void resetGripAdaptation<S>(const GripAdaptationOptions<S>&, GripAdaptationState<S>&);           \
-  template S gripScale<S>(const GripAdaptationOptions<S>&, const GripAdaptationState<S>&);                  \
-  template bool updateGripAdaptation<S>(const GripAdaptationOptions<S>&, bool, bool, const Vector3<S>&,     \
-                                        const S&, GripAdaptationState<S>&);                                 \
-  template Vector3<S> updateLoadCompensation<S>(const LoadCompensationOptions<S>&, bool, const Vector3<S>&, \
-                                                const S&, LoadCompensationState<S>&);
+#define INHAND_INSTANTIATE_SCALAR_STAGES(S)                                                                           \
+  template struct GripAdaptationOptions<S>;                                                                           \
+  template struct GripAdaptationState<S>;                                                                             \
+  template struct LoadCompensationOptions<S>;                                                                         \
+  template struct LoadCompensationState<S>;                                                                           \
+  template struct MeasurementClock<S>;                                                                                \
+  template struct ContactMeasurement<S>;                                                                              \
+  template struct FingerOutput<S>;                                                                                    \
+  template struct ContactSlip<S>;                                                                                     \
+  template S gripStartScale<S>(const GripAdaptationOptions<S>&);                                                      \
+  template void resetGripAdaptation<S>(const GripAdaptationOptions<S>&, GripAdaptationState<S>&);                     \
+  template S gripScale<S>(const GripAdaptationOptions<S>&, const GripAdaptationState<S>&);                            \
+  template bool updateGripAdaptation<S>(const GripAdaptationOptions<S>&, bool, bool, const Vector3<S>&, const S&,     \
+                                        GripAdaptationState<S>&);                                                     \
+  template Vector3<S> updateLoadCompensation<S>(const LoadCompensationOptions<S>&, bool, const Vector3<S>&, const S&, \
+                                                LoadCompensationState<S>&);
 
 INHAND_INSTANTIATE_SCALAR_STAGES(float)
 INHAND_INSTANTIATE_SCALAR_STAGES(double)
@@ -69,10 +68,13 @@ INHAND_INSTANTIATE_SCALAR_STAGES(AD)
 template struct SlipState<AD, 5>;
 template bool updateSlip<AD, 5, 5>(const GripAdaptationOptions<AD>&, const HandData<AD, 5, 5>&, const AD&,
                                    const Pose<AD>&, bool, SlipState<AD, 5>&);
-template std::uint32_t limitCommand<AD>(const HandModel<AD, 5, 5>::JointVector&, const HandModel<AD, 5, 5>::JointVector&,
-                                        const HandModel<AD, 5, 5>::JointVector&, const HandModel<AD, 5, 5>::JointVector&,
-                                        const HandModel<AD, 5, 5>::JointVector&, const HandModel<AD, 5, 5>::JointVector&,
-                                        const AD&, HandModel<AD, 5, 5>::JointVector&, HandModel<AD, 5, 5>::JointVector&);
+template std::uint32_t limitCommand<AD>(const HandModel<AD, 5, 5>::JointVector&,
+                                        const HandModel<AD, 5, 5>::JointVector&,
+                                        const HandModel<AD, 5, 5>::JointVector&,
+                                        const HandModel<AD, 5, 5>::JointVector&,
+                                        const HandModel<AD, 5, 5>::JointVector&,
+                                        const HandModel<AD, 5, 5>::JointVector&, const AD&,
+                                        HandModel<AD, 5, 5>::JointVector&, HandModel<AD, 5, 5>::JointVector&);
 template bool ldltSolve<AD, 3>(const Eigen::Matrix<AD, 3, 3>&, const Eigen::Matrix<AD, 3, 1>&, Eigen::Matrix<AD, 3, 1>&,
                                AD&);
 template AD principalMinorSum3<AD>(const Matrix3<AD>&);

@@ -45,8 +45,7 @@ TYPED_TEST(MeasurementValidation, TimeStepAndStaleness) {
   EXPECT_EQ(clock.last_time, S(5));  // accepted: the caller advances the clock
   // Too small, not finite: rejected, the clock stays.
   EXPECT_EQ(inhand::validateTiming(this->config, S(5), this->kNaN, clock, dt), inhand::kFlagInvalidTimeStep);
-  EXPECT_EQ(inhand::validateTiming(this->config, this->kNaN, this->kNaN, clock, dt),
-            inhand::kFlagInvalidTimeStep);
+  EXPECT_EQ(inhand::validateTiming(this->config, this->kNaN, this->kNaN, clock, dt), inhand::kFlagInvalidTimeStep);
   EXPECT_EQ(clock.last_time, S(5));
   // A pause: rejected, the clock re-anchored.
   EXPECT_EQ(inhand::validateTiming(this->config, S(6), this->kNaN, clock, dt), inhand::kFlagInvalidTimeStep);
@@ -68,13 +67,11 @@ TYPED_TEST(MeasurementValidation, JointAnglesAreClampedAndChecked) {
   EXPECT_EQ(inhand::validateJoints(q, lo, hi, this->config.joint_limit_tolerance, out), 0u);
   EXPECT_EQ(out[3], hi[3]);
   q[4] = lo[4] - S(0.01);
-  EXPECT_EQ(inhand::validateJoints(q, lo, hi, this->config.joint_limit_tolerance, out),
-            inhand::kFlagJointsOutOfLimits);
+  EXPECT_EQ(inhand::validateJoints(q, lo, hi, this->config.joint_limit_tolerance, out), inhand::kFlagJointsOutOfLimits);
   EXPECT_EQ(out[4], lo[4]);
   const JV kept = out;
   q[0] = this->kNaN;
-  EXPECT_EQ(inhand::validateJoints(q, lo, hi, this->config.joint_limit_tolerance, out),
-            inhand::kFlagNonFiniteJoints);
+  EXPECT_EQ(inhand::validateJoints(q, lo, hi, this->config.joint_limit_tolerance, out), inhand::kFlagNonFiniteJoints);
   EXPECT_EQ(out, kept);  // untouched
 }
 
@@ -127,8 +124,7 @@ TYPED_TEST(MeasurementValidation, ContactsAttachToTheDataAndTheOutputs) {
   inhand::FixedOrDynamicArray<inhand::FingerOutput<S>, 5> out{};
   out[0].active = true;  // from an earlier cycle: starts afresh
   out[0].slip_speed = S(1);
-  EXPECT_EQ(inhand::updateContacts(this->model, this->data, contacts, this->config, out),
-            inhand::kFlagInvalidContact);
+  EXPECT_EQ(inhand::updateContacts(this->model, this->data, contacts, this->config, out), inhand::kFlagInvalidContact);
   for (std::size_t f = 0; f < 5; ++f) {
     const bool expected = f == 1 || f == 4;
     EXPECT_EQ(out[f].active, expected) << f;

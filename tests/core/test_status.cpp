@@ -21,11 +21,11 @@ TEST(Status, SignConventionAndNames) {
   EXPECT_TRUE(inhand::isUsable(Status::kDamped));
   EXPECT_TRUE(inhand::isUsable(Status::kVelocityLimited));
   EXPECT_FALSE(inhand::isFailure(Status::kOk));
-  for (Status s : {Status::kOk, Status::kInactive, Status::kInvalidNormal, Status::kNonFiniteInput,
-                   Status::kSizeMismatch, Status::kInvalidIndex, Status::kDamped, Status::kVelocityLimited,
-                   Status::kInvalidParameter, Status::kNumericalFailure, Status::kInvalidObjectPose,
-                   Status::kContactLost, Status::kNoGrasp, Status::kJointOutOfLimits, Status::kInvalidContact,
-                   Status::kStaleInput, Status::kInvalidTimeStep}) {
+  for (Status s :
+       {Status::kOk, Status::kInactive, Status::kInvalidNormal, Status::kNonFiniteInput, Status::kSizeMismatch,
+        Status::kInvalidIndex, Status::kDamped, Status::kVelocityLimited, Status::kInvalidParameter,
+        Status::kNumericalFailure, Status::kInvalidObjectPose, Status::kContactLost, Status::kNoGrasp,
+        Status::kJointOutOfLimits, Status::kInvalidContact, Status::kStaleInput, Status::kInvalidTimeStep}) {
     const std::string name = inhand::toString(s);
     EXPECT_FALSE(name.empty());
     EXPECT_NE(name, "unknown status");

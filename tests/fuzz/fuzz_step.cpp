@@ -106,7 +106,7 @@ void run(ByteReader& in, bool general_planner) {
   if (general_planner) config.planner.type = inhand::ForcePlannerType::kGeneral;
   config.load.enabled = general_planner;  // load compensation: the planner's resultant from fuzzed poses
   config.force_rigid_rejection = general_planner ? Scalar(1) : Scalar(0);  // the twist fit on fuzzed contacts
-  config.velocity_feedforward = general_planner;  // the plan's step carried to fuzzed contacts
+  config.velocity_feedforward = general_planner;                           // the plan's step carried to fuzzed contacts
   Controller controller(model, config);
   typename Controller::Input input(model);
   typename Controller::Output output(model);
@@ -121,16 +121,16 @@ void run(ByteReader& in, bool general_planner) {
     const Scalar amp = Scalar(in.value(-0.02, 0.02));
     const Scalar move = Scalar(in.value(0.01, 2.0));
     const Scalar hold = Scalar(in.value(0.0, 1.0));
-    const bool accepted = traj == 1
-                              ? controller.setTrajectory(inhand::reciprocatingTranslation<Scalar>(
-                                    start, Scalar(0), inhand::Vector3<Scalar>::UnitY(), amp, move, hold))
-                              : controller.setTrajectory(inhand::rotateAndReturn<Scalar>(
-                                    start, Scalar(0), inhand::Vector3<Scalar>::UnitX(), start.translation,
-                                    Scalar(10) * amp, move, hold));
+    const bool accepted =
+        traj == 1
+            ? controller.setTrajectory(inhand::reciprocatingTranslation<Scalar>(
+                  start, Scalar(0), inhand::Vector3<Scalar>::UnitY(), amp, move, hold))
+            : controller.setTrajectory(inhand::rotateAndReturn<Scalar>(
+                  start, Scalar(0), inhand::Vector3<Scalar>::UnitX(), start.translation, Scalar(10) * amp, move, hold));
     // A trajectory with a NaN/Inf or a negative duration is refused, any other taken.
-    const bool usable = inhand::isFinite(amp) && inhand::isFinite(Scalar(10) * amp) &&
-                        inhand::isFinite(move) && inhand::isFinite(hold) && move >= Scalar(0) &&
-                        hold >= Scalar(0) && inhand::isFinite(Scalar(start.translation.y() + amp));
+    const bool usable = inhand::isFinite(amp) && inhand::isFinite(Scalar(10) * amp) && inhand::isFinite(move) &&
+                        inhand::isFinite(hold) && move >= Scalar(0) && hold >= Scalar(0) &&
+                        inhand::isFinite(Scalar(start.translation.y() + amp));
     if (accepted != usable) fail("setTrajectory accepted a bad trajectory or refused a good one", int(traj));
   }
 
@@ -164,9 +164,8 @@ void run(ByteReader& in, bool general_planner) {
       if (c.valid) {
         const Scalar nn = c.normal.norm();
         contact_bad = contact_bad || !inhand::allFinite(c.point) || !inhand::allFinite(c.normal) ||
-                      !inhand::isFinite(nn) || !(nn > inhand::minNormalNorm<Scalar>()) ||
-                      !inhand::isFinite(c.force) || c.force > config.max_contact_force ||
-                      !((c.point - tip).norm() <= config.max_contact_offset);
+                      !inhand::isFinite(nn) || !(nn > inhand::minNormalNorm<Scalar>()) || !inhand::isFinite(c.force) ||
+                      c.force > config.max_contact_force || !((c.point - tip).norm() <= config.max_contact_offset);
       }
     }
     // Object pose: a rotation from a quaternion, or (rarely) any matrix.
@@ -198,8 +197,7 @@ void run(ByteReader& in, bool general_planner) {
     if (output.q_target.size() != nq || output.qdot.size() != nq) fail("output resized", 0);
     for (int i = 0; i < nq; ++i) {
       if (!inhand::isFinite(output.q_target[i])) fail("q_target not finite", i);
-      if (output.q_target[i] < lower[i] || output.q_target[i] > upper[i])
-        fail("q_target outside the joint limits", i);
+      if (output.q_target[i] < lower[i] || output.q_target[i] > upper[i]) fail("q_target outside the joint limits", i);
       if (!inhand::isFinite(output.qdot[i])) fail("qdot not finite", i);
     }
     for (int f = 0; f < nf; ++f) {
@@ -228,8 +226,7 @@ void run(ByteReader& in, bool general_planner) {
       fail("stale measurements not reported, or reported when fresh", 0);
     if (status == inhand::Status::kStaleInput && output.qdot.cwiseAbs().maxCoeff() != Scalar(0))
       fail("stale measurements moved the hand", 0);
-    if (!q_finite && !stale && status != inhand::Status::kNonFiniteInput &&
-        status != inhand::Status::kInvalidTimeStep)
+    if (!q_finite && !stale && status != inhand::Status::kNonFiniteInput && status != inhand::Status::kInvalidTimeStep)
       fail("non-finite joint angles not reported", 0);
     if (q_finite && !stale && contact_bad && status != inhand::Status::kInvalidTimeStep &&
         !(output.flags & inhand::kFlagInvalidContact))

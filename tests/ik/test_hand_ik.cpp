@@ -71,8 +71,8 @@ TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
     inhand::BoundedVector<S, 5> qdot;
     inhand::WdlsReport<S, 3> r;
     const inhand::Vector3<S> uf = u.template segment<3>(3 * f);
-    (void)inhand::solveWdls(this->data.finger[std::size_t(f)].jacobian, uf, joints,
-                            inhand::Vector3<S>::Ones().eval(), this->params.options, qdot, r);
+    (void)inhand::solveWdls(this->data.finger[std::size_t(f)].jacobian, uf, joints, inhand::Vector3<S>::Ones().eval(),
+                            this->params.options, qdot, r);
     EXPECT_EQ(toDouble(qdot), toDouble(this->result.qdot.segment(off, n)));
     if (rep.status == Status::kOk)  // undamped: u is met
       EXPECT_LT(double(rep.residual), 1e-4 * 0.005) << "finger " << f;
@@ -84,9 +84,13 @@ TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
   moved.finger = this->data.finger;
   ASSERT_EQ(inhand::forwardKinematics(this->model, moved, this->result.q_target), Status::kOk);
   for (int f : {0, 1, 2, 4}) {
-    const Eigen::Vector3d dc = toDouble(moved.finger[std::size_t(f)].contact_point - this->data.finger[std::size_t(f)].contact_point);
+    const Eigen::Vector3d dc =
+        toDouble(moved.finger[std::size_t(f)].contact_point - this->data.finger[std::size_t(f)].contact_point);
     const Eigen::Vector3d expected =
-        toDouble(this->data.finger[std::size_t(f)].jacobian) * toDouble(this->result.qdot.segment(this->model.fingerOffset(f), this->model.fingers[std::size_t(f)].numJoints())) * 0.001;
+        toDouble(this->data.finger[std::size_t(f)].jacobian) *
+        toDouble(
+            this->result.qdot.segment(this->model.fingerOffset(f), this->model.fingers[std::size_t(f)].numJoints())) *
+        0.001;
     EXPECT_LT((dc - expected).norm(), 1e-3 * expected.norm() + (std::is_same<S, float>::value ? 1e-7 : 1e-12));
   }
 }
@@ -168,8 +172,8 @@ TEST(HandIkCoupled, SolvesInActuatedCoordinates) {
     inhand::HandData<double, 5, 5> d(model);
     EXPECT_EQ(inhand::forwardKinematics(model, d, qq), Status::kOk);
     const auto& c = model.fingers[std::size_t(f)];
-    return Eigen::Vector3d(d.finger[std::size_t(f)].link.back().act(c.fingertip.center -
-                                                                      c.fingertip.radius * Eigen::Vector3d::UnitY()));
+    return Eigen::Vector3d(
+        d.finger[std::size_t(f)].link.back().act(c.fingertip.center - c.fingertip.radius * Eigen::Vector3d::UnitY()));
   };
   ASSERT_EQ(inhand::forwardKinematics(model, data, q), Status::kOk);
   for (int f : {0, 1, 2, 4}) ASSERT_EQ(inhand::setContact(model, data, f, pad(f, q)), Status::kOk);
@@ -257,8 +261,8 @@ TYPED_TEST(HandIkTest, EnabledFingersAndActuationPassedSeparately) {
   EXPECT_EQ(toDouble(separate.q_target), toDouble(this->result.q_target));
   // Couplings with an actuation of the wrong size are rejected.
   this->params.use_couplings = true;
-  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, enabled,
-                                inhand::Actuation<S, 5, 5>(), separate),
+  EXPECT_EQ(inhand::solveHandIk(this->model, this->data, u, q, dt, this->params, enabled, inhand::Actuation<S, 5, 5>(),
+                                separate),
             Status::kInvalidParameter);
 }
 

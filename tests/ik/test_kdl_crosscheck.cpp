@@ -120,8 +120,9 @@ TYPED_TEST(KdlCrossCheck, TreeWdlsJointVelocitiesAgree) {
 
     ASSERT_EQ(inhand::forwardKinematics(model, data, q), Status::kOk);
     for (int f = 0; f < nf; ++f)
-      ASSERT_EQ(inhand::setContact(model, data, f, data.finger[std::size_t(f)].link.back().act(contacts[std::size_t(f)])),
-                Status::kOk);
+      ASSERT_EQ(
+          inhand::setContact(model, data, f, data.finger[std::size_t(f)].link.back().act(contacts[std::size_t(f)])),
+          Status::kOk);
     inhand::computeContactJacobians(model, data);
     ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, q, 1e-3, params, result)));
 

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <limits>
 #include <random>
 #include <type_traits>
+#include <vector>
 
 #include <Eigen/LU>
 
@@ -194,7 +194,7 @@ TYPED_TEST(WdlsTest, BoundedAndSmoothThroughASingularity) {
     max_norm = std::max(max_norm, v.norm());
     prev = v;
   }
-  EXPECT_LE(max_norm, 1.0 * 1.0001);    // |u| / epsilon
+  EXPECT_LE(max_norm, 1.0 * 1.0001);     // |u| / epsilon
   EXPECT_LT(max_jump, 0.05 * max_norm);  // 201 samples over 0.4 rad: smooth, no spikes
 
   // Without damping, the exact singularity gives the minimum-norm pseudo-inverse: finite.
@@ -367,8 +367,7 @@ TYPED_TEST(WdlsTest, BadInputGivesZeroAndANamedStatus) {
              "negative lambda_max");
   auto zero_v = this->joints(4);
   zero_v.velocity_limit[2] = S(0);
-  expectZero(inhand::solveWdls(jac, u, zero_v, ones, opt, qdot, rep), Status::kInvalidParameter,
-             "zero velocity limit");
+  expectZero(inhand::solveWdls(jac, u, zero_v, ones, opt, qdot, rep), Status::kInvalidParameter, "zero velocity limit");
   auto short_w = this->joints(4);
   short_w.weight.resize(3);
   expectZero(inhand::solveWdls(jac, u, short_w, ones, opt, qdot, rep), Status::kInvalidParameter, "size");

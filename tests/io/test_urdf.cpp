@@ -57,16 +57,14 @@ std::string replaceOnce(std::string text, const std::string& from, const std::st
 
 /// Runs @p load, expects a UrdfError with @p code whose message contains every
 /// string of @p names.
-void expectUrdfError(const std::function<void()>& load, UrdfErrorCode code,
-                     const std::vector<std::string>& names) {
+void expectUrdfError(const std::function<void()>& load, UrdfErrorCode code, const std::vector<std::string>& names) {
   try {
     load();
     ADD_FAILURE() << "no error, expected " << inhand::toString(code);
   } catch (const inhand::UrdfError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.code(), code) << what;
-    for (const auto& n : names)
-      EXPECT_NE(what.find(n), std::string::npos) << "'" << n << "' not in: " << what;
+    for (const auto& n : names) EXPECT_NE(what.find(n), std::string::npos) << "'" << n << "' not in: " << what;
   }
 }
 
@@ -85,8 +83,7 @@ void expectSameData(const ModelA& a, const ModelB& b, double tol) {
   ASSERT_EQ(a.numFingers(), b.numFingers());
   ASSERT_EQ(a.numMountJoints(), b.numMountJoints());
   ASSERT_EQ(a.nq(), b.nq());
-  const auto same_joint = [&](const inhand::RevoluteJoint<double>& x,
-                              const inhand::RevoluteJoint<double>& y) {
+  const auto same_joint = [&](const inhand::RevoluteJoint<double>& x, const inhand::RevoluteJoint<double>& y) {
     SCOPED_TRACE(x.name);
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.link_name, y.link_name);
@@ -139,8 +136,7 @@ double maxKinematicsDifference(const ModelA& a, const ModelB& b, int trials, uns
       auto& fa = da.finger[std::size_t(f)];
       auto& fb = db.finger[std::size_t(f)];
       worst = std::max(worst, poseDistance(fa.tip, fb.tip));
-      for (std::size_t j = 0; j < fb.link.size(); ++j)
-        worst = std::max(worst, poseDistance(fa.link[j], fb.link[j]));
+      for (std::size_t j = 0; j < fb.link.size(); ++j) worst = std::max(worst, poseDistance(fa.link[j], fb.link[j]));
       const auto& sphere = b.fingers[std::size_t(f)].fingertip;
       const Eigen::Vector3d n_local = randomUnitVector(rng);
       const Eigen::Vector3d c_local = sphere.center + sphere.radius * n_local;
@@ -266,15 +262,14 @@ TEST(Urdf, FixedJointsAreFoldedAndTheirMassesAdded) {
   // the proximal link's.
   std::string text = readFile(kShadowPath);
   text = replaceOnce(
-      text,
-      "<parent link=\"rh_ffproximal\"/>\n    <child link=\"rh_ffmiddle\"/>\n    <origin xyz=\"0 0 0.045\"/>",
+      text, "<parent link=\"rh_ffproximal\"/>\n    <child link=\"rh_ffmiddle\"/>\n    <origin xyz=\"0 0 0.045\"/>",
       "<parent link=\"rh_ffspacer\"/>\n    <child link=\"rh_ffmiddle\"/>\n    <origin xyz=\"0 0 0.025\"/>");
-  text = replaceOnce(
-      text, "</robot>",
-      "  <link name=\"rh_ffspacer\"><inertial><mass value=\"0.005\"/>"
-      "<inertia ixx=\"1e-7\" ixy=\"0\" ixz=\"0\" iyy=\"1e-7\" iyz=\"0\" izz=\"1e-7\"/></inertial></link>\n"
-      "  <joint name=\"spacer\" type=\"fixed\"><parent link=\"rh_ffproximal\"/>"
-      "<child link=\"rh_ffspacer\"/><origin xyz=\"0 0 0.02\"/></joint>\n</robot>");
+  text =
+      replaceOnce(text, "</robot>",
+                  "  <link name=\"rh_ffspacer\"><inertial><mass value=\"0.005\"/>"
+                  "<inertia ixx=\"1e-7\" ixy=\"0\" ixz=\"0\" iyy=\"1e-7\" iyz=\"0\" izz=\"1e-7\"/></inertial></link>\n"
+                  "  <joint name=\"spacer\" type=\"fixed\"><parent link=\"rh_ffproximal\"/>"
+                  "<child link=\"rh_ffspacer\"/><origin xyz=\"0 0 0.02\"/></joint>\n</robot>");
   const auto spec = inhand::shadowHandUrdfSpec();
   const DynModel m = inhand::handModelFromUrdf(text, spec.fingertips, spec.options);
   const auto ref = inhand::shadowHand<double>();
@@ -349,8 +344,8 @@ TEST(UrdfErrors, NonRevoluteMovingJoints) {
   const auto spec = inhand::shadowHandUrdfSpec();
   const std::string text = readFile(kShadowPath);
   for (const std::string type : {"prismatic", "floating", "planar"}) {
-    const std::string bad = replaceOnce(text, "<joint name=\"MFJ3\" type=\"revolute\">",
-                                        "<joint name=\"MFJ3\" type=\"" + type + "\">");
+    const std::string bad =
+        replaceOnce(text, "<joint name=\"MFJ3\" type=\"revolute\">", "<joint name=\"MFJ3\" type=\"" + type + "\">");
     expectUrdfError([&] { (void)inhand::handModelFromUrdf(bad, spec.fingertips, spec.options); },
                     UrdfErrorCode::kUnsupportedJoint, {"'MFJ3'", type});
   }
@@ -365,8 +360,8 @@ TEST(UrdfErrors, NonRevoluteMovingJoints) {
 
 TEST(UrdfErrors, Loops) {
   // A link with two parents (a closed chain).
-  const std::string diamond = tinyUrdf(
-      "revolute", "<joint name=\"close\" type=\"fixed\"><parent link=\"base\"/><child link=\"b\"/></joint>");
+  const std::string diamond =
+      tinyUrdf("revolute", "<joint name=\"close\" type=\"fixed\"><parent link=\"base\"/><child link=\"b\"/></joint>");
   expectUrdfError([&] { (void)inhand::handModelFromUrdf(diamond, {"tip"}); }, UrdfErrorCode::kLoop,
                   {"link 'b'", "'j2'", "'close'"});
   // A cycle of parents beside the real root.
@@ -412,10 +407,9 @@ TEST(UrdfErrors, FingertipNotBelowTheRoot) {
 }
 
 TEST(UrdfErrors, FingertipWithoutMovingJoints) {
-  const std::string text =
-      tinyUrdf("revolute",
-               "<link name=\"mark\"/><joint name=\"m\" type=\"fixed\"><parent link=\"base\"/>"
-               "<child link=\"mark\"/></joint>");
+  const std::string text = tinyUrdf("revolute",
+                                    "<link name=\"mark\"/><joint name=\"m\" type=\"fixed\"><parent link=\"base\"/>"
+                                    "<child link=\"mark\"/></joint>");
   expectUrdfError(
       [&] {
         (void)inhand::handModelFromUrdf(text, {"tip", "mark"});
@@ -424,14 +418,12 @@ TEST(UrdfErrors, FingertipWithoutMovingJoints) {
 }
 
 TEST(UrdfErrors, MalformedUrdf) {
-  expectUrdfError(
-      [] { (void)inhand::handModelFromUrdf("<robot name=\"x\"><link name=\"a\"></robot>", {"a"}); },
-      UrdfErrorCode::kMalformed, {"urdfdom"});
+  expectUrdfError([] { (void)inhand::handModelFromUrdf("<robot name=\"x\"><link name=\"a\"></robot>", {"a"}); },
+                  UrdfErrorCode::kMalformed, {"urdfdom"});
   expectUrdfError([] { (void)inhand::handModelFromUrdf("", {"a"}); }, UrdfErrorCode::kMalformed, {"urdfdom"});
   // urdfdom's own message names the joint.
-  const std::string text =
-      replaceOnce(readFile(kShadowPath),
-                  "<limit lower=\"-0.261799\" upper=\"1.5708\" effort=\"1.0\" velocity=\"4.0\"/>", "");
+  const std::string text = replaceOnce(
+      readFile(kShadowPath), "<limit lower=\"-0.261799\" upper=\"1.5708\" effort=\"1.0\" velocity=\"4.0\"/>", "");
   expectUrdfError([&] { (void)inhand::handModelFromUrdf(text, {"rh_thtip"}); }, UrdfErrorCode::kMalformed,
                   {"THJ1", "limits"});
   std::string zero_axis = replaceOnce(tinyUrdf("revolute"), "<axis xyz=\"0 0 2\"/>", "<axis xyz=\"0 0 0\"/>");
@@ -441,8 +433,8 @@ TEST(UrdfErrors, MalformedUrdf) {
 
 TEST(UrdfErrors, FilesThatCannotBeRead) {
   const std::string missing = std::string(INHAND_URDF_DIR) + "/no_such_hand.urdf";
-  expectUrdfError([&] { (void)inhand::handModelFromUrdfFile(missing, {"tip"}); },
-                  UrdfErrorCode::kFileUnreadable, {missing});
+  expectUrdfError([&] { (void)inhand::handModelFromUrdfFile(missing, {"tip"}); }, UrdfErrorCode::kFileUnreadable,
+                  {missing});
   expectUrdfError([&] { (void)inhand::handModelFromUrdfFile(INHAND_URDF_DIR, {"tip"}); },
                   UrdfErrorCode::kFileUnreadable, {INHAND_URDF_DIR, "directory"});
 }
@@ -461,14 +453,11 @@ TEST(UrdfErrors, BadMimics) {
   auto o = spec.options;
   o.couplings.erase("RFJ2");
   expectUrdfError(
-      [&] {
-        (void)inhand::handModelFromUrdf(replaceOnce(text, mimic, "<mimic joint=\"WRJ1\"/>"), spec.fingertips,
-                                        o);
-      },
+      [&] { (void)inhand::handModelFromUrdf(replaceOnce(text, mimic, "<mimic joint=\"WRJ1\"/>"), spec.fingertips, o); },
       UrdfErrorCode::kInvalidMimic, {"'RFJ1'", "'WRJ1'"});
-  const std::string cycle = replaceOnce(replaceOnce(text, mimic, "<mimic joint=\"RFJ2\"/>"),
-                                        "<joint name=\"RFJ2\" type=\"revolute\">",
-                                        "<joint name=\"RFJ2\" type=\"revolute\"><mimic joint=\"RFJ1\"/>");
+  const std::string cycle =
+      replaceOnce(replaceOnce(text, mimic, "<mimic joint=\"RFJ2\"/>"), "<joint name=\"RFJ2\" type=\"revolute\">",
+                  "<joint name=\"RFJ2\" type=\"revolute\"><mimic joint=\"RFJ1\"/>");
   expectUrdfError([&] { (void)inhand::handModelFromUrdf(cycle, spec.fingertips, spec.options); },
                   UrdfErrorCode::kInvalidMimic, {"cycle"});
 }
@@ -492,31 +481,28 @@ TEST(UrdfErrors, InconsistentOptions) {
 }
 
 TEST(UrdfErrors, InvalidModel) {
-  const std::string text =
-      replaceOnce(tinyUrdf("revolute"),
-                  "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint><joint name=\"jt\"",
-                  "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint><joint name=\"jt\"");
+  const std::string text = replaceOnce(
+      tinyUrdf("revolute"), "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint><joint name=\"jt\"",
+      "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint><joint name=\"jt\"");
   expectUrdfError([&] { (void)inhand::handModelFromUrdf(text, {"tip"}); }, UrdfErrorCode::kInvalidModel,
                   {"'j2'", "lower <= upper"});
 }
 
 TEST(UrdfErrors, UrdfdomMessagesAreCapturedThenPassedOn) {
   struct Recorder : console_bridge::OutputHandler {
-    void log(const std::string& text, console_bridge::LogLevel, const char*, int) override {
-      texts.push_back(text);
-    }
+    void log(const std::string& text, console_bridge::LogLevel, const char*, int) override { texts.push_back(text); }
     std::vector<std::string> texts;
   } recorder;
   console_bridge::OutputHandler* const before = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&recorder);
   // A failure: urdfdom's messages are in the error, not on the console.
-  expectUrdfError([] { (void)inhand::handModelFromUrdf(tinyUrdf("spinning"), {"tip"}); },
-                  UrdfErrorCode::kMalformed, {"Joint [j2] has no known type [spinning]"});
+  expectUrdfError([] { (void)inhand::handModelFromUrdf(tinyUrdf("spinning"), {"tip"}); }, UrdfErrorCode::kMalformed,
+                  {"Joint [j2] has no known type [spinning]"});
   EXPECT_TRUE(recorder.texts.empty());
   EXPECT_EQ(console_bridge::getOutputHandler(), &recorder);
   // A success with a complaint (urdfdom drops the capsule): passed on.
-  const std::string capsule = replaceOnce(tinyUrdf("revolute"), "<box size=\"0.01 0.01 0.01\"/>",
-                                          "<capsule radius=\"0.01\" length=\"0.02\"/>");
+  const std::string capsule =
+      replaceOnce(tinyUrdf("revolute"), "<box size=\"0.01 0.01 0.01\"/>", "<capsule radius=\"0.01\" length=\"0.02\"/>");
   EXPECT_EQ(inhand::handModelFromUrdf(capsule, {"tip"}).nq(), 2);
   ASSERT_FALSE(recorder.texts.empty());
   EXPECT_NE(recorder.texts.front().find("capsule"), std::string::npos) << recorder.texts.front();
@@ -539,8 +525,7 @@ TEST(UrdfSizes, RunTimeModelToCompileTimeSizes) {
 
   // Too few joints per chain: LF is the first 5-joint finger (the 2-joint mount fits).
   EXPECT_FALSE((dyn.fits<5, 4>()));
-  EXPECT_NE((dyn.sizeMismatch<5, 4>().find("finger 'LF' has 5 joints")), std::string::npos)
-      << dyn.sizeMismatch<5, 4>();
+  EXPECT_NE((dyn.sizeMismatch<5, 4>().find("finger 'LF' has 5 joints")), std::string::npos) << dyn.sizeMismatch<5, 4>();
   try {
     (void)dyn.resized<5, 4>();
     ADD_FAILURE() << "resized<5, 4> did not throw";
@@ -552,8 +537,7 @@ TEST(UrdfSizes, RunTimeModelToCompileTimeSizes) {
   EXPECT_NE((dyn.sizeMismatch<4, 5>().find("5 fingers")), std::string::npos) << dyn.sizeMismatch<4, 5>();
   EXPECT_THROW((dyn.resized<4, 5>()), std::length_error);
   // The mount counts against the bound too.
-  EXPECT_NE((dyn.sizeMismatch<5, 1>().find("mount has 2 joints")), std::string::npos)
-      << dyn.sizeMismatch<5, 1>();
+  EXPECT_NE((dyn.sizeMismatch<5, 1>().find("mount has 2 joints")), std::string::npos) << dyn.sizeMismatch<5, 1>();
   EXPECT_THROW((dyn.resized<5, 1>()), std::length_error);
 
   // Allegro: 4 x 4 fits exactly.

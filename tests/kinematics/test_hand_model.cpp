@@ -132,8 +132,7 @@ TEST(HandModel, ShadowWristMountAddsSharedColumns) {
       inhand::HandData<double, 5, 5> a(wrist), b(wrist);
       ASSERT_EQ(inhand::forwardKinematics(wrist, a, qp), Status::kOk);
       ASSERT_EQ(inhand::forwardKinematics(wrist, b, qm), Status::kOk);
-      const Eigen::Vector3d fdcol =
-          (a.finger[f].link.back().act(local) - b.finger[f].link.back().act(local)) / 2e-6;
+      const Eigen::Vector3d fdcol = (a.finger[f].link.back().act(local) - b.finger[f].link.back().act(local)) / 2e-6;
       EXPECT_LT((d.finger[f].mount_jacobian.col(k) - fdcol).norm(), 1e-8);
       EXPECT_EQ((d.hand_jacobian.block<3, 1>(3 * f, k)), d.finger[f].mount_jacobian.col(k));
     }

@@ -91,11 +91,11 @@ class KinematicsTest : public ::testing::Test {
   inhand::HandData<double, Config::Model::kFingers, Config::Model::kMaxJoints> ref_data;
 };
 
-using Configs = ::testing::Types<
-    HandConfig<double, Hand::kShadow, 5, 5>, HandConfig<float, Hand::kShadow, 5, 5>,
-    HandConfig<AD, Hand::kShadow, 5, 5>, HandConfig<double, Hand::kShadow, Dynamic, Dynamic>,
-    HandConfig<double, Hand::kAllegro, 4, 4>, HandConfig<float, Hand::kAllegro, 4, 4>,
-    HandConfig<AD, Hand::kAllegro, 4, 4>, HandConfig<double, Hand::kAllegro, Dynamic, Dynamic>>;
+using Configs =
+    ::testing::Types<HandConfig<double, Hand::kShadow, 5, 5>, HandConfig<float, Hand::kShadow, 5, 5>,
+                     HandConfig<AD, Hand::kShadow, 5, 5>, HandConfig<double, Hand::kShadow, Dynamic, Dynamic>,
+                     HandConfig<double, Hand::kAllegro, 4, 4>, HandConfig<float, Hand::kAllegro, 4, 4>,
+                     HandConfig<AD, Hand::kAllegro, 4, 4>, HandConfig<double, Hand::kAllegro, Dynamic, Dynamic>>;
 
 class ConfigNames {
  public:
@@ -128,11 +128,8 @@ TYPED_TEST(KinematicsTest, FingertipsMatchReferenceFixtures) {
   };
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(this->model.nq());
   if constexpr (TypeParam::hand == Hand::kShadow) {
-    const Eigen::Vector3d expected[5] = {{0.033, 0, 0.191},
-                                         {0.011, 0, 0.195},
-                                         {-0.011, 0, 0.191},
-                                         {-0.033, 0, 0.1825},
-                                         {0.10294, -0.00858, 0.09794}};
+    const Eigen::Vector3d expected[5] = {
+        {0.033, 0, 0.191}, {0.011, 0, 0.195}, {-0.011, 0, 0.191}, {-0.033, 0, 0.1825}, {0.10294, -0.00858, 0.09794}};
     for (int f = 0; f < 5; ++f) EXPECT_LT((tipAt(q0, f) - expected[f]).norm(), tol) << "finger " << f;
     Eigen::VectorXd q = q0;
     q.segment(this->model.fingerOffset(inhand::kShadowTH), 5) << 0.3, 0.5, 0.1, 0.4, 0.6;
@@ -189,9 +186,9 @@ TYPED_TEST(KinematicsTest, FrameJacobianAngularRowsMatchFiniteDifferences) {
       inhand::HandData<double, TypeParam::Model::kFingers, TypeParam::Model::kMaxJoints> dp(this->ref), dm(this->ref);
       ASSERT_EQ(inhand::forwardKinematics(this->ref, dp, qp), Status::kOk);
       ASSERT_EQ(inhand::forwardKinematics(this->ref, dm, qm), Status::kOk);
-      const Eigen::Matrix3d w = (dp.finger[std::size_t(f)].link.back().rotation -
-                                 dm.finger[std::size_t(f)].link.back().rotation) /
-                                (2 * h) * this->ref_data.finger[std::size_t(f)].link.back().rotation.transpose();
+      const Eigen::Matrix3d w =
+          (dp.finger[std::size_t(f)].link.back().rotation - dm.finger[std::size_t(f)].link.back().rotation) / (2 * h) *
+          this->ref_data.finger[std::size_t(f)].link.back().rotation.transpose();
       const Eigen::Vector3d omega(w(2, 1) - w(1, 2), w(0, 2) - w(2, 0), w(1, 0) - w(0, 1));
       worst = std::max(worst, (j6.col(k).tail<3>() - omega / 2).cwiseAbs().maxCoeff());
     }
@@ -258,8 +255,10 @@ TYPED_TEST(KinematicsTest, FingersWithoutContactAreInactiveAndHandJacobianIsBloc
     const int off = this->model.fingerOffset(f), n = this->model.fingers[std::size_t(f)].numJoints();
     EXPECT_EQ(fd.in_contact, f % 2 == 0);
     Eigen::MatrixXd expected_rows = Eigen::MatrixXd::Zero(3, h.cols());
-    if (fd.in_contact) expected_rows.middleCols(off, n) = toDouble(fd.jacobian);
-    else EXPECT_EQ(toDouble(fd.jacobian).cwiseAbs().maxCoeff(), 0.0);
+    if (fd.in_contact)
+      expected_rows.middleCols(off, n) = toDouble(fd.jacobian);
+    else
+      EXPECT_EQ(toDouble(fd.jacobian).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ((h.middleRows(3 * f, 3) - expected_rows).cwiseAbs().maxCoeff(), 0.0) << "finger " << f;
   }
   inhand::clearContact(this->data, 0);

@@ -58,7 +58,9 @@ TEST(NoAllocation, ShadowHandFloat) { EXPECT_EQ(allocationsInKinematicsLoop(inha
 TEST(NoAllocation, ShadowHandWithWrist) {
   EXPECT_EQ(allocationsInKinematicsLoop(inhand::shadowHand<double>({true, inhand::ShadowTipFrame::kUrdf}), 10000), 0);
 }
-TEST(NoAllocation, AllegroHandDouble) { EXPECT_EQ(allocationsInKinematicsLoop(inhand::allegroHand<double>(), 10000), 0); }
+TEST(NoAllocation, AllegroHandDouble) {
+  EXPECT_EQ(allocationsInKinematicsLoop(inhand::allegroHand<double>(), 10000), 0);
+}
 
 // 10 000 controller cycles: inputs recorded from a closed loop on the spring
 // grasp (so the controller sees real, changing contacts), replayed while both
@@ -82,7 +84,8 @@ void controllerAllocations(bool coupled) {
     ASSERT_TRUE(inhand::isUsable(controller.step(in, out)));
     grasp.apply(out.q_target);
   }
-  const auto traj = inhand::reciprocatingTranslation<double>(grasp.object, 0.0, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
+  const auto traj =
+      inhand::reciprocatingTranslation<double>(grasp.object, 0.0, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
   controller.setTrajectory(traj);
   controller.reset();
   controller.setTrajectory(traj);

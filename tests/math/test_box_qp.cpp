@@ -7,8 +7,7 @@
 
 namespace inhand {
 template void boxQp<float, 5>(const BoundedMatrix<float, 5, 5>&, const BoundedVector<float, 5>&,
-                              const BoundedVector<float, 5>&, const BoundedVector<float, 5>&,
-                              BoundedVector<float, 5>&);
+                              const BoundedVector<float, 5>&, const BoundedVector<float, 5>&, BoundedVector<float, 5>&);
 template void boxQp<double, 5>(const BoundedMatrix<double, 5, 5>&, const BoundedVector<double, 5>&,
                                const BoundedVector<double, 5>&, const BoundedVector<double, 5>&,
                                BoundedVector<double, 5>&);

@@ -34,8 +34,7 @@ TEST(Svd, HestenesMatchesJacobiSvdAndReconstructs) {
       EXPECT_LT((u * u.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
       EXPECT_LT((u * m - b).norm(), 1e-12 * (1 + b.norm()));  // m = u^T b
       for (int i = 0; i < 3; ++i)
-        for (int k = i + 1; k < 3; ++k)
-          EXPECT_NEAR(m.row(i).dot(m.row(k)), 0.0, 1e-12 * (1 + b.squaredNorm()));
+        for (int k = i + 1; k < 3; ++k) EXPECT_NEAR(m.row(i).dot(m.row(k)), 0.0, 1e-12 * (1 + b.squaredNorm()));
       Eigen::Vector3d sorted = sigma;
       std::sort(sorted.data(), sorted.data() + 3, [](double a, double c) { return a > c; });
       const Eigen::VectorXd ref = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(b)).singularValues();

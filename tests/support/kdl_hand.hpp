@@ -50,9 +50,9 @@ KDL::Tree kdlTree(const Model& model, const std::vector<Eigen::Vector3d>& contac
       tree.addSegment(kdlSegment(j), parent);
       parent = j.link_name;
     }
-    tree.addSegment(KDL::Segment(kdlContactName(f), KDL::Joint(KDL::Joint::None),
-                                 KDL::Frame(toKdl(contact_local[std::size_t(f)]))),
-                    parent);
+    tree.addSegment(
+        KDL::Segment(kdlContactName(f), KDL::Joint(KDL::Joint::None), KDL::Frame(toKdl(contact_local[std::size_t(f)]))),
+        parent);
   }
   return tree;
 }

@@ -24,12 +24,12 @@ struct SpringGrasp {
   std::vector<Eigen::Vector3d> obj_local;  // attachment point in the object frame
   std::vector<Eigen::Vector3d> n_local;    // contact normal (finger into object), object frame
   inhand::Pose<double> object;
-  double stiffness = 500.0;                // N/m per contact, along the normal
+  double stiffness = 500.0;  // N/m per contact, along the normal
   /// Tangential stiffness as a fraction of `stiffness` (1: an isotropic
   /// spring; small: the contact carries little across its normal, like
   /// friction about to slide).
   double tangential_ratio = 1.0;
-  double mass = 0.05;                      // kg
+  double mass = 0.05;  // kg
   Eigen::Vector3d gravity{0, 0, -9.81};
 
   /// Grasps with contacts at the pads of @p contact_fingers at pose q0, each
@@ -57,7 +57,9 @@ struct SpringGrasp {
     settle();
   }
 
-  Eigen::Vector3d tipPoint(std::size_t k) const { return data.finger[std::size_t(fingers[k])].link.back().act(tip_local[k]); }
+  Eigen::Vector3d tipPoint(std::size_t k) const {
+    return data.finger[std::size_t(fingers[k])].link.back().act(tip_local[k]);
+  }
   Eigen::Vector3d springForce(std::size_t k, const inhand::Pose<double>& x) const {  // on the object
     const Eigen::Vector3d d = tipPoint(k) - x.act(obj_local[k]);
     const Eigen::Vector3d n = x.rotation * n_local[k];

@@ -25,12 +25,12 @@ template <typename Scalar>
 struct Tol;
 template <>
 struct Tol<double> {
-  static constexpr double kExact = 1e-12;   // analytic vs analytic
+  static constexpr double kExact = 1e-12;      // analytic vs analytic
   static constexpr double kFiniteDiff = 1e-8;  // vs central differences (h = 1e-6)
 };
 template <>
 struct Tol<float> {
-  static constexpr double kExact = 2e-5;   // float round-off on ~0.2 m lever arms
+  static constexpr double kExact = 2e-5;  // float round-off on ~0.2 m lever arms
   static constexpr double kFiniteDiff = 2e-5;
 };
 template <>

@@ -16,9 +16,9 @@ namespace inhand {
 /// error; kIf [m/(s^2 N)]: per newton-second of integrated error.
 template <typename Scalar>
 struct CompositeGains {
-  Scalar kPp = Scalar(1);      ///< Position gain [-].
-  Scalar kPf = Scalar(0.02);   ///< Force proportional gain [m/(s N)].
-  Scalar kIf = Scalar(0.2);    ///< Force integral gain [m/(s^2 N)].
+  Scalar kPp = Scalar(1);     ///< Position gain [-].
+  Scalar kPf = Scalar(0.02);  ///< Force proportional gain [m/(s N)].
+  Scalar kIf = Scalar(0.2);   ///< Force integral gain [m/(s^2 N)].
   /// Bound on the force part |kPf e + kIf I| [m/s]; the integral stops growing
   /// (anti-windup) while the bound is hit, and |kIf I| is kept below it.
   Scalar max_force_speed = Scalar(0.05);
@@ -37,10 +37,10 @@ template <typename Scalar>
 struct ContactVelocity {
   /// kPp (c* - c) / dt, plus the feed-forward velocity when one is given [m/s].
   Vector3<Scalar> position_part = Vector3<Scalar>::Zero();
-  Vector3<Scalar> force_part = Vector3<Scalar>::Zero();     ///< n (kPf e + kIf I) [m/s].
-  Vector3<Scalar> total = Vector3<Scalar>::Zero();          ///< Their sum [m/s].
-  Scalar force_error = Scalar(0);                           ///< e = f^t - f [N].
-  bool saturated = false;                                   ///< The force part hit max_force_speed.
+  Vector3<Scalar> force_part = Vector3<Scalar>::Zero();  ///< n (kPf e + kIf I) [m/s].
+  Vector3<Scalar> total = Vector3<Scalar>::Zero();       ///< Their sum [m/s].
+  Scalar force_error = Scalar(0);                        ///< e = f^t - f [N].
+  bool saturated = false;                                ///< The force part hit max_force_speed.
 };
 
 /// One cycle of the composite controller for one contact.

@@ -22,9 +22,8 @@ namespace inhand {
 /// @p state holds per finger the force integral, updated in place.
 template <typename Scalar, int Fingers, int MaxJoints>
 void contactVelocities(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
-                       const HandData<Scalar, Fingers, MaxJoints>& data, const Pose<Scalar>& pose,
-                       bool pose_ok, const Scalar& dt,
-                       FixedOrDynamicArray<CompositeState<Scalar>, Fingers>& state,
+                       const HandData<Scalar, Fingers, MaxJoints>& data, const Pose<Scalar>& pose, bool pose_ok,
+                       const Scalar& dt, FixedOrDynamicArray<CompositeState<Scalar>, Fingers>& state,
                        ControllerOutput<Scalar, Fingers, MaxJoints>& out) {
   for (std::size_t f = 0; f < out.finger.size(); ++f) {
     FingerOutput<Scalar>& fo = out.finger[f];
@@ -33,8 +32,7 @@ void contactVelocities(const ControllerConfig<Scalar, Fingers, MaxJoints>& confi
     fo.contact_target = pose_ok ? contactTarget(fd.contact_point, pose, out.object_step) : fd.contact_point;
     const Vector3<Scalar> feedforward =
         pose_ok && config.velocity_feedforward
-            ? Vector3<Scalar>((contactTarget(fd.contact_point, pose, out.planned_step) - fd.contact_point) /
-                              dt)
+            ? Vector3<Scalar>((contactTarget(fd.contact_point, pose, out.planned_step) - fd.contact_point) / dt)
             : Vector3<Scalar>::Zero();
     fo.velocity = compositeControl(config.gains[f], fd.contact_point, fo.contact_target, fd.contact_normal,
                                    fo.force_target, fo.force_measured, dt, state[f], feedforward);

@@ -18,21 +18,19 @@ enum ControllerFlag : std::uint32_t {
   kFlagInvalidObjectPose = 1u << 3,  ///< Object pose rejected: no pose feedback this cycle.
   kFlagContactLost = 1u << 4,        ///< A finger's contact disappeared (or was rejected).
   kFlagContactAcquired = 1u << 5,    ///< A finger's contact (re)appeared.
-  kFlagInvalidContact =
-      1u << 6,  ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
-  kFlagNonUnitNormal = 1u << 7,   ///< A normal was not unit length (normalised).
-  kFlagNegativeForce = 1u << 8,   ///< A measured force was negative (used as 0).
-  kFlagNoGrasp = 1u << 9,         ///< Fewer than two contacts.
-  kFlagIkDegraded = 1u << 10,     ///< Some finger's IK was damped or velocity limited.
-  kFlagIkFailure = 1u << 11,      ///< Some finger's IK rejected its input (that finger held).
-  kFlagMotionClipped = 1u << 12,  ///< The object correction was clipped to the speed limits.
-  kFlagLimitNear = 1u << 13,      ///< The state monitor reports a limit near for a finger in contact.
-  kFlagCommandLeadLimited =
-      1u << 14,                  ///< A joint command was held within max_command_lead of the measurement.
-  kFlagForcePlanner = 1u << 15,  ///< The force planner rejected its input (desired forces used).
-  kFlagStaleInput = 1u << 16,    ///< The measurements are older than max_sensor_age: held the command.
-  kFlagGripRaised = 1u << 17,    ///< Grip adaptation raised the grip (slip, or the object off its target).
-  kFlagSlip = 1u << 18,          ///< A contact slides faster than GripAdaptationOptions::slip_speed.
+  kFlagInvalidContact = 1u << 6,     ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
+  kFlagNonUnitNormal = 1u << 7,      ///< A normal was not unit length (normalised).
+  kFlagNegativeForce = 1u << 8,      ///< A measured force was negative (used as 0).
+  kFlagNoGrasp = 1u << 9,            ///< Fewer than two contacts.
+  kFlagIkDegraded = 1u << 10,        ///< Some finger's IK was damped or velocity limited.
+  kFlagIkFailure = 1u << 11,         ///< Some finger's IK rejected its input (that finger held).
+  kFlagMotionClipped = 1u << 12,     ///< The object correction was clipped to the speed limits.
+  kFlagLimitNear = 1u << 13,         ///< The state monitor reports a limit near for a finger in contact.
+  kFlagCommandLeadLimited = 1u << 14,  ///< A joint command was held within max_command_lead of the measurement.
+  kFlagForcePlanner = 1u << 15,        ///< The force planner rejected its input (desired forces used).
+  kFlagStaleInput = 1u << 16,          ///< The measurements are older than max_sensor_age: held the command.
+  kFlagGripRaised = 1u << 17,          ///< Grip adaptation raised the grip (slip, or the object off its target).
+  kFlagSlip = 1u << 18,                ///< A contact slides faster than GripAdaptationOptions::slip_speed.
 };
 
 /// Number of ControllerFlag bits: the flags are 1u << i for 0 <= i < this.

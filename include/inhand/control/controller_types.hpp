@@ -35,8 +35,8 @@ struct ContactMeasurement {
 template <typename Scalar, int Fingers, int MaxJoints>
 struct ControllerConfig {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
-  Scalar period = Scalar(0.001);     ///< Nominal control period [s]: dt of the first cycle.
-  Scalar max_period = Scalar(0.05);  ///< Larger dt is rejected (kInvalidTimeStep) [s].
+  Scalar period = Scalar(0.001);                        ///< Nominal control period [s]: dt of the first cycle.
+  Scalar max_period = Scalar(0.05);                     ///< Larger dt is rejected (kInvalidTimeStep) [s].
   /// Smaller dt is rejected (kInvalidTimeStep) [s]: position corrections divide
   /// by dt, so two samples microseconds apart would ask for absurd speeds.
   Scalar min_period = Scalar(1e-6);
@@ -147,7 +147,7 @@ struct ControllerOutput {
   /// the servo targets; without couplings it equals q_target [rad].
   typename Model::JointVector actuator_target;
   FixedOrDynamicArray<FingerOutput<Scalar>, Fingers> finger{};  ///< Per finger.
-  TrajectorySample<Scalar> desired;  ///< Desired object pose/twist used (at t + dt).
+  TrajectorySample<Scalar> desired;                             ///< Desired object pose/twist used (at t + dt).
   /// Desired minus measured object pose (the desired pose at t + dt; at t
   /// with ControllerConfig::velocity_feedforward).
   PoseError<Scalar> object_error;

@@ -26,8 +26,8 @@ struct FingerMotionOptions {
 /// The rigid object motion for this cycle: the (clipped) pose error.
 template <typename Scalar>
 struct ObjectStep {
-  Vector3<Scalar> translation = Vector3<Scalar>::Zero();  ///< dp [m], in R.
-  Vector3<Scalar> rotation = Vector3<Scalar>::Zero();     ///< dR as a rotation vector [rad], in R.
+  Vector3<Scalar> translation = Vector3<Scalar>::Zero();          ///< dp [m], in R.
+  Vector3<Scalar> rotation = Vector3<Scalar>::Zero();             ///< dR as a rotation vector [rad], in R.
   Matrix3<Scalar> rotation_matrix = Matrix3<Scalar>::Identity();  ///< Exp(dR).
   bool clipped = false;  ///< The error was larger than the speed limits allow in one cycle.
 };
@@ -40,7 +40,7 @@ ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& m
   const PoseError<Scalar> e = poseError(desired, measured);
   ObjectStep<Scalar> step;
   if (!allFinite(e.translation) || !allFinite(e.rotation)) {  // poses metres apart beyond overflow
-    step.clipped = true;  // no motion: nothing sensible to clip to
+    step.clipped = true;                                      // no motion: nothing sensible to clip to
     return step;
   }
   step.translation = e.translation;

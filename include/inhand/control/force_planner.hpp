@@ -51,19 +51,19 @@ struct ForcePlannerOptions {
 /// Inputs and outputs of the planner for up to @p MaxContacts contacts.
 template <typename Scalar, int MaxContacts>
 struct ForcePlan {
-  FixedOrDynamicArray<bool, MaxContacts> active{};              ///< Contact present.
-  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> normal{};   ///< Unit normal (finger into object).
-  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> point{};    ///< Contact point in R (moments only).
-  FixedOrDynamicArray<Scalar, MaxContacts> desired{};           ///< Desired grip force [N].
-  FixedOrDynamicArray<Scalar, MaxContacts> target{};            ///< Output: target force [N] (0 if inactive).
-  Vector3<Scalar> reference_point = Vector3<Scalar>::Zero();    ///< Moment reference (object origin).
+  FixedOrDynamicArray<bool, MaxContacts> active{};             ///< Contact present.
+  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> normal{};  ///< Unit normal (finger into object).
+  FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> point{};   ///< Contact point in R (moments only).
+  FixedOrDynamicArray<Scalar, MaxContacts> desired{};          ///< Desired grip force [N].
+  FixedOrDynamicArray<Scalar, MaxContacts> target{};           ///< Output: target force [N] (0 if inactive).
+  Vector3<Scalar> reference_point = Vector3<Scalar>::Zero();   ///< Moment reference (object origin).
   /// The resultant sum f_i^t n_i the targets should have [N]: zero (default)
   /// for a pure squeeze; a force r pushes the object along r (e.g. -m g to
   /// carry its weight on the normal forces instead of on friction alone).
   /// Non-finite: rejected (kInvalidParameter, the targets are the desired forces).
   Vector3<Scalar> resultant = Vector3<Scalar>::Zero();
-  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();     ///< Output: sum f_i^t n_i - resultant [N].
-  Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();    ///< Output: sum (c_i - p) x f_i^t n_i [N m].
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();   ///< Output: sum f_i^t n_i - resultant [N].
+  Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();  ///< Output: sum (c_i - p) x f_i^t n_i [N m].
 
   /// Sized for @p n contacts (only needed for a run-time count).
   explicit ForcePlan(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
@@ -134,7 +134,8 @@ Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<S
     const Vector3<Scalar>& no = plan.normal[std::size_t(o)];
     Scalar sum = r.dot(no);
     for (int i = 0; i < n; ++i)
-      if (i != o && plan.active[std::size_t(i)]) sum -= plan.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
+      if (i != o && plan.active[std::size_t(i)])
+        sum -= plan.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
     plan.target[std::size_t(o)] = clamp(sum, lower(o), options.max_force);
     return finish(Status::kOk);
   }

@@ -76,8 +76,7 @@ struct GripAdaptationState {
 /// max_scale that is not finite or below 1: 1).
 template <typename Scalar>
 Scalar gripStartScale(const GripAdaptationOptions<Scalar>& grip) {
-  if (!isFinite(grip.start_scale) || !isFinite(grip.max_scale) || !(grip.max_scale >= Scalar(1)))
-    return Scalar(1);
+  if (!isFinite(grip.start_scale) || !isFinite(grip.max_scale) || !(grip.max_scale >= Scalar(1))) return Scalar(1);
   return clamp(grip.start_scale, Scalar(1), grip.max_scale);
 }
 
@@ -104,8 +103,7 @@ Scalar gripScale(const GripAdaptationOptions<Scalar>& grip, const GripAdaptation
 /// @return true when the scale grew.
 template <typename Scalar>
 bool updateGripAdaptation(const GripAdaptationOptions<Scalar>& grip, bool slipping, bool feedback,
-                          const Vector3<Scalar>& position_error, const Scalar& dt,
-                          GripAdaptationState<Scalar>& state) {
+                          const Vector3<Scalar>& position_error, const Scalar& dt, GripAdaptationState<Scalar>& state) {
   if (!grip.enabled || !isFinite(grip.max_scale) || !(grip.max_scale >= Scalar(1))) return false;
   Scalar rate = Scalar(0);
   bool triggered = false;
@@ -113,15 +111,14 @@ bool updateGripAdaptation(const GripAdaptationOptions<Scalar>& grip, bool slippi
     rate = grip.slip_rate;
     triggered = true;
   }
-  if (feedback && position_error.norm() > grip.position_error && isFinite(grip.rate) &&
-      grip.rate >= Scalar(0)) {
+  if (feedback && position_error.norm() > grip.position_error && isFinite(grip.rate) && grip.rate >= Scalar(0)) {
     if (grip.rate > rate) rate = grip.rate;
     triggered = true;
   }
   if (triggered && state.fell && grip.relax_once) state.relaxed = true;
   state.quiet = triggered ? Scalar(0) : Scalar(state.quiet + dt);
-  const bool falling = !triggered && !state.relaxed && state.quiet > grip.relax_delay &&
-                       isFinite(grip.relax_rate) && grip.relax_rate > Scalar(0) && state.scale > Scalar(1);
+  const bool falling = !triggered && !state.relaxed && state.quiet > grip.relax_delay && isFinite(grip.relax_rate) &&
+                       grip.relax_rate > Scalar(0) && state.scale > Scalar(1);
   if (falling) {
     rate = -grip.relax_rate;
     state.fell = true;

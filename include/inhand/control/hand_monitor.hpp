@@ -19,8 +19,7 @@ namespace inhand {
 /// @return kFlagIkDegraded (some finger damped or velocity limited),
 ///         kFlagLimitNear (a limit near for a finger in contact), or 0.
 template <typename Scalar, int Fingers, int MaxJoints, typename DerivedQ>
-std::uint32_t monitorHand(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                          const Eigen::MatrixBase<DerivedQ>& q,
+std::uint32_t monitorHand(const HandModel<Scalar, Fingers, MaxJoints>& model, const Eigen::MatrixBase<DerivedQ>& q,
                           const HandIkResult<Scalar, Fingers, MaxJoints>& ik,
                           const StateMonitorOptions<Scalar>& options,
                           FixedOrDynamicArray<CompositeState<Scalar>, Fingers>& state,
@@ -32,8 +31,8 @@ std::uint32_t monitorHand(const HandModel<Scalar, Fingers, MaxJoints>& model,
     fo.ik = ik.finger[fu];
     if (fo.active && isFailure(fo.ik.status)) state[fu].reset();
     if (fo.ik.status == Status::kDamped || fo.ik.status == Status::kVelocityLimited) flags |= kFlagIkDegraded;
-    monitorFinger(model.fingers[fu], q.segment(model.fingerOffset(f), model.fingers[fu].numJoints()),
-                  fo.active, fo.ik, options, fo.monitor);
+    monitorFinger(model.fingers[fu], q.segment(model.fingerOffset(f), model.fingers[fu].numJoints()), fo.active, fo.ik,
+                  options, fo.monitor);
     if (fo.active && fo.monitor.limit_near) flags |= kFlagLimitNear;
   }
   return flags;

@@ -78,8 +78,7 @@ class HierarchicalController {
   /// trajectory (the next valid object pose is then held).
   void reset() {
     for (auto& s : state_) s.reset();
-    for (std::size_t f = 0; f < was_active_.size(); ++f)
-      was_active_[f] = false;  // (may be std::vector<bool>)
+    for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
     resetGripAdaptation(config_.grip, grip_);
     load_.reset();
     slip_.reset();
@@ -139,8 +138,7 @@ class HierarchicalController {
     Scalar dt = Scalar(0);
     if (const std::uint32_t timing = validateTiming(config_, in.time, in.sensor_time, clock_, dt)) {
       out.flags |= timing;
-      return hold(in, out, (timing & kFlagInvalidTimeStep) ? Status::kInvalidTimeStep : Status::kStaleInput,
-                  false);
+      return hold(in, out, (timing & kFlagInvalidTimeStep) ? Status::kInvalidTimeStep : Status::kStaleInput, false);
     }
     out.flags |= validateJoints(in.q, lower_, upper_, config_.joint_limit_tolerance, q_);
     if (out.flags & kFlagNonFiniteJoints) return hold(in, out, Status::kNonFiniteInput, false);
@@ -188,8 +186,7 @@ class HierarchicalController {
     // Inverse kinematics from the previous command (the servo target carries the
     // contact preload), then bounds: lead over the measurement, joint limits.
     computeContactJacobians(model_, data_);
-    const Status ik_status =
-        solveHandIk(model_, data_, u_, q_cmd_, dt, config_.ik, ik_enabled_, actuation_, ik_);
+    const Status ik_status = solveHandIk(model_, data_, u_, q_cmd_, dt, config_.ik, ik_enabled_, actuation_, ik_);
     if (isFailure(ik_status)) out.flags |= kFlagIkFailure;
     out.flags |= limitCommand(ik_.q_target, ik_.qdot, q_, q_cmd_, lower_, upper_, config_.max_command_lead,
                               out.q_target, out.qdot);
@@ -247,8 +244,7 @@ class HierarchicalController {
     if (!clock_.initialized && !has_start_command_) {
       // Nothing commanded yet: the measured angles if usable, else the neutral pose.
       const bool q_ok = !size_error && in.q.size() == nq && allFinite(in.q);
-      for (int i = 0; i < nq; ++i)
-        q_cmd_[i] = clamp(q_ok ? Scalar(in.q[i]) : Scalar(0), lower_[i], upper_[i]);
+      for (int i = 0; i < nq; ++i) q_cmd_[i] = clamp(q_ok ? Scalar(in.q[i]) : Scalar(0), lower_[i], upper_[i]);
     }
     for (int i = 0; i < nq; ++i) out.q_target[i] = clamp(q_cmd_[i], lower_[i], upper_[i]);
     out.qdot.setZero();

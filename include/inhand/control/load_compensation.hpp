@@ -49,8 +49,7 @@ Vector3<Scalar> updateLoadCompensation(const LoadCompensationOptions<Scalar>& lc
                                        const Vector3<Scalar>& error, const Scalar& dt,
                                        LoadCompensationState<Scalar>& state) {
   const bool options_ok = isFinite(lc.stiffness) && lc.stiffness >= Scalar(0) && isFinite(lc.integral_gain) &&
-                          lc.integral_gain >= Scalar(0) && isFinite(lc.max_force) &&
-                          lc.max_force >= Scalar(0);
+                          lc.integral_gain >= Scalar(0) && isFinite(lc.max_force) && lc.max_force >= Scalar(0);
   if (!lc.enabled || !options_ok) {
     state.integral.setZero();
     return Vector3<Scalar>::Zero();

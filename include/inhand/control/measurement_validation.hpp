@@ -36,8 +36,7 @@ std::uint32_t validateTiming(const ControllerConfig<Scalar, Fingers, MaxJoints>&
   const bool time_ok = isFinite(time);
   dt = clock.initialized ? Scalar(time - clock.last_time) : config.period;
   if (!time_ok || !(dt >= config.min_period) || dt > config.max_period) {
-    if (time_ok && clock.initialized && dt > config.max_period)
-      clock.last_time = time;  // re-anchor after a pause
+    if (time_ok && clock.initialized && dt > config.max_period) clock.last_time = time;  // re-anchor after a pause
     return kFlagInvalidTimeStep;
   }
   // Staleness (only for stamped measurements): the clock is fine, the data old.
@@ -146,8 +145,7 @@ std::uint32_t validateObjectPose(const Pose<Scalar>& pose, const HandData<Scalar
     ++active;
   }
   if (active > 0) centroid /= Scalar(active);
-  if (pose_ok && active > 0 && !((pose.translation - centroid).norm() <= max_object_distance))
-    pose_ok = false;
+  if (pose_ok && active > 0 && !((pose.translation - centroid).norm() <= max_object_distance)) pose_ok = false;
   return pose_ok ? 0u : std::uint32_t(kFlagInvalidObjectPose);
 }
 

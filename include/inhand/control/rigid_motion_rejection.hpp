@@ -24,8 +24,7 @@ namespace inhand {
 /// contacts (unobservable) at zero. Nothing changes with fewer than two active
 /// fingers or when the fit is not finite.
 template <typename Scalar, int Fingers, int MaxJoints>
-void rejectRigidForceMotion(Scalar share, const HandData<Scalar, Fingers, MaxJoints>& data,
-                            const Vector3<Scalar>& p,
+void rejectRigidForceMotion(Scalar share, const HandData<Scalar, Fingers, MaxJoints>& data, const Vector3<Scalar>& p,
                             FixedOrDynamicArray<FingerOutput<Scalar>, Fingers>& finger) {
   using std::sqrt;
   if (!(share > Scalar(0))) return;  // also NaN

@@ -29,7 +29,7 @@ struct SlipState {
   FixedOrDynamicArray<ContactSlip<Scalar>, Fingers> finger{};  ///< Per finger.
   Pose<Scalar> object;                                         ///< Object pose of the last cycle, in R.
   Scalar time = Scalar(0);                                     ///< Time of the last cycle [s].
-  bool object_valid = false;  ///< object is a valid pose of an earlier cycle.
+  bool object_valid = false;                                   ///< object is a valid pose of an earlier cycle.
 
   /// Sized for @p fingers fingers (only needed for a run-time count).
   explicit SlipState(int fingers = Fingers == Dynamic ? 0 : Fingers) {
@@ -61,8 +61,7 @@ struct SlipState {
 /// @return true when a contact slips faster than GripAdaptationOptions::slip_speed.
 template <typename Scalar, int Fingers, int MaxJoints>
 bool updateSlip(const GripAdaptationOptions<Scalar>& grip, const HandData<Scalar, Fingers, MaxJoints>& data,
-                const Scalar& time, const Pose<Scalar>& pose, bool pose_ok,
-                SlipState<Scalar, Fingers>& state) {
+                const Scalar& time, const Pose<Scalar>& pose, bool pose_ok, SlipState<Scalar, Fingers>& state) {
   const Scalar h = Scalar(time - state.time);
   const bool h_ok = isFinite(h) && h > Scalar(0);
   const bool timed = state.object_valid && pose_ok && h_ok;

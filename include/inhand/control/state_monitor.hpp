@@ -13,8 +13,8 @@ namespace inhand {
 /// Thresholds of the monitor.
 template <typename Scalar>
 struct StateMonitorOptions {
-  Scalar joint_limit_margin = Scalar(0.05);  ///< limit_near when a joint is closer than this to a limit [rad].
-  Scalar min_singular_value = Scalar(0.005); ///< limit_near when sigma_min falls below this [m].
+  Scalar joint_limit_margin = Scalar(0.05);   ///< limit_near when a joint is closer than this to a limit [rad].
+  Scalar min_singular_value = Scalar(0.005);  ///< limit_near when sigma_min falls below this [m].
 };
 
 /// Monitor values of one finger.

@@ -26,9 +26,9 @@ void minimumJerk(const Scalar& tau_in, Scalar& s, Scalar& ds) {
 /// Where the object should be at one instant: pose and twist in R.
 template <typename Scalar>
 struct TrajectorySample {
-  Pose<Scalar> pose;                                             ///< Desired object pose.
-  Vector3<Scalar> linear_velocity = Vector3<Scalar>::Zero();     ///< Of the object origin [m/s].
-  Vector3<Scalar> angular_velocity = Vector3<Scalar>::Zero();    ///< [rad/s], in R.
+  Pose<Scalar> pose;                                           ///< Desired object pose.
+  Vector3<Scalar> linear_velocity = Vector3<Scalar>::Zero();   ///< Of the object origin [m/s].
+  Vector3<Scalar> angular_velocity = Vector3<Scalar>::Zero();  ///< [rad/s], in R.
 };
 
 /// One segment: from `start` to `end` over `duration`, rotating about `pivot`
@@ -36,10 +36,10 @@ struct TrajectorySample {
 /// translating so that the end pose is met exactly.
 template <typename Scalar>
 struct TrajectorySegment {
-  Pose<Scalar> start;                                 ///< Pose at the segment start.
-  Pose<Scalar> end;                                   ///< Pose at the segment end.
-  Vector3<Scalar> pivot = Vector3<Scalar>::Zero();    ///< Rotation centre in R [m].
-  Scalar duration = Scalar(0);                        ///< [s], >= 0 (0: a jump, avoid).
+  Pose<Scalar> start;                               ///< Pose at the segment start.
+  Pose<Scalar> end;                                 ///< Pose at the segment end.
+  Vector3<Scalar> pivot = Vector3<Scalar>::Zero();  ///< Rotation centre in R [m].
+  Scalar duration = Scalar(0);                      ///< [s], >= 0 (0: a jump, avoid).
 
   /// Pose and twist at time @p t since the segment start (clamped into [0, duration]).
   TrajectorySample<Scalar> evaluate(const Scalar& t) const {

@@ -21,9 +21,9 @@ class BoundedArray {
   static_assert(Capacity >= 0, "BoundedArray: Capacity must be >= 0 or inhand::Dynamic");
 
  public:
-  using value_type = T;            ///< Element type.
-  using iterator = T*;             ///< Mutable iterator (a pointer).
-  using const_iterator = const T*; ///< Constant iterator (a pointer).
+  using value_type = T;             ///< Element type.
+  using iterator = T*;              ///< Mutable iterator (a pointer).
+  using const_iterator = const T*;  ///< Constant iterator (a pointer).
 
   BoundedArray() = default;
   /// Creates @p n default-constructed elements.

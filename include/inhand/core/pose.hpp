@@ -38,8 +38,7 @@ Matrix3<Scalar> rotationAboutAxis(const Vector3<Scalar>& axis, const Scalar& ang
 /// Rotation matrix of the quaternion (w, x, y, z); the quaternion need not be
 /// normalised (it is normalised here, as MJCF does).
 template <typename Scalar>
-Matrix3<Scalar> rotationFromQuaternion(const Scalar& w, const Scalar& x, const Scalar& y,
-                                       const Scalar& z) {
+Matrix3<Scalar> rotationFromQuaternion(const Scalar& w, const Scalar& x, const Scalar& y, const Scalar& z) {
   using std::sqrt;
   const Scalar n = sqrt(w * w + x * x + y * y + z * z);
   const Scalar qw = w / n, qx = x / n, qy = y / n, qz = z / n;
@@ -48,8 +47,7 @@ Matrix3<Scalar> rotationFromQuaternion(const Scalar& w, const Scalar& x, const S
       Scalar(2) * (qx * qz + qy * qw),  //
       Scalar(2) * (qx * qy + qz * qw), Scalar(1) - Scalar(2) * (qx * qx + qz * qz),
       Scalar(2) * (qy * qz - qx * qw),  //
-      Scalar(2) * (qx * qz - qy * qw), Scalar(2) * (qy * qz + qx * qw),
-      Scalar(1) - Scalar(2) * (qx * qx + qy * qy);
+      Scalar(2) * (qx * qz - qy * qw), Scalar(2) * (qy * qz + qx * qw), Scalar(1) - Scalar(2) * (qx * qx + qy * qy);
   return r;
 }
 
@@ -74,9 +72,7 @@ struct Pose {
   /// Applies the transform to a point.
   Vector3<Scalar> act(const Vector3<Scalar>& x) const { return rotation * x + translation; }
   /// Applies the inverse transform to a point.
-  Vector3<Scalar> actInverse(const Vector3<Scalar>& x) const {
-    return rotation.transpose() * (x - translation);
-  }
+  Vector3<Scalar> actInverse(const Vector3<Scalar>& x) const { return rotation.transpose() * (x - translation); }
   /// The inverse transform.
   Pose inverse() const {
     Pose out;
@@ -96,8 +92,8 @@ struct Pose {
 
 /// Builds a pose from a translation and a (w, x, y, z) quaternion (normalised here).
 template <typename Scalar>
-Pose<Scalar> poseFromQuaternion(const Vector3<Scalar>& translation, const Scalar& w, const Scalar& x,
-                                const Scalar& y, const Scalar& z) {
+Pose<Scalar> poseFromQuaternion(const Vector3<Scalar>& translation, const Scalar& w, const Scalar& x, const Scalar& y,
+                                const Scalar& z) {
   Pose<Scalar> out;
   out.rotation = rotationFromQuaternion(w, x, y, z);
   out.translation = translation;

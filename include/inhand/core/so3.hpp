@@ -37,8 +37,8 @@ Vector3<Scalar> logSO3(const Matrix3<Scalar>& r) {
   using std::acos;
   using std::atan2;
   using std::sqrt;
-  const Vector3<Scalar> v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sin(t) axis
-  const Scalar s = Scalar(0.5) * v.norm();                                          // sin(t)
+  const Vector3<Scalar> v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));      // 2 sin(t) axis
+  const Scalar s = Scalar(0.5) * v.norm();                                               // sin(t)
   const Scalar c = clamp(Scalar(0.5) * (r.trace() - Scalar(1)), Scalar(-1), Scalar(1));  // cos(t)
   const Scalar t = atan2(s, c);
   if (c > Scalar(0)) {

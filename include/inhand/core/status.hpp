@@ -10,23 +10,23 @@ namespace inhand {
 /// modified, negative values mean the input was rejected and a safe fallback
 /// output was produced (documented per function).
 enum class Status : int {
-  kOk = 0,                ///< Computed as asked.
-  kInactive = 1,          ///< Nothing to do for this part (e.g. a finger without contact).
-  kInvalidNormal = 2,     ///< Contact point accepted, its normal rejected (zero, NaN).
-  kDamped = 3,            ///< Solved with singularity damping active (near a singular configuration).
-  kVelocityLimited = 4,   ///< Solved, then scaled down uniformly to respect joint velocity limits.
-  kInvalidObjectPose = 5, ///< Object pose NaN or not a rotation: pose feedback skipped, forces still controlled.
-  kContactLost = 6,       ///< A finger lost (or had rejected) its contact; it holds its command.
-  kNoGrasp = 7,           ///< Fewer than two contacts: no grasp to control; the hand holds its command.
-  kJointOutOfLimits = 8,  ///< Measured joint angles past their limits were clamped before use.
-  kInvalidContact = 9,    ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
-  kStaleInput = 10,       ///< The measurements are older than allowed: the hand holds its command.
-  kNonFiniteInput = -1,   ///< NaN or Inf in an input; output left safe (see function).
-  kSizeMismatch = -2,     ///< A vector or matrix argument has the wrong size.
-  kInvalidIndex = -3,     ///< A finger or joint index is out of range.
-  kInvalidParameter = -4, ///< A parameter is out of its domain (zero weight, negative damping, dt <= 0).
-  kNumericalFailure = -5, ///< The computation itself produced NaN/Inf; a safe fallback was output.
-  kInvalidTimeStep = -6,  ///< dt <= 0, not finite or larger than allowed: the hand holds its command.
+  kOk = 0,                 ///< Computed as asked.
+  kInactive = 1,           ///< Nothing to do for this part (e.g. a finger without contact).
+  kInvalidNormal = 2,      ///< Contact point accepted, its normal rejected (zero, NaN).
+  kDamped = 3,             ///< Solved with singularity damping active (near a singular configuration).
+  kVelocityLimited = 4,    ///< Solved, then scaled down uniformly to respect joint velocity limits.
+  kInvalidObjectPose = 5,  ///< Object pose NaN or not a rotation: pose feedback skipped, forces still controlled.
+  kContactLost = 6,        ///< A finger lost (or had rejected) its contact; it holds its command.
+  kNoGrasp = 7,            ///< Fewer than two contacts: no grasp to control; the hand holds its command.
+  kJointOutOfLimits = 8,   ///< Measured joint angles past their limits were clamped before use.
+  kInvalidContact = 9,     ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
+  kStaleInput = 10,        ///< The measurements are older than allowed: the hand holds its command.
+  kNonFiniteInput = -1,    ///< NaN or Inf in an input; output left safe (see function).
+  kSizeMismatch = -2,      ///< A vector or matrix argument has the wrong size.
+  kInvalidIndex = -3,      ///< A finger or joint index is out of range.
+  kInvalidParameter = -4,  ///< A parameter is out of its domain (zero weight, negative damping, dt <= 0).
+  kNumericalFailure = -5,  ///< The computation itself produced NaN/Inf; a safe fallback was output.
+  kInvalidTimeStep = -6,   ///< dt <= 0, not finite or larger than allowed: the hand holds its command.
 };
 
 /// True for kOk and the degraded (positive) values.
@@ -37,23 +37,40 @@ constexpr bool isFailure(Status s) { return static_cast<int>(s) < 0; }
 /// Human-readable name of a status value (static string, never null).
 constexpr const char* toString(Status s) {
   switch (s) {
-    case Status::kOk: return "ok";
-    case Status::kInactive: return "inactive";
-    case Status::kInvalidNormal: return "invalid normal";
-    case Status::kNonFiniteInput: return "non-finite input";
-    case Status::kSizeMismatch: return "size mismatch";
-    case Status::kInvalidIndex: return "invalid index";
-    case Status::kDamped: return "damped";
-    case Status::kVelocityLimited: return "velocity limited";
-    case Status::kInvalidParameter: return "invalid parameter";
-    case Status::kNumericalFailure: return "numerical failure";
-    case Status::kInvalidObjectPose: return "invalid object pose";
-    case Status::kContactLost: return "contact lost";
-    case Status::kNoGrasp: return "no grasp";
-    case Status::kJointOutOfLimits: return "joint out of limits";
-    case Status::kInvalidContact: return "invalid contact";
-    case Status::kStaleInput: return "stale input";
-    case Status::kInvalidTimeStep: return "invalid time step";
+    case Status::kOk:
+      return "ok";
+    case Status::kInactive:
+      return "inactive";
+    case Status::kInvalidNormal:
+      return "invalid normal";
+    case Status::kNonFiniteInput:
+      return "non-finite input";
+    case Status::kSizeMismatch:
+      return "size mismatch";
+    case Status::kInvalidIndex:
+      return "invalid index";
+    case Status::kDamped:
+      return "damped";
+    case Status::kVelocityLimited:
+      return "velocity limited";
+    case Status::kInvalidParameter:
+      return "invalid parameter";
+    case Status::kNumericalFailure:
+      return "numerical failure";
+    case Status::kInvalidObjectPose:
+      return "invalid object pose";
+    case Status::kContactLost:
+      return "contact lost";
+    case Status::kNoGrasp:
+      return "no grasp";
+    case Status::kJointOutOfLimits:
+      return "joint out of limits";
+    case Status::kInvalidContact:
+      return "invalid contact";
+    case Status::kStaleInput:
+      return "stale input";
+    case Status::kInvalidTimeStep:
+      return "invalid time step";
   }
   return "unknown status";
 }

@@ -35,8 +35,7 @@ using BoundedColsMatrix = Eigen::Matrix<Scalar, Rows, Eigen::Dynamic, Eigen::Col
 
 /// Matrix with run-time rows and columns, bounded by @p MaxRows x @p MaxCols.
 template <typename Scalar, int MaxRows, int MaxCols>
-using BoundedMatrix =
-    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxCols>;
+using BoundedMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxCols>;
 
 namespace detail {
 

@@ -13,11 +13,11 @@ namespace inhand {
 /// Weights and options of the hand solve, sized for one model.
 template <typename Scalar, int Fingers, int MaxJoints>
 struct HandIkParameters {
-  using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
-  WdlsOptions<Scalar> options;                          ///< Shared by every finger.
-  typename Model::JointVector joint_weights;            ///< Base W_q per joint (q order), > 0; default 1.
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;         ///< The matching model type.
+  WdlsOptions<Scalar> options;                                 ///< Shared by every finger.
+  typename Model::JointVector joint_weights;                   ///< Base W_q per joint (q order), > 0; default 1.
   FixedOrDynamicArray<Vector3<Scalar>, Fingers> task_weights;  ///< W_x per finger, > 0; default (1, 1, 1).
-  FixedOrDynamicArray<bool, Fingers> enabled;  ///< The caller's choice: false makes a finger inactive.
+  FixedOrDynamicArray<bool, Fingers> enabled;                  ///< The caller's choice: false makes a finger inactive.
   /// Solve in actuated coordinates: each finger's WDLS runs on J_act = J S over
   /// its actuators (see Actuation), and the joints move by the rigid split
   /// q_dot = S a_dot. Off (the default): every joint is independent.
@@ -35,8 +35,7 @@ struct HandIkParameters {
       enabled.resize(model.fingers.size());
     }
     for (auto& w : task_weights) w.setOnes();
-    for (std::size_t f = 0; f < enabled.size(); ++f)
-      enabled[f] = true;  // (std::vector<bool> for run-time sizes)
+    for (std::size_t f = 0; f < enabled.size(); ++f) enabled[f] = true;  // (std::vector<bool> for run-time sizes)
   }
 };
 
@@ -44,7 +43,7 @@ struct HandIkParameters {
 template <typename Scalar, int Fingers, int MaxJoints>
 struct HandIkResult {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
-  typename Model::JointVector qdot;  ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
+  typename Model::JointVector qdot;      ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
   typename Model::JointVector q_target;  ///< q + qdot dt clamped into the joint limits [rad].
   FixedOrDynamicArray<WdlsReport<Scalar, 3>, Fingers> finger;  ///< Per-finger report.
 
@@ -85,9 +84,9 @@ struct HandIkResult {
 ///         always inside the limits.
 template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
 [[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                                 const HandData<Scalar, Fingers, MaxJoints>& data,
-                                 const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedQ>& q,
-                                 const Scalar& dt, const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
+                                 const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
+                                 const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
                                  const FixedOrDynamicArray<bool, Fingers>& enabled,
                                  const Actuation<Scalar, Fingers, MaxJoints>& actuation,
                                  HandIkResult<Scalar, Fingers, MaxJoints>& result) {
@@ -203,9 +202,9 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
 /// (HandIkParameters::enabled, HandIkParameters::actuation).
 template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
 [[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                                 const HandData<Scalar, Fingers, MaxJoints>& data,
-                                 const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedQ>& q,
-                                 const Scalar& dt, const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
+                                 const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
+                                 const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
                                  HandIkResult<Scalar, Fingers, MaxJoints>& result) {
   return solveHandIk(model, data, u, q, dt, params, params.enabled, params.actuation, result);
 }

@@ -44,11 +44,11 @@ enum class WdlsMethod {
 /// a human-sized hand (singular values up to ~0.1 m/rad).
 template <typename Scalar>
 struct WdlsOptions {
-  WdlsMethod method = WdlsMethod::kCholesky;  ///< Solver, see WdlsMethod.
+  WdlsMethod method = WdlsMethod::kCholesky;     ///< Solver, see WdlsMethod.
   DampingMode damping = DampingMode::kAdaptive;  ///< Damping scheme, see DampingMode.
-  Scalar lambda = Scalar(0);             ///< kConstant: damping lambda [m], >= 0.
-  Scalar lambda_max = Scalar(0.005);      ///< kAdaptive: lambda at sigma_min = 0 [m], >= 0.
-  Scalar singular_region = Scalar(0.005); ///< kAdaptive: epsilon [m], > 0: damping only below it.
+  Scalar lambda = Scalar(0);                     ///< kConstant: damping lambda [m], >= 0.
+  Scalar lambda_max = Scalar(0.005);             ///< kAdaptive: lambda at sigma_min = 0 [m], >= 0.
+  Scalar singular_region = Scalar(0.005);        ///< kAdaptive: epsilon [m], > 0: damping only below it.
   /// Raise the weight of a joint that moves toward its nearer limit (Chan and
   /// Dubey's gradient weights, see docs/inverse_kinematics.md).
   bool joint_limit_weighting = true;
@@ -195,7 +195,8 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
   if (options.method == WdlsMethod::kSvd) {
     const Scalar kept = report.lambda * report.lambda;
     if (reuse_damping) {
-      svdSolve(b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
+      svdSolve(
+          b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
     } else {
       svdSolve(b_mat, b, damping, options.pinv_tolerance, qdot);
     }
@@ -247,8 +248,8 @@ void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Ei
     // The SVD with the damping already chosen; its exact singular values go
     // into the report on the first solve.
     const Scalar kept = lambda2;
-    const Eigen::Matrix<Scalar, Rows, 1> sv =
-        svdSolve(b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
+    const Eigen::Matrix<Scalar, Rows, 1> sv = svdSolve(
+        b_mat, b, [&](const Eigen::Matrix<Scalar, Rows, 1>&) { return kept; }, options.pinv_tolerance, qdot);
     if (!reuse_damping) record(sv);
   }
   qdot = winv_sqrt.cwiseProduct(qdot);
@@ -279,10 +280,10 @@ bool validWdlsOptions(const WdlsOptions<Scalar>& o) {
 ///         kNonFiniteInput (NaN/Inf in J, u or q), kInvalidParameter (weights not
 ///         > 0, options out of domain, sizes), kNumericalFailure.
 template <typename Scalar, int Rows, int MaxCols>
-[[nodiscard]] Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
-                 const WdlsJoints<Scalar, MaxCols>& joints, const Eigen::Matrix<Scalar, Rows, 1>& task_weights,
-                 const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
-                 WdlsReport<Scalar, Rows>& report) {
+[[nodiscard]] Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian,
+                               const Eigen::Matrix<Scalar, Rows, 1>& u, const WdlsJoints<Scalar, MaxCols>& joints,
+                               const Eigen::Matrix<Scalar, Rows, 1>& task_weights, const WdlsOptions<Scalar>& options,
+                               BoundedVector<Scalar, MaxCols>& qdot, WdlsReport<Scalar, Rows>& report) {
   using std::abs;
   const Eigen::Index n = jacobian.cols();
   report = WdlsReport<Scalar, Rows>();
@@ -293,8 +294,8 @@ template <typename Scalar, int Rows, int MaxCols>
     return s;
   };
   if (n == 0) return fail(Status::kInactive);
-  if (joints.weight.size() != n || joints.q.size() != n || joints.lower.size() != n ||
-      joints.upper.size() != n || joints.velocity_limit.size() != n)
+  if (joints.weight.size() != n || joints.q.size() != n || joints.lower.size() != n || joints.upper.size() != n ||
+      joints.velocity_limit.size() != n)
     return fail(Status::kInvalidParameter);
   if (!allFinite(jacobian) || !allFinite(u)) return fail(Status::kNonFiniteInput);
   if (!validWdlsOptions(options)) return fail(Status::kInvalidParameter);
@@ -315,8 +316,8 @@ template <typename Scalar, int Rows, int MaxCols>
     for (Eigen::Index j = 0; j < n; ++j) {
       const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
       if (qdot[j] * toward > Scalar(0)) {
-        w[j] *= Scalar(1) + detail::jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j],
-                                                       options.max_joint_weight);
+        w[j] *= Scalar(1) +
+                detail::jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], options.max_joint_weight);
         changed = true;
       }
     }
@@ -343,8 +344,7 @@ template <typename Scalar, int Rows, int MaxCols>
   report.residual = diff.norm();
   if (!isFinite(report.residual)) report.residual = diff.stableNorm();
   if (!isFinite(report.residual)) report.residual = Eigen::NumTraits<Scalar>::highest();
-  report.status = report.velocity_limited ? Status::kVelocityLimited
-                                          : (report.damped ? Status::kDamped : Status::kOk);
+  report.status = report.velocity_limited ? Status::kVelocityLimited : (report.damped ? Status::kDamped : Status::kOk);
   return report.status;
 }
 

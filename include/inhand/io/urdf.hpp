@@ -60,8 +60,7 @@ HandModel<Scalar, Dynamic, Dynamic> handModelFromUrdfFile(const std::string& pat
                                                           const UrdfOptions& options = {}) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    detail::urdf_io::fail(UrdfErrorCode::kFileUnreadable,
-                          "cannot read URDF file '" + path + "': it is a directory");
+    detail::urdf_io::fail(UrdfErrorCode::kFileUnreadable, "cannot read URDF file '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) detail::urdf_io::fail(UrdfErrorCode::kFileUnreadable, "cannot open URDF file '" + path + "'");
   std::ostringstream text;

@@ -22,9 +22,9 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "inhand/kinematics/hand_model.hpp"
 #include "inhand/io/urdf_parse.hpp"
 #include "inhand/io/urdf_types.hpp"
+#include "inhand/kinematics/hand_model.hpp"
 
 namespace inhand {
 namespace detail {
@@ -32,9 +32,8 @@ namespace urdf_io {
 
 /// The joints from @p ancestor down to @p link (root outward).
 /// @param role  what @p link is, for the messages ("fingertip link", "palm link").
-inline std::vector<urdf::JointConstSharedPtr> pathFrom(const urdf::ModelInterface& model,
-                                                       const std::string& ancestor, const std::string& link,
-                                                       const std::string& role) {
+inline std::vector<urdf::JointConstSharedPtr> pathFrom(const urdf::ModelInterface& model, const std::string& ancestor,
+                                                       const std::string& link, const std::string& role) {
   std::vector<urdf::JointConstSharedPtr> path;
   std::string current = link;
   const std::size_t max_steps = model.links_.size();
@@ -43,8 +42,7 @@ inline std::vector<urdf::JointConstSharedPtr> pathFrom(const urdf::ModelInterfac
     const urdf::JointConstSharedPtr j = l ? l->parent_joint : urdf::JointConstSharedPtr();
     if (!j)
       fail(UrdfErrorCode::kNotBelowRoot, role + " " + inQuotes(link) + " is not below " + inQuotes(ancestor) +
-                                             " (reached " + inQuotes(current) +
-                                             ", which has no parent joint)");
+                                             " (reached " + inQuotes(current) + ", which has no parent joint)");
     if (path.size() >= max_steps)
       fail(UrdfErrorCode::kLoop, "the parent links above " + role + " " + inQuotes(link) +
                                      " form a cycle (through joint " + inQuotes(j->name) + ")");
@@ -56,8 +54,7 @@ inline std::vector<urdf::JointConstSharedPtr> pathFrom(const urdf::ModelInterfac
 }
 
 /// Mass of @p link and of every link rigidly attached to it by fixed joints [kg].
-inline double rigidBodyMass(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& link,
-                            int depth = 0) {
+inline double rigidBodyMass(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& link, int depth = 0) {
   double m = link->inertial ? link->inertial->mass : 0.0;
   if (depth > static_cast<int>(model.links_.size())) return m;  // cycles are reported elsewhere
   for (const auto& j : link->child_joints)
@@ -91,17 +88,15 @@ inline FoldedPath fold(const urdf::ModelInterface& model, const std::vector<urdf
     }
     const bool continuous = j->type == urdf::Joint::CONTINUOUS;
     if (j->type != urdf::Joint::REVOLUTE && !(continuous && options.allow_continuous))
-      fail(UrdfErrorCode::kUnsupportedJoint,
-           "joint " + inQuotes(j->name) + " is " + typeName(j->type) +
-               (continuous ? " (UrdfOptions::allow_continuous is false)" : "") +
-               "; inhand models revolute joints only (fixed joints are folded)");
+      fail(UrdfErrorCode::kUnsupportedJoint, "joint " + inQuotes(j->name) + " is " + typeName(j->type) +
+                                                 (continuous ? " (UrdfOptions::allow_continuous is false)" : "") +
+                                                 "; inhand models revolute joints only (fixed joints are folded)");
     RevoluteJoint<double> r;
     r.name = j->name;
     r.link_name = j->child_link_name;
     r.origin = pending * t;
     const Vector3<double> axis(j->axis.x, j->axis.y, j->axis.z);
-    if (!(axis.norm() > 1e-12))
-      fail(UrdfErrorCode::kMalformed, "joint " + inQuotes(j->name) + " has a zero axis");
+    if (!(axis.norm() > 1e-12)) fail(UrdfErrorCode::kMalformed, "joint " + inQuotes(j->name) + " has a zero axis");
     r.axis = axis.normalized();
     const double inf = std::numeric_limits<double>::infinity();
     if (continuous) {
@@ -165,8 +160,7 @@ inline HandModel<double, Dynamic, Dynamic> build(const urdf::ModelInterface& urd
   for (std::size_t a = 0; a < fingertips.size(); ++a)
     for (std::size_t b = a + 1; b < fingertips.size(); ++b)
       if (fingertips[a] == fingertips[b])
-        fail(UrdfErrorCode::kInvalidOptions,
-             "fingertip link " + inQuotes(fingertips[a]) + " is listed twice");
+        fail(UrdfErrorCode::kInvalidOptions, "fingertip link " + inQuotes(fingertips[a]) + " is listed twice");
   for (const auto& [link, sphere] : options.fingertip_spheres)
     if (std::find(fingertips.begin(), fingertips.end(), link) == fingertips.end())
       fail(UrdfErrorCode::kInvalidOptions,
@@ -197,8 +191,7 @@ inline HandModel<double, Dynamic, Dynamic> build(const urdf::ModelInterface& urd
   std::map<std::string, std::string> owner;  // moving joint -> fingertip that uses it
   for (std::size_t f = 0; f < fingertips.size(); ++f) {
     const std::string& tip = fingertips[f];
-    if (tip == palm)
-      fail(UrdfErrorCode::kNotBelowRoot, "fingertip link " + inQuotes(tip) + " is the palm link itself");
+    if (tip == palm) fail(UrdfErrorCode::kNotBelowRoot, "fingertip link " + inQuotes(tip) + " is the palm link itself");
     FoldedPath chain = fold(urdf_model, pathFrom(urdf_model, palm, tip, "fingertip link"), options, palm);
     if (chain.joints.empty())
       fail(UrdfErrorCode::kEmptyChain,
@@ -207,8 +200,8 @@ inline HandModel<double, Dynamic, Dynamic> build(const urdf::ModelInterface& urd
       const auto [it, inserted] = owner.emplace(j.name, tip);
       if (!inserted)
         fail(UrdfErrorCode::kSharedJoint,
-             "moving joint " + inQuotes(j.name) + " is shared by fingertip links " + inQuotes(it->second) +
-                 " and " + inQuotes(tip) +
+             "moving joint " + inQuotes(j.name) + " is shared by fingertip links " + inQuotes(it->second) + " and " +
+                 inQuotes(tip) +
                  "; choose UrdfOptions::root_link below it, or set UrdfOptions::palm_link below it "
                  "to make it a mount joint");
     }
@@ -250,8 +243,8 @@ inline HandModel<double, Dynamic, Dynamic> build(const urdf::ModelInterface& urd
       multiplier *= j->mimic->multiplier;
       const urdf::JointConstSharedPtr leader = urdf_model.getJoint(leader_name);
       if (!leader)
-        fail(UrdfErrorCode::kInvalidMimic, "joint " + inQuotes(j->name) + " mimics " + inQuotes(leader_name) +
-                                               ", which is not a joint of the URDF");
+        fail(UrdfErrorCode::kInvalidMimic,
+             "joint " + inQuotes(j->name) + " mimics " + inQuotes(leader_name) + ", which is not a joint of the URDF");
       if (++steps > urdf_model.joints_.size())
         fail(UrdfErrorCode::kInvalidMimic, "the mimic joints from " + inQuotes(name) + " form a cycle");
       j = leader;
@@ -293,8 +286,8 @@ inline HandModel<double, Dynamic, Dynamic> build(const urdf::ModelInterface& urd
   }
   for (const auto& [key, value] : options.couplings)
     if (std::find(used_coupling_keys.begin(), used_coupling_keys.end(), key) == used_coupling_keys.end())
-      fail(UrdfErrorCode::kInvalidOptions, "UrdfOptions::couplings names joint " + inQuotes(key) +
-                                               ", which no mimic joint of the model follows");
+      fail(UrdfErrorCode::kInvalidOptions,
+           "UrdfOptions::couplings names joint " + inQuotes(key) + ", which no mimic joint of the model follows");
 
   const std::string invalid = m.validate();
   if (!invalid.empty()) fail(UrdfErrorCode::kInvalidModel, "model " + inQuotes(m.name) + ": " + invalid);

@@ -22,16 +22,14 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "inhand/kinematics/hand_model.hpp"
 #include "inhand/io/urdf_types.hpp"
+#include "inhand/kinematics/hand_model.hpp"
 
 namespace inhand {
 namespace detail {
 namespace urdf_io {
 
-[[noreturn]] inline void fail(UrdfErrorCode code, const std::string& message) {
-  throw UrdfError(code, message);
-}
+[[noreturn]] inline void fail(UrdfErrorCode code, const std::string& message) { throw UrdfError(code, message); }
 
 inline std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
 

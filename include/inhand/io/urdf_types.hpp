@@ -24,9 +24,9 @@ enum class UrdfErrorCode : int {
   kSharedJoint,       ///< Two fingertips share a moving joint below the palm.
   kNotBelowRoot,      ///< A fingertip is not below the palm link, or the palm not below the root link.
   kEmptyChain,        ///< Only fixed joints between the palm and a fingertip.
-  kInvalidMimic,    ///< A mimic follows a joint not in the URDF or not in the model, or mimics form a cycle.
-  kInvalidOptions,  ///< Fingertips or UrdfOptions inconsistent (empty, duplicates, sizes, unknown keys).
-  kInvalidModel,    ///< The model built fails HandModel::validate() (e.g. lower > upper), message quoted.
+  kInvalidMimic,      ///< A mimic follows a joint not in the URDF or not in the model, or mimics form a cycle.
+  kInvalidOptions,    ///< Fingertips or UrdfOptions inconsistent (empty, duplicates, sizes, unknown keys).
+  kInvalidModel,      ///< The model built fails HandModel::validate() (e.g. lower > upper), message quoted.
 };
 
 // clang-format off

@@ -60,8 +60,8 @@ void clearContact(HandData<Scalar, Fingers, MaxJoints>& data, int finger) {
 ///         bad finger index (the contact is then detached / nothing changes).
 template <typename Scalar, int Fingers, int MaxJoints>
 [[nodiscard]] Status setContact(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                                HandData<Scalar, Fingers, MaxJoints>& data, int finger,
-                                const Vector3<Scalar>& point, const Vector3<Scalar>& normal) {
+                                HandData<Scalar, Fingers, MaxJoints>& data, int finger, const Vector3<Scalar>& point,
+                                const Vector3<Scalar>& normal) {
   if (finger < 0 || finger >= model.numFingers()) return Status::kInvalidIndex;
   auto& fd = data.finger[static_cast<std::size_t>(finger)];
   if (!allFinite(point)) {
@@ -94,8 +94,7 @@ template <typename Scalar, int Fingers, int MaxJoints>
 /// Attaches a contact without a normal (see the overload with a normal).
 template <typename Scalar, int Fingers, int MaxJoints>
 [[nodiscard]] Status setContact(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                                HandData<Scalar, Fingers, MaxJoints>& data, int finger,
-                                const Vector3<Scalar>& point) {
+                                HandData<Scalar, Fingers, MaxJoints>& data, int finger, const Vector3<Scalar>& point) {
   const Vector3<Scalar> no_normal = Vector3<Scalar>::Zero();
   const Status s = setContact(model, data, finger, point, no_normal);
   return s == Status::kInvalidNormal ? Status::kOk : s;
@@ -106,9 +105,8 @@ template <typename Scalar, int Fingers, int MaxJoints>
 /// o_j), with o_j the origin of joint j. Needs forwardKinematics() first.
 /// @p jacobian must already have 3 rows and n_i columns.
 template <typename Scalar, int Fingers, int MaxJoints, typename Derived>
-void pointJacobian(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                   const HandData<Scalar, Fingers, MaxJoints>& data, int finger,
-                   const Vector3<Scalar>& point, const Eigen::MatrixBase<Derived>& jacobian) {
+void pointJacobian(const HandModel<Scalar, Fingers, MaxJoints>& model, const HandData<Scalar, Fingers, MaxJoints>& data,
+                   int finger, const Vector3<Scalar>& point, const Eigen::MatrixBase<Derived>& jacobian) {
   auto& jac = jacobian.const_cast_derived();
   const auto& fd = data.finger[static_cast<std::size_t>(finger)];
   const int n = model.fingers[static_cast<std::size_t>(finger)].numJoints();

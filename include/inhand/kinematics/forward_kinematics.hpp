@@ -14,8 +14,8 @@ namespace detail {
 /// an identity origin rotation skips a 3x3 product, and an axis along +-x, y
 /// or z turns Rot(axis, q) into a rotation of two columns.
 template <typename Scalar>
-void jointStep(const Pose<Scalar>& parent, const RevoluteJoint<Scalar>& joint, const Scalar& q,
-               Pose<Scalar>& child, Vector3<Scalar>& axis_out) {
+void jointStep(const Pose<Scalar>& parent, const RevoluteJoint<Scalar>& joint, const Scalar& q, Pose<Scalar>& child,
+               Vector3<Scalar>& axis_out) {
   using std::abs;
   using std::cos;
   using std::sin;
@@ -31,9 +31,12 @@ void jointStep(const Pose<Scalar>& parent, const RevoluteJoint<Scalar>& joint, c
   }
   const Vector3<Scalar>& a = joint.axis;
   int k = -1;  // index of the coordinate axis the joint axis lies on, if any
-  if (a.y() == Scalar(0) && a.z() == Scalar(0)) k = 0;
-  else if (a.x() == Scalar(0) && a.z() == Scalar(0)) k = 1;
-  else if (a.x() == Scalar(0) && a.y() == Scalar(0)) k = 2;
+  if (a.y() == Scalar(0) && a.z() == Scalar(0))
+    k = 0;
+  else if (a.x() == Scalar(0) && a.z() == Scalar(0))
+    k = 1;
+  else if (a.x() == Scalar(0) && a.y() == Scalar(0))
+    k = 2;
   if (k >= 0 && abs(a[k]) == Scalar(1)) {
     // Rot(+-e_k, q): e_i -> c e_i + s e_j, e_j -> c e_j - s e_i, (k, i, j) cyclic.
     const int i = (k + 1) % 3, j = (k + 2) % 3;

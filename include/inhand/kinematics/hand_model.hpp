@@ -20,10 +20,10 @@ namespace inhand {
 /// frame, i.e. the child frame of the last joint).
 template <typename Scalar, int MaxJoints>
 struct Chain {
-  std::string name;                                    ///< Finger name, e.g. "FF".
+  std::string name;                                       ///< Finger name, e.g. "FF".
   BoundedArray<RevoluteJoint<Scalar>, MaxJoints> joints;  ///< From the palm outward.
-  Pose<Scalar> tip;                  ///< Tip frame in the distal link frame.
-  ContactSphere<Scalar> fingertip;   ///< Pad approximation in the distal link frame.
+  Pose<Scalar> tip;                                       ///< Tip frame in the distal link frame.
+  ContactSphere<Scalar> fingertip;                        ///< Pad approximation in the distal link frame.
 
   /// Number of joints of this chain.
   int numJoints() const { return static_cast<int>(joints.size()); }
@@ -62,21 +62,21 @@ class HandModel {
   static_assert(MaxJoints == Dynamic || MaxJoints > 0, "HandModel: MaxJoints must be > 0 or Dynamic");
 
  public:
-  using Scalar = Scalar_;                              ///< Scalar type.
-  static constexpr int kFingers = Fingers;             ///< Finger count (or Dynamic).
-  static constexpr int kMaxJoints = MaxJoints;         ///< Joints per chain bound (or Dynamic).
+  using Scalar = Scalar_;                       ///< Scalar type.
+  static constexpr int kFingers = Fingers;      ///< Finger count (or Dynamic).
+  static constexpr int kMaxJoints = MaxJoints;  ///< Joints per chain bound (or Dynamic).
   /// Bound on the total number of joints (mount + all fingers), or Dynamic.
   static constexpr int kMaxDofs = detail::plusOrDynamic(detail::timesOrDynamic(Fingers, MaxJoints), MaxJoints);
   /// Bound on the rows of the stacked translational contact Jacobian (3 per finger).
   static constexpr int kMaxContactRows = detail::timesOrDynamic(3, Fingers);
 
-  using ChainType = Chain<Scalar, MaxJoints>;             ///< One finger chain.
-  using JointVector = BoundedVector<Scalar, kMaxDofs>;    ///< Whole-hand joint vector.
+  using ChainType = Chain<Scalar, MaxJoints>;                  ///< One finger chain.
+  using JointVector = BoundedVector<Scalar, kMaxDofs>;         ///< Whole-hand joint vector.
   using FingerJointVector = BoundedVector<Scalar, MaxJoints>;  ///< One chain's joints.
 
-  std::string name;                 ///< Model name, e.g. "shadow_hand_e3m5_right".
-  std::string root_name = "palm";   ///< Name of the reference (root) frame.
-  std::string palm_name = "palm";   ///< Name of the palm link (equals root without mount).
+  std::string name;                ///< Model name, e.g. "shadow_hand_e3m5_right".
+  std::string root_name = "palm";  ///< Name of the reference (root) frame.
+  std::string palm_name = "palm";  ///< Name of the palm link (equals root without mount).
   /// Joints between the root and the palm (e.g. the Shadow wrist); empty when the
   /// palm is the root. Shared by every finger: they add columns to all contact Jacobians.
   BoundedArray<RevoluteJoint<Scalar>, MaxJoints> mount;
@@ -151,9 +151,13 @@ class HandModel {
   }
 
   /// Lower joint limits in q order [rad].
-  JointVector lowerLimits() const { return gather([](const RevoluteJoint<Scalar>& j) { return j.lower; }); }
+  JointVector lowerLimits() const {
+    return gather([](const RevoluteJoint<Scalar>& j) { return j.lower; });
+  }
   /// Upper joint limits in q order [rad].
-  JointVector upperLimits() const { return gather([](const RevoluteJoint<Scalar>& j) { return j.upper; }); }
+  JointVector upperLimits() const {
+    return gather([](const RevoluteJoint<Scalar>& j) { return j.upper; });
+  }
   /// Joint velocity limits in q order [rad/s] (+inf where unknown).
   JointVector velocityLimits() const {
     return gather([](const RevoluteJoint<Scalar>& j) { return j.velocity_limit; });
@@ -260,8 +264,8 @@ class HandModel {
              std::to_string(NewFingers);
     if (NewMaxJoints == Dynamic) return {};
     if (numMountJoints() > NewMaxJoints)
-      return "the mount has " + std::to_string(numMountJoints()) + " joints, " + target() +
-             " holds at most " + std::to_string(NewMaxJoints);
+      return "the mount has " + std::to_string(numMountJoints()) + " joints, " + target() + " holds at most " +
+             std::to_string(NewMaxJoints);
     for (const auto& c : fingers)
       if (c.numJoints() > NewMaxJoints)
         return "finger '" + c.name + "' has " + std::to_string(c.numJoints()) + " joints, " + target() +
@@ -288,8 +292,7 @@ class HandModel {
   template <typename NewScalar, int NewFingers, int NewMaxJoints>
   HandModel<NewScalar, NewFingers, NewMaxJoints> convert() const {
     const std::string mismatch = sizeMismatch<NewFingers, NewMaxJoints>();
-    if (!mismatch.empty())
-      throw std::length_error("inhand::HandModel '" + name + "' does not fit: " + mismatch);
+    if (!mismatch.empty()) throw std::length_error("inhand::HandModel '" + name + "' does not fit: " + mismatch);
     HandModel<NewScalar, NewFingers, NewMaxJoints> out;
     if constexpr (NewFingers == Dynamic) out.fingers.resize(fingers.size());
     out.name = name;

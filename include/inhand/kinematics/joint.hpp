@@ -19,12 +19,12 @@ namespace inhand {
 /// is `origin * Rot(axis, q)`.
 template <typename Scalar>
 struct RevoluteJoint {
-  std::string name;       ///< Joint name, e.g. "FFJ3".
-  std::string link_name;  ///< Name of the child link, e.g. "rh_ffproximal".
-  Pose<Scalar> origin;    ///< Child frame in the parent link frame at q = 0 [m].
+  std::string name;                                 ///< Joint name, e.g. "FFJ3".
+  std::string link_name;                            ///< Name of the child link, e.g. "rh_ffproximal".
+  Pose<Scalar> origin;                              ///< Child frame in the parent link frame at q = 0 [m].
   Vector3<Scalar> axis = Vector3<Scalar>::UnitZ();  ///< Unit rotation axis, child frame.
-  Scalar lower = Scalar(-3.14159265358979323846);  ///< Lower joint limit [rad].
-  Scalar upper = Scalar(3.14159265358979323846);   ///< Upper joint limit [rad].
+  Scalar lower = Scalar(-3.14159265358979323846);   ///< Lower joint limit [rad].
+  Scalar upper = Scalar(3.14159265358979323846);    ///< Upper joint limit [rad].
   /// Joint velocity limit [rad/s]; +infinity when unknown or unlimited.
   Scalar velocity_limit = Scalar(std::numeric_limits<double>::infinity());
   /// Joint effort limit [N m]; +infinity when unknown.
@@ -73,11 +73,11 @@ struct ContactSphere {
 /// All joints of one coupling belong to one finger chain.
 template <typename Scalar>
 struct JointCoupling {
-  std::string name;                ///< Actuator name, e.g. "FFJ0".
-  std::vector<int> joints;         ///< Indices into the hand's joint vector q.
+  std::string name;                  ///< Actuator name, e.g. "FFJ0".
+  std::vector<int> joints;           ///< Indices into the hand's joint vector q.
   std::vector<Scalar> coefficients;  ///< One coefficient per joint.
-  Scalar lower = Scalar(0);        ///< Lower limit of the actuated coordinate [rad].
-  Scalar upper = Scalar(0);        ///< Upper limit of the actuated coordinate [rad].
+  Scalar lower = Scalar(0);          ///< Lower limit of the actuated coordinate [rad].
+  Scalar upper = Scalar(0);          ///< Upper limit of the actuated coordinate [rad].
   /// Rigid split model, one entry per joint; empty (the default): the
   /// minimum-norm split coefficients[k] / sum(coefficients^2) (J1 = J2 for the Shadow J0).
   std::vector<Scalar> split;

@@ -16,12 +16,10 @@ namespace inhand {
 /// by a primal active-set method; exact, allocation-free, at most 4n iterations.
 template <typename Scalar, int Max>
 void boxQp(const BoundedMatrix<Scalar, Max, Max>& h, const BoundedVector<Scalar, Max>& c,
-           const BoundedVector<Scalar, Max>& lo, const BoundedVector<Scalar, Max>& hi,
-           BoundedVector<Scalar, Max>& x) {
+           const BoundedVector<Scalar, Max>& lo, const BoundedVector<Scalar, Max>& hi, BoundedVector<Scalar, Max>& x) {
   const Eigen::Index n = c.size();
   // state: 0 free, -1 at lower, +1 at upper
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state =
-      Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
   x.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(Scalar(0), lo[i], hi[i]);  // a feasible start
   for (int iter = 0; iter < 4 * int(n) + 4; ++iter) {

@@ -42,8 +42,8 @@ void hestenesSvd(BoundedColsMatrix<Scalar, Rows, MaxCols>& m, Eigen::Matrix<Scal
         // The rotation that zeroes the pair's inner product (the smaller angle).
         const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
         const Scalar az = abs(zeta);
-        const Scalar root = az > Scalar(1) ? Scalar(az * sqrt(Scalar(1) + Scalar(1) / (az * az)))
-                                           : Scalar(sqrt(Scalar(1) + az * az));
+        const Scalar root =
+            az > Scalar(1) ? Scalar(az * sqrt(Scalar(1) + Scalar(1) / (az * az))) : Scalar(sqrt(Scalar(1) + az * az));
         const Scalar t = (zeta < Scalar(0) ? Scalar(-1) : Scalar(1)) / (az + root);
         const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t);
         const Scalar s = c * t;

@@ -34,8 +34,8 @@ RevoluteJoint<Scalar> makeJoint(const JointSpec& s) {
   RevoluteJoint<Scalar> j;
   j.name = s.name;
   j.link_name = s.link;
-  j.origin = poseFromQuaternion<double>(Vector3<double>(s.pos[0], s.pos[1], s.pos[2]), s.quat[0], s.quat[1],
-                                        s.quat[2], s.quat[3])
+  j.origin = poseFromQuaternion<double>(Vector3<double>(s.pos[0], s.pos[1], s.pos[2]), s.quat[0], s.quat[1], s.quat[2],
+                                        s.quat[3])
                  .template cast<Scalar>();
   j.axis = Vector3<double>(s.axis[0], s.axis[1], s.axis[2]).normalized().template cast<Scalar>();
   j.lower = Scalar(s.lower);

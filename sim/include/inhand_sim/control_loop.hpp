@@ -17,20 +17,20 @@ namespace inhand_sim {
 
 /// What a controller sees in one cycle, and what the log records.
 struct Cycle {
-  double time = 0;                       ///< [s].
-  int phase = 0;                         ///< Caller's phase label (0 grasp, 1 stabilise, 2 manipulate).
-  Eigen::VectorXd q;                     ///< Measured joint angles [rad].
-  inhand::Pose<double> object_pose;      ///< Object pose (exact: the paper's vision estimate).
+  double time = 0;                   ///< [s].
+  int phase = 0;                     ///< Caller's phase label (0 grasp, 1 stabilise, 2 manipulate).
+  Eigen::VectorXd q;                 ///< Measured joint angles [rad].
+  inhand::Pose<double> object_pose;  ///< Object pose (exact: the paper's vision estimate).
   Eigen::Matrix<double, 6, 1> object_twist = Eigen::Matrix<double, 6, 1>::Zero();  ///< [m/s; rad/s].
-  std::vector<ContactReading> truth;     ///< True contacts per finger.
-  std::vector<Measurement> measured;     ///< Sensed contacts per finger.
-  std::vector<inhand::Pose<double>> distal;  ///< Distal link poses (palm frame).
-  Eigen::VectorXd q_target;              ///< Targets the controller chose [rad].
+  std::vector<ContactReading> truth;                                               ///< True contacts per finger.
+  std::vector<Measurement> measured;                                               ///< Sensed contacts per finger.
+  std::vector<inhand::Pose<double>> distal;                                        ///< Distal link poses (palm frame).
+  Eigen::VectorXd q_target;  ///< Targets the controller chose [rad].
   /// Actuator targets (inhand::Actuation order) [rad]: when the controller
   /// sets them (non-empty), the loop commands these instead of q_target (which
   /// it still logs); reset to empty every cycle.
   Eigen::VectorXd actuator_target;
-  std::vector<double> extra;             ///< The controller's own columns for the log (CsvLog's extra_columns).
+  std::vector<double> extra;  ///< The controller's own columns for the log (CsvLog's extra_columns).
 };
 
 /// Writes one CSV row per cycle (header first). Columns: time, phase, object

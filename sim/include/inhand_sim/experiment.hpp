@@ -199,12 +199,12 @@ inline void usePaperLaw(ExperimentConfig& config) {
 /// Tracking during one phase (or task segment).
 struct PhaseMetrics {
   std::string name;
-  double start = 0, end = 0;             ///< [s].
-  double rms_task = 0, max_task = 0;     ///< Along the task: y_r position [m] or rotation about x_r [rad].
-  double max_off_axis = 0;               ///< Position error perpendicular to y_r (translate) or all of it (others) [m].
+  double start = 0, end = 0;          ///< [s].
+  double rms_task = 0, max_task = 0;  ///< Along the task: y_r position [m] or rotation about x_r [rad].
+  double max_off_axis = 0;            ///< Position error perpendicular to y_r (translate) or all of it (others) [m].
   double rms_position = 0, max_position = 0;  ///< Object position error [m].
-  double rms_angle = 0, max_angle = 0;   ///< Orientation error (other angles for rotate) [rad].
-  std::vector<double> rms_force_error;   ///< Per finger, true force vs the planner's target [N] (0: not in contact).
+  double rms_angle = 0, max_angle = 0;        ///< Orientation error (other angles for rotate) [rad].
+  std::vector<double> rms_force_error;  ///< Per finger, true force vs the planner's target [N] (0: not in contact).
   double final_position = 0, final_angle = 0;  ///< Error at the end [m, rad].
 };
 
@@ -213,8 +213,8 @@ constexpr double kReleaseWindow = 0.02;
 
 /// Outcome of runExperiment().
 struct ExperimentResult {
-  bool ok = false;                 ///< Grasped and never dropped.
-  std::string message;             ///< What went wrong.
+  bool ok = false;      ///< Grasped and never dropped.
+  std::string message;  ///< What went wrong.
   GraspPlan plan;
   /// ExperimentConfig::grasp.on_pose: the plan made for the object's pose and
   /// used for the grasp (ok = false: off, or not possible, `message` says why;
@@ -228,19 +228,19 @@ struct ExperimentResult {
   /// [m/s]: a few cm/s while the fingers take its weight over, far more for a kick.
   double release_speed = 0;
   std::vector<PhaseMetrics> phases;  ///< "stabilise", then the task's parts.
-  bool dropped = false;            ///< Fewer than two contacts, or the object 2 cm off target.
-  double drop_time = -1;           ///< When [s].
-  double real_time_factor = 0;     ///< Simulated seconds per wall second, whole run.
-  long cycles = 0;                 ///< Control cycles run.
-  int worst_status = 0;            ///< Most severe controller status seen after phase 0 (inhand::Status as int).
-  std::uint32_t flags_seen = 0;    ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
-  int stale_cycles_injected = 0;   ///< Cycles that got stale data (FaultParams::stale_cycles, unless dropped first).
-  int stale_cycles_reported = 0;   ///< Cycles in which step() returned kStaleInput.
+  bool dropped = false;              ///< Fewer than two contacts, or the object 2 cm off target.
+  double drop_time = -1;             ///< When [s].
+  double real_time_factor = 0;       ///< Simulated seconds per wall second, whole run.
+  long cycles = 0;                   ///< Control cycles run.
+  int worst_status = 0;              ///< Most severe controller status seen after phase 0 (inhand::Status as int).
+  std::uint32_t flags_seen = 0;      ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
+  int stale_cycles_injected = 0;     ///< Cycles that got stale data (FaultParams::stale_cycles, unless dropped first).
+  int stale_cycles_reported = 0;     ///< Cycles in which step() returned kStaleInput.
   /// Finger-cycles after phase 0 in which a true contact was not reported (dropouts).
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
-  double phase2_start = -1;        ///< When phase 2 began [s].
+  double phase2_start = -1;  ///< When phase 2 began [s].
   /// SimConfig::visualize: HandSimulation::visualizerStatus() at the end
   /// (empty when not asked for) and the frames shown.
   std::string visualizer;

@@ -16,7 +16,8 @@ namespace inhand_sim {
 /// (negative inside) and, in @p normal, the outward unit normal of the nearest
 /// surface (for a box and a cylinder: of the nearest face). Exact for the
 /// sphere, cylinder and box; a first-order estimate for the ellipsoid.
-double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point, Eigen::Vector3d* normal = nullptr);
+double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point,
+                            Eigen::Vector3d* normal = nullptr);
 
 /// The paper's reference frame in the palm frame for a grasp angle @p theta:
 /// x_r = palm x, y_r = (0, cos theta, sin theta) (the contact normals, from the
@@ -35,22 +36,22 @@ Eigen::Matrix3d referenceRotation(double theta);
 /// defaults to its -z (the hand held so the normals are horizontal).
 struct GraspPlan {
   bool ok = false;
-  std::string message;                  ///< Why planning failed (ok = false).
+  std::string message;                                      ///< Why planning failed (ok = false).
   Eigen::Matrix3d reference = Eigen::Matrix3d::Identity();  ///< Reference frame axes in the palm frame.
-  inhand::Pose<double> object_pose;     ///< Object pose during the grasp (palm frame).
-  std::vector<int> fingers;             ///< Fingers used (FF, MF, RF, TH); LF stays out of the way.
+  inhand::Pose<double> object_pose;                         ///< Object pose during the grasp (palm frame).
+  std::vector<int> fingers;                                 ///< Fingers used (FF, MF, RF, TH); LF stays out of the way.
   std::vector<Eigen::Vector3d> contact_point;   ///< Planned contact point per finger (palm frame; 0 unused).
   std::vector<Eigen::Vector3d> contact_normal;  ///< Outward object normal there (unit; 0 unused).
-  Eigen::VectorXd q_pregrasp;           ///< Fingertips `approach` away from the surface, along the normals.
-  Eigen::VectorXd q_contact;            ///< Fingertip spheres touching the surface.
+  Eigen::VectorXd q_pregrasp;                   ///< Fingertips `approach` away from the surface, along the normals.
+  Eigen::VectorXd q_contact;                    ///< Fingertip spheres touching the surface.
   /// Where closing ends for a finger that has not touched yet: its fingertip
   /// centre `approach` past the contact along the normal, by the IK from
   /// q_contact and within the joint limits (as near as they allow). Empty:
   /// runGrasp() extrapolates q_pregrasp -> q_contact instead.
   Eigen::VectorXd q_through;
-  double joint_margin = 0;              ///< Smallest distance of q_contact to a joint limit [rad].
-  double clearance = 0;                 ///< Smallest distance of a non-fingertip link to the object [m].
-  double approach = 0;                  ///< Pre-grasp distance of the fingertips from the surface [m].
+  double joint_margin = 0;  ///< Smallest distance of q_contact to a joint limit [rad].
+  double clearance = 0;     ///< Smallest distance of a non-fingertip link to the object [m].
+  double approach = 0;      ///< Pre-grasp distance of the fingertips from the surface [m].
   /// Smallest singular value over the fingers' contact Jacobians at q_contact,
   /// each joint's column scaled down within GraspPlanOptions::dexterity_margin of a limit [m/rad].
   double dexterity = 0;
@@ -72,12 +73,12 @@ struct GraspPlan {
 
 /// Options of planGrasp().
 struct GraspPlanOptions {
-  double approach = 0.015;    ///< Pre-grasp distance of the fingertips from the surface [m].
-  double link_radius = 0.009; ///< Radius of the links for the clearance check [m].
-  double min_clearance = 0.002;  ///< Links (other than the fingertip pads) stay this far from the object [m].
-  double palm_face_y = -0.011;   ///< Front face of the palm (palm frame y) the object keeps clear of [m].
+  double approach = 0.015;         ///< Pre-grasp distance of the fingertips from the surface [m].
+  double link_radius = 0.009;      ///< Radius of the links for the clearance check [m].
+  double min_clearance = 0.002;    ///< Links (other than the fingertip pads) stay this far from the object [m].
+  double palm_face_y = -0.011;     ///< Front face of the palm (palm frame y) the object keeps clear of [m].
   double dexterity_margin = 0.25;  ///< Joints closer than this to a limit count as partly lost for dexterity [rad].
-  double tilt_penalty = 0.6;     ///< Score cost per radian of the normals' tilt from y.
+  double tilt_penalty = 0.6;       ///< Score cost per radian of the normals' tilt from y.
   /// Score cost per unit of GraspPlan::imbalance beyond imbalance_tolerance:
   /// keeps the thumb opposite the fingers (without it the coupled hand's sphere
   /// grasp had an imbalance of 1.08 and the planner loaded RF with 6 N).
@@ -161,9 +162,9 @@ GraspPlan moveGraspPlan(const inhand::ShadowHandModel<double>& model, const Gras
 
 /// Options of runGrasp().
 struct GraspOptions {
-  double grip_force = 1.0;      ///< Desired normal force per finger [N] (the thumb balances the three).
-  double close_speed = 0.05;    ///< Fingertip approach speed [m/s].
-  double squeeze_time = 1.0;    ///< Time to build up and settle the grip force [s].
+  double grip_force = 1.0;    ///< Desired normal force per finger [N] (the thumb balances the three).
+  double close_speed = 0.05;  ///< Fingertip approach speed [m/s].
+  double squeeze_time = 1.0;  ///< Time to build up and settle the grip force [s].
   /// Squeeze loop: the contact point's target moves along the normal at
   /// force_gain times the relative force error [m/s].
   double force_gain = 0.05;
@@ -190,11 +191,11 @@ struct GraspOptions {
 /// Result of runGrasp().
 struct GraspResult {
   bool ok = false;
-  std::string message;                ///< What went wrong (ok = false).
-  double contact_time = 0;            ///< When the last finger touched [s].
-  std::vector<double> force;          ///< Final normal force per finger [N] (0 unused).
-  std::vector<double> force_target;   ///< The squeeze loop's force per finger [N].
-  Eigen::VectorXd q_target;           ///< Joint targets that hold this grip.
+  std::string message;               ///< What went wrong (ok = false).
+  double contact_time = 0;           ///< When the last finger touched [s].
+  std::vector<double> force;         ///< Final normal force per finger [N] (0 unused).
+  std::vector<double> force_target;  ///< The squeeze loop's force per finger [N].
+  Eigen::VectorXd q_target;          ///< Joint targets that hold this grip.
   /// GraspPlan::imbalance of the contacts as they are (true normals at the end
   /// of the squeeze): larger than planned when the object is not where the
   /// grasp was planned (an offset) [per unit grip force].

@@ -15,17 +15,17 @@ namespace inhand_sim {
 
 /// Sensor imperfections. All off by default (exact sensing).
 struct NoiseParams {
-  double position_sigma = 0;  ///< Gaussian sigma on each coordinate of the contact point [m].
-  double force_sigma = 0;     ///< Gaussian sigma on the normal force magnitude [N].
+  double position_sigma = 0;       ///< Gaussian sigma on each coordinate of the contact point [m].
+  double force_sigma = 0;          ///< Gaussian sigma on the normal force magnitude [N].
   double dropout_probability = 0;  ///< Per cycle and finger: probability that a contact starts a dropout.
-  int dropout_cycles = 5;     ///< Cycles a dropout lasts (the contact is reported lost).
+  int dropout_cycles = 5;          ///< Cycles a dropout lasts (the contact is reported lost).
   /// Report the contact point as the centroid of the activated taxels (within
   /// 1.5 pitches of the true point) of a fingertip array, and the normal from
   /// the pad's known shape there.
   bool tactile_array = false;
-  int taxels = 34;            ///< Taxels per fingertip (the Shadow tactile fingertip's 34).
-  double pad_angle = 1.24;    ///< Half-angle of the spherical pad the taxels cover [rad] (~71 deg: 3 mm pitch).
-  std::uint64_t seed = 1;     ///< Random seed.
+  int taxels = 34;          ///< Taxels per fingertip (the Shadow tactile fingertip's 34).
+  double pad_angle = 1.24;  ///< Half-angle of the spherical pad the taxels cover [rad] (~71 deg: 3 mm pitch).
+  std::uint64_t seed = 1;   ///< Random seed.
 
   /// The paper's noise: 0.5 cm on contact positions, 0.3 N on force magnitudes.
   static NoiseParams paper() {
@@ -38,10 +38,10 @@ struct NoiseParams {
 
 /// One finger's measurement as a controller would receive it (palm frame).
 struct Measurement {
-  bool valid = false;                               ///< Contact reported.
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< Contact point [m].
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero(); ///< Unit normal, fingertip into object.
-  double force = 0;                                 ///< Normal force magnitude [N].
+  bool valid = false;                                ///< Contact reported.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< Contact point [m].
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< Unit normal, fingertip into object.
+  double force = 0;                                  ///< Normal force magnitude [N].
 };
 
 /// Turns true readings into measurements; seeded, deterministic.

@@ -26,13 +26,13 @@ const char* toString(ObjectShape s);
 /// h = 9 cm; box 6 x 4 x 21 cm; ellipsoid semi-axes 2.0 x 2.5 x 3.5 cm (ours).
 struct ObjectParams {
   ObjectShape shape = ObjectShape::kCylinder;
-  double radius = -1;                       ///< Sphere/cylinder radius [m]; < 0: the shape's default.
-  double height = 0.09;                     ///< Cylinder height [m] (axis along z of the object).
-  Eigen::Vector3d box_size{0.06, 0.04, 0.21};        ///< Box edge lengths [m].
-  Eigen::Vector3d semi_axes{0.020, 0.025, 0.035};    ///< Ellipsoid semi-axes [m].
-  double mass = 0.05;                       ///< [kg].
-  double mesh_edge = 0.002;                 ///< Largest mean face edge of meshed shapes (cylinder, box) [m].
-  inhand::Pose<double> pose;                ///< Initial pose in the palm frame.
+  double radius = -1;                              ///< Sphere/cylinder radius [m]; < 0: the shape's default.
+  double height = 0.09;                            ///< Cylinder height [m] (axis along z of the object).
+  Eigen::Vector3d box_size{0.06, 0.04, 0.21};      ///< Box edge lengths [m].
+  Eigen::Vector3d semi_axes{0.020, 0.025, 0.035};  ///< Ellipsoid semi-axes [m].
+  double mass = 0.05;                              ///< [kg].
+  double mesh_edge = 0.002;                        ///< Largest mean face edge of meshed shapes (cylinder, box) [m].
+  inhand::Pose<double> pose;                       ///< Initial pose in the palm frame.
   /// Effective radius of the shape's default (for sphere/cylinder).
   double effectiveRadius() const;
 };
@@ -40,13 +40,13 @@ struct ObjectParams {
 /// Compliant contact (Hunt-Crossley / elastic foundation) with Stribeck-like
 /// smoothed friction.
 struct ContactParams {
-  double stiffness = 1e6;        ///< Contact material stiffness [Pa] (Hertz / elastic foundation).
-  double dissipation = 0.5;      ///< Hunt-Crossley dissipation [s/m].
-  double static_friction = 1.0;  ///< mu_s.
-  double dynamic_friction = 0.8; ///< mu_d.
-  double viscous_friction = 0.0; ///< mu_v [s/m].
+  double stiffness = 1e6;             ///< Contact material stiffness [Pa] (Hertz / elastic foundation).
+  double dissipation = 0.5;           ///< Hunt-Crossley dissipation [s/m].
+  double static_friction = 1.0;       ///< mu_s.
+  double dynamic_friction = 0.8;      ///< mu_d.
+  double viscous_friction = 0.0;      ///< mu_v [s/m].
   double transition_velocity = 1e-3;  ///< Below this slip speed friction is smoothed [m/s].
-  double mesh_layer = 0.002;     ///< Elastic-foundation layer thickness of meshed objects [m].
+  double mesh_layer = 0.002;          ///< Elastic-foundation layer thickness of meshed objects [m].
   /// Soft-finger torsional friction at the fingertips, as a fraction of a
   /// Hertz patch's: each fingertip contact resists the object's spin about
   /// its normal with a moment of up to soft_finger * (3 pi / 16) mu_d a f_n,
@@ -67,15 +67,15 @@ struct ServoParams {
   /// Joint limit stops (Force::MobilityLinearStop at the model's limits): a
   /// linear spring past the limit, Hunt-Crossley-like dissipation. 0: no stops
   /// (a servo can then be pushed past a limit, e.g. an idle finger by gravity).
-  double stop_stiffness = 50.0;    ///< [N m / rad].
-  double stop_dissipation = 1.0;   ///< [s / rad].
+  double stop_stiffness = 50.0;   ///< [N m / rad].
+  double stop_dissipation = 1.0;  ///< [s / rad].
 };
 
 /// Simbody integrators the harness can use.
 enum class IntegratorKind {
-  kCPodesBdf,          ///< CPodesIntegrator(BDF, Newton), implicit, variable order (default).
-  kRungeKuttaMerson,   ///< RungeKuttaMersonIntegrator, explicit, error controlled.
-  kSemiExplicitEuler2, ///< SemiExplicitEuler2Integrator, explicit, error controlled.
+  kCPodesBdf,           ///< CPodesIntegrator(BDF, Newton), implicit, variable order (default).
+  kRungeKuttaMerson,    ///< RungeKuttaMersonIntegrator, explicit, error controlled.
+  kSemiExplicitEuler2,  ///< SemiExplicitEuler2Integrator, explicit, error controlled.
 };
 
 /// Everything the harness needs.
@@ -83,20 +83,20 @@ struct SimConfig {
   ObjectParams object;
   ContactParams contact;
   ServoParams servo;
-  bool gravity = true;                         ///< Gravity on/off.
-  Eigen::Vector3d gravity_vector{0, 0, -9.81}; ///< In the palm frame [m/s^2] (fingers point +z).
+  bool gravity = true;                          ///< Gravity on/off.
+  Eigen::Vector3d gravity_vector{0, 0, -9.81};  ///< In the palm frame [m/s^2] (fingers point +z).
   /// Integrator. The default, CPodes BDF with Newton iterations, is the one
   /// shared/reference/simbody_notes.md measured ~10x faster on these stiff
   /// contacts than the explicit ones, which are offered for comparison.
   IntegratorKind integrator = IntegratorKind::kCPodesBdf;
-  double accuracy = 1e-2;                      ///< Integrator accuracy (relative error tolerance).
-  double max_step = 1e-3;                      ///< Largest integrator step [s].
-  bool with_object = true;                     ///< Build the object (off: the hand alone).
+  double accuracy = 1e-2;   ///< Integrator accuracy (relative error tolerance).
+  double max_step = 1e-3;   ///< Largest integrator step [s].
+  bool with_object = true;  ///< Build the object (off: the hand alone).
   /// Collision of the object with the palm's front face (a half-space at
   /// y = palm_face_y, palm frame): a slipping object lands on the palm instead
   /// of passing through it. Fingertip spheres are the only other contact geometry.
   bool palm_collision = true;
-  double palm_face_y = -0.011;                 ///< [m]: the knuckles' radius in front of the joint axes.
+  double palm_face_y = -0.011;  ///< [m]: the knuckles' radius in front of the joint axes.
   /// Drive the model's couplings (Shadow J0 = J1 + J2) as one actuator each,
   /// with the rigid split model: a Simbody CoordinateCoupler keeps the coupled
   /// joints in their split ratio (J1 = J2), and the servo springs of a
@@ -121,12 +121,12 @@ double meshMeanEdge(const ObjectParams& object);
 /// What the simulation knows about one fingertip's contact with the object.
 struct ContactReading {
   bool in_contact = false;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();         ///< Contact point, palm frame [m].
-  Eigen::Vector3d point_local = Eigen::Vector3d::Zero();   ///< Same, in the distal link frame.
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();        ///< Unit, fingertip into the object.
-  double normal_force = 0;                                  ///< Force on the object along normal [N].
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();             ///< Contact point, palm frame [m].
+  Eigen::Vector3d point_local = Eigen::Vector3d::Zero();       ///< Same, in the distal link frame.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();            ///< Unit, fingertip into the object.
+  double normal_force = 0;                                     ///< Force on the object along normal [N].
   Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();  ///< Rest of the force on the object [N].
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();          ///< Total force of the finger on the object [N].
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();             ///< Total force of the finger on the object [N].
 };
 
 /// The simulated hand and object (pimpl: Simbody stays out of this header).

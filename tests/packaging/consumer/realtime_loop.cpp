@@ -74,10 +74,10 @@ struct CycleRecord {
 int main() {
   // ---- start-up: may allocate and throw ------------------------------------
   const Model model = inhand::shadowHand<Scalar>();  // constant; may be shared by threads
-  Controller::Config config(model);                    // defaults: 1 N per finger, thumb opposes
-  config.period = Scalar(0.001);                       // 1 kHz
-  Controller controller(model, config);  // copies config, owns every workspace; throws on a bad model
-  Controller::Input in(model);           // sized for the model
+  Controller::Config config(model);                  // defaults: 1 N per finger, thumb opposes
+  config.period = Scalar(0.001);                     // 1 kHz
+  Controller controller(model, config);              // copies config, owns every workspace; throws on a bad model
+  Controller::Input in(model);                       // sized for the model
   Controller::Output out(model);
   FakeHand hand(model);
   const int cycles = 2000;
@@ -90,21 +90,24 @@ int main() {
   for (int k = 0; k < cycles; ++k) {
     hand.read(in, Scalar(0.001) * Scalar(k));
     const inhand::Status status = controller.step(in, out);
-    if (inhand::isFailure(status)) ++failures;  // out.q_target still holds a safe command
-    else if (status != inhand::Status::kOk) ++degraded;
+    if (inhand::isFailure(status))
+      ++failures;  // out.q_target still holds a safe command
+    else if (status != inhand::Status::kOk)
+      ++degraded;
     hand.write(out.q_target);  // always finite and inside the joint limits
     log[std::size_t(k)] = {status, out.flags};
     for (int i = 0; i < model.nq(); ++i)
-      in_limits = in_limits && std::isfinite(out.q_target[i]) && out.q_target[i] >= lower[i] &&
-                  out.q_target[i] <= upper[i];
+      in_limits =
+          in_limits && std::isfinite(out.q_target[i]) && out.q_target[i] >= lower[i] && out.q_target[i] <= upper[i];
   }
 
   // ---- after the loop: report ------------------------------------------------
   const CycleRecord& last = log.back();
   const auto& thumb = out.finger[inhand::kShadowTH];
-  std::printf("inhand %s: %d cycles, %d failures, %d degraded, last status '%s' flags 0x%x, "
-              "thumb force %.3f N (target %.3f N)\n",
-              inhand::kVersionString, cycles, failures, degraded, inhand::toString(last.status),
-              unsigned(last.flags), thumb.force_measured, thumb.force_target);
+  std::printf(
+      "inhand %s: %d cycles, %d failures, %d degraded, last status '%s' flags 0x%x, "
+      "thumb force %.3f N (target %.3f N)\n",
+      inhand::kVersionString, cycles, failures, degraded, inhand::toString(last.status), unsigned(last.flags),
+      thumb.force_measured, thumb.force_target);
   return failures == 0 && in_limits ? 0 : 1;
 }
