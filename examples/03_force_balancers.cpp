@@ -59,10 +59,14 @@ inhand::Status runPlanner(const char* title, const inhand::ForcePlannerOptions<d
 }  // namespace
 
 int main() {
-  inhand::ForcePlannerOptions<double> paper;  // kOpposing
+  inhand::ForcePlannerOptions<double> paper;
+  paper.type = inhand::ForcePlannerType::kOpposing;
   paper.opposing_finger = inhand::kShadowTH;
   inhand::ForcePlannerOptions<double> general = paper;
   general.type = inhand::ForcePlannerType::kGeneral;
+  // A near-exact balance for these exact normals. The default weight, 100,
+  // leaves about 1 % of the imbalance: softer on measured (noisy) normals.
+  general.balance_weight = 1e4;
   inhand::ForcePlannerOptions<double> general_moment = general;
   general_moment.balance_moment = true;
 

@@ -129,7 +129,8 @@ bool outputSafe(const Model& model, const Controller::Output& out) {
 int main() {
   // ---- start-up: may allocate and throw ----------------------------------------
   const Model model = inhand::shadowHand<double>();
-  Controller::Config config(model);  // 1 N per finger, paper's planner, the thumb (last finger) opposes
+  Controller::Config config(model);  // the defaults: 1 N per finger, velocity feed-forward, kPp 0.1
+  config.planner.type = inhand::ForcePlannerType::kOpposing;  // the paper's planner: the thumb (last finger) opposes
   config.period = 0.001;
   Controller controller(model, config);
   Controller::Input in(model);

@@ -93,6 +93,20 @@ const char* toString(Task t) {
   return "unknown";
 }
 
+const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults() {
+  static const Model model = inhand::shadowHand<double>();
+  static const Controller::Config defaults(model);
+  return defaults;
+}
+
+void usePaperLaw(ExperimentConfig& config) {
+  static const Model model = inhand::shadowHand<double>();
+  const Controller::Config paper = Controller::Config::paper(model);
+  config.controller.kPp = paper.gains[0].kPp;
+  config.controller.velocity_feedforward = paper.velocity_feedforward;
+  config.controller.motion = paper.motion;
+}
+
 std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config) {
   std::vector<inhand::Pose<double>> moves;
   const auto translation = [&] {

@@ -665,6 +665,7 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     }
     inhand::ForcePlannerOptions<double> o;
     o.type = inhand::ForcePlannerType::kGeneral;
+    o.balance_weight = 1e4;  // a near-exact balance of the contacts as touched
     o.balance_moment = true;
     o.min_force_ratio = options.min_share;
     if (all_touch && inhand::planContactForces(o, shares) == inhand::Status::kOk) {

@@ -194,7 +194,12 @@ TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) 
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law"}, config).ok);
   EXPECT_FALSE(config.controller.velocity_feedforward);
   EXPECT_EQ(config.controller.kPp, 0.3);
-  EXPECT_EQ(config.controller.motion.max_angular_speed, inhand::FingerMotionOptions<double>{}.max_angular_speed);
+  // The library's preset of the paper's law, ControllerConfig::paper().
+  const auto paper = inhand::ControllerConfig<double, 5, 5>::paper(inhand::shadowHand<double>());
+  EXPECT_EQ(config.controller.motion.max_angular_speed, 1.0);
+  EXPECT_EQ(config.controller.motion.max_angular_speed, paper.motion.max_angular_speed);
+  EXPECT_EQ(config.controller.kPp, paper.gains[0].kPp);
+  EXPECT_EQ(config.controller.velocity_feedforward, paper.velocity_feedforward);
   inhand_sim::ExperimentConfig later;
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law", "--kpp", "0.2", "--feedforward"}, later).ok);
   EXPECT_TRUE(later.controller.velocity_feedforward);

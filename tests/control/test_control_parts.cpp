@@ -196,6 +196,7 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
     plan.desired[std::size_t(i)] = S(1);
   }
   inhand::ForcePlannerOptions<S> paper;
+  paper.type = inhand::ForcePlannerType::kOpposing;
   paper.opposing_finger = 4;
   ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
   EXPECT_NEAR(double(plan.target[4]), 3.0, 1e-6);
@@ -204,6 +205,7 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   EXPECT_LT(toDouble(plan.residual_force).norm(), 1e-6);
   inhand::ForcePlannerOptions<S> general = paper;
   general.type = inhand::ForcePlannerType::kGeneral;
+  general.balance_weight = S(1e4);  // near exact: the paper's targets to 1e-3
   ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
   EXPECT_NEAR(double(plan.target[4]), 3.0, 1e-3);
   EXPECT_NEAR(double(plan.target[1]), 1.0, 1e-3);
@@ -226,6 +228,7 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
     // Balanced forces exist only if 0 is in the cone of the normals; check with a brute-force LP-free test:
     inhand::ForcePlannerOptions<S> o;
     o.type = inhand::ForcePlannerType::kGeneral;
+    o.balance_weight = S(1e4);  // a near-exact balance where one exists (the KKT check below)
     o.min_force_ratio = S(0);
     o.min_force = S(0.1);
     o.max_force = S(50);
@@ -239,7 +242,7 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
     EXPECT_LT(toDouble(p.residual_moment).norm(), 1e-5);
     if (toDouble(p.residual_force).norm() < 1e-2) ++solved;
     // KKT check: no feasible direction improves the objective (projected gradient ~ 0).
-    const double rho = 1e4;
+    const double rho = double(o.balance_weight);
     Eigen::MatrixXd a(3, 4);
     Eigen::VectorXd f(4), fd(4);
     for (int i = 0; i < 4; ++i) {
@@ -290,6 +293,7 @@ TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
     plan.desired[std::size_t(i)] = S(1);
   }
   inhand::ForcePlannerOptions<S> paper;
+  paper.type = inhand::ForcePlannerType::kOpposing;
   paper.opposing_finger = 4;
   inhand::ForcePlannerOptions<S> general = paper;
   general.type = inhand::ForcePlannerType::kGeneral;

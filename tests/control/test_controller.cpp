@@ -69,14 +69,23 @@ TEST(ControllerFlags, EveryBitHasItsOwnName) {
   static_assert(inhand::toString(inhand::kFlagContactLost)[0] == 'c', "usable at compile time");
 }
 
+// With the defaults, and with the general planner's balance near exact
+// (balance_weight 1e4): the forces reach their targets and the pose is held;
+// the default weight, 100, leaves a resultant of about 1 % of the targets.
 TEST(ControllerClosedLoop, ReachesForceTargetsAndHoldsThePose) {
-  ClosedLoop loop;
-  for (int k = 0; k < 3000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
-  EXPECT_LT(loop.forceError(), 0.02);
-  EXPECT_LT(loop.out.residual_force.norm(), 0.01);
-  const auto& hold = loop.controller->trajectory().evaluate(loop.t);
-  EXPECT_LT((loop.grasp.object.translation - hold.pose.translation).norm(), 0.2e-3);
-  EXPECT_LT(inhand::logSO3<double>(loop.grasp.object.rotation * hold.pose.rotation.transpose()).norm(), 0.005);
+  for (const double weight : {0.0, 1e4}) {
+    ClosedLoop loop;
+    if (weight > 0) loop.controller->config().planner.balance_weight = weight;
+    for (int k = 0; k < 3000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
+    EXPECT_LT(loop.forceError(), 0.02) << weight;
+    double targets = 0;
+    for (int f : loop.grasp.fingers) targets += loop.out.finger[std::size_t(f)].force_target;
+    EXPECT_LT(loop.out.residual_force.norm(), weight > 0 ? 0.01 : 0.015 * targets) << weight;
+    const auto& hold = loop.controller->trajectory().evaluate(loop.t);
+    EXPECT_LT((loop.grasp.object.translation - hold.pose.translation).norm(), 0.2e-3) << weight;
+    EXPECT_LT(inhand::logSO3<double>(loop.grasp.object.rotation * hold.pose.rotation.transpose()).norm(), 0.005)
+        << weight;
+  }
 }
 
 // Rigid-motion rejection in the loop: a new grip (FF 1 -> 2 N), measured
@@ -606,6 +615,9 @@ TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
 // bounded by max_force, held while the data are stale, and forgotten with the
 // grasp; off by default.
 TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));  // settled to < 10 um
+  // A near-exact balance, so that the planner meets the resultant it is asked for.
+  loop.controller->config().planner.balance_weight = 1e4;
   const Eigen::Vector3d e(0, 0, 0.001);  // the object 1 mm below its target
   const auto low = [&](auto& in) { in.object_pose.translation -= e; };
   EXPECT_TRUE(inhand::isUsable(stepWith(low)));

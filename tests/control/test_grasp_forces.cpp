@@ -16,6 +16,7 @@ class GraspForces : public ::testing::Test {
   inhand::ControllerOutput<S, 5, 5> out{model};
 
   GraspForces() {
+    config.planner.type = inhand::ForcePlannerType::kOpposing;  // the paper's planner, exact on opposed normals
     // First finger and thumb opposed along x (the thumb is the opposing finger).
     for (std::size_t f : {std::size_t(0), std::size_t(4)}) {
       out.finger[f].active = true;

@@ -103,7 +103,7 @@ void run(ByteReader& in, bool general_planner) {
   const auto upper = model.upperLimits();
 
   typename Controller::Config config(model);
-  if (general_planner) config.planner.type = inhand::ForcePlannerType::kGeneral;
+  config.planner.type = general_planner ? inhand::ForcePlannerType::kGeneral : inhand::ForcePlannerType::kOpposing;
   config.load.enabled = general_planner;  // load compensation: the planner's resultant from fuzzed poses
   config.force_rigid_rejection = general_planner ? Scalar(1) : Scalar(0);  // the twist fit on fuzzed contacts
   config.velocity_feedforward = general_planner;                           // the plan's step carried to fuzzed contacts

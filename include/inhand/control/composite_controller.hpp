@@ -14,11 +14,17 @@ namespace inhand {
 /// Gains of one contact. Units: kPp dimensionless (1 follows the micro-step
 /// exactly in one cycle); kPf [m/(s N)]: contact speed per newton of force
 /// error; kIf [m/(s^2 N)]: per newton-second of integrated error.
+/// The defaults are the gains the closed-loop experiments run with
+/// (docs/results.md): kPp 0.1 on the pose error beside the velocity
+/// feed-forward (ControllerConfig::velocity_feedforward), and no force
+/// integral: on a position-controlled hand the IK integrates the force
+/// part's velocity into the servo target, so kPf alone already integrates
+/// the force error.
 template <typename Scalar>
 struct CompositeGains {
-  Scalar kPp = Scalar(1);     ///< Position gain [-].
+  Scalar kPp = Scalar(0.1);   ///< Position gain [-].
   Scalar kPf = Scalar(0.02);  ///< Force proportional gain [m/(s N)].
-  Scalar kIf = Scalar(0.2);   ///< Force integral gain [m/(s^2 N)].
+  Scalar kIf = Scalar(0);     ///< Force integral gain [m/(s^2 N)].
   /// Bound on the force part |kPf e + kIf I| [m/s]; the integral stops growing
   /// (anti-windup) while the bound is hit, and |kIf I| is kept below it.
   Scalar max_force_speed = Scalar(0.05);
@@ -53,7 +59,7 @@ struct ContactVelocity {
 /// @param state          the contact's force integral, updated in place.
 /// @param feedforward    velocity the contact has anyway [m/s], in R: the
 ///                       planned object motion carried to the contact (added
-///                       to the position part at gain 1; zero: the paper's law).
+///                       to the position part at gain 1; zero: none).
 /// @return the contact velocity u and its parts [m/s].
 template <typename Scalar>
 ContactVelocity<Scalar> compositeControl(const CompositeGains<Scalar>& g, const Vector3<Scalar>& contact,

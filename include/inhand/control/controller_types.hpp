@@ -68,8 +68,8 @@ struct ControllerConfig {
   /// Joint commands are kept within this of the measured angles [rad]: bounds
   /// the force a blocked finger can build through its servo.
   Scalar max_command_lead = Scalar(0.35);
-  /// Share of the force loop's rigid object motion removed, in [0, 1] (an
-  /// extension of the paper's method; 0: the paper). The force parts
+  /// Share of the force loop's rigid object motion removed, in [0, 1] (0:
+  /// none). The force parts
   /// n_i (kPf e_i + kIf I_i) of the contacts, taken together, also move the
   /// object: where the measured normals are off the true ones, or the forces
   /// are unequal, the force loop pushes and turns the object while the
@@ -78,17 +78,19 @@ struct ControllerConfig {
   /// from them (this share of it): the force loop squeezes, and only the
   /// position loop moves the object. Values outside [0, 1] are clamped; NaN is 0.
   Scalar force_rigid_rejection = Scalar(0);
-  /// Velocity feed-forward (an extension of the paper's method; false: the
-  /// paper). The paper's finger motion asks, per cycle, for the share kPp of
-  /// the step from the measured pose to the trajectory at t + dt, so with
-  /// kPp < 1 a moving plan is followed with a lag, and the step's clip
-  /// (FingerMotionOptions) bounds the speed at kPp times its limits. With
-  /// feed-forward the plan's own motion from t to t + dt moves the contacts
-  /// at gain 1 (ControllerOutput::planned_step, clipped to the speed limits)
-  /// and kPp acts on the error to the trajectory at t alone.
-  bool velocity_feedforward = false;
+  /// Velocity feed-forward: the plan's own motion from t to t + dt moves the
+  /// contacts at gain 1 (ControllerOutput::planned_step, clipped to the speed
+  /// limits) and kPp acts on the error to the trajectory at t alone. Off, each
+  /// cycle asks for the share kPp of the step from the measured pose to the
+  /// trajectory at t + dt: with kPp < 1 a moving plan is followed with a lag,
+  /// and the step's clip (FingerMotionOptions) bounds the speed at kPp times
+  /// its limits.
+  bool velocity_feedforward = true;
 
-  /// Defaults for @p model: 1 N per finger, the last finger opposes the others.
+  /// Defaults for @p model, the settings the closed-loop experiments run
+  /// with: 1 N per finger, the general force planner (the last finger opposes
+  /// the others for ForcePlannerType::kOpposing), velocity feed-forward with
+  /// CompositeGains' defaults, FingerMotionOptions' speed limits.
   explicit ControllerConfig(const Model& model) : ik(model) {
     if constexpr (Fingers == Dynamic) {
       gains.resize(model.fingers.size());
@@ -97,6 +99,19 @@ struct ControllerConfig {
     for (auto& g : gains) g = CompositeGains<Scalar>();
     for (auto& f : desired_force) f = Scalar(1);
     planner.opposing_finger = model.numFingers() - 1;
+  }
+
+  /// The paper's position law on top of the defaults: each cycle asks for
+  /// kPp = 0.3 of the step from the measured pose to the trajectory at
+  /// t + dt, without velocity feed-forward, the rotation clipped at 1 rad/s.
+  /// The force loop and the planner are the defaults (the paper's opposing
+  /// planner: planner.type = ForcePlannerType::kOpposing).
+  static ControllerConfig paper(const Model& model) {
+    ControllerConfig config(model);
+    for (auto& g : config.gains) g.kPp = Scalar(0.3);
+    config.velocity_feedforward = false;
+    config.motion.max_angular_speed = Scalar(1);
+    return config;
   }
 };
 

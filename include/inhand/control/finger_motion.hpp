@@ -20,7 +20,7 @@ struct FingerMotionOptions {
   Scalar max_linear_speed = Scalar(0.05);
   /// Largest object rotation per cycle, as a speed [rad/s] (as above: at
   /// most kPp times it is asked for). +inf disables.
-  Scalar max_angular_speed = Scalar(1.0);
+  Scalar max_angular_speed = Scalar(3.0);
 };
 
 /// The rigid object motion for this cycle: the (clipped) pose error.

@@ -27,21 +27,24 @@ enum class ForcePlannerType {
 /// Parameters of planContactForces().
 template <typename Scalar>
 struct ForcePlannerOptions {
-  ForcePlannerType type = ForcePlannerType::kOpposing;  ///< Planner.
+  ForcePlannerType type = ForcePlannerType::kGeneral;  ///< Planner.
   /// kOpposing: finger index of the opposing contact (the thumb).
   int opposing_finger = 0;
   /// Lower bound of every target as a fraction of that contact's desired force:
   /// f_i >= min_force_ratio * f_d,i. With 1 (default) no contact grips less than
-  /// asked and the general planner reproduces the paper's on collinear normals.
+  /// asked and the general planner reproduces the paper's on collinear normals
+  /// (to the residual its balance_weight leaves).
   Scalar min_force_ratio = Scalar(1);
   /// Absolute lower bound of every target [N] (on top of the ratio).
   Scalar min_force = Scalar(0.05);
   /// Upper bound of every target [N].
   Scalar max_force = Scalar(20);
   /// kGeneral: weight of the balance term ||sum f_i n_i||^2 against
-  /// ||f - f_d||^2 (both in N^2). Larger is more exact; 1e4 leaves a residual
-  /// of ~1e-4 of the imbalance.
-  Scalar balance_weight = Scalar(1e4);
+  /// ||f - f_d||^2 (both in N^2). Larger is more exact (1e4 leaves a residual
+  /// of ~1e-4 of the imbalance); 100, the default, leaves ~1 % of it and keeps
+  /// the errors of measured (noisy, quantised) normals from turning into
+  /// large force swings.
+  Scalar balance_weight = Scalar(100);
   /// kGeneral: also drive the net moment about the reference point to zero.
   bool balance_moment = false;
   /// kGeneral: length [m] that turns moments [N m] into forces [N] in the objective.

@@ -11,10 +11,9 @@
 
 namespace inhand {
 
-/// Grip adaptation (an extension of the paper's method, off by default): the
-/// object's mass and friction are unknown, so a fixed desired grip lets a heavy
-/// or slippery object slide out. The paper (sec. VI-A) leaves the internal
-/// forces to a slip detector; this is one. Two triggers scale the desired
+/// Grip adaptation (off by default): the object's mass and friction are
+/// unknown, so a fixed desired grip lets a heavy or slippery object slide
+/// out. Two triggers scale the desired
 /// forces up, up to `max_scale`, and by default the scale never shrinks until
 /// a reset (resetGripAdaptation(); a grip that once slipped stays firm;
 /// relaxation, below, lets it):
@@ -40,7 +39,7 @@ namespace inhand {
 /// stops slipping.
 template <typename Scalar>
 struct GripAdaptationOptions {
-  bool enabled = false;                   ///< Off: the desired forces are used as given (the paper).
+  bool enabled = false;                   ///< Off: the desired forces are used as given.
   Scalar position_error = Scalar(0.002);  ///< Object position error that raises the grip [m], > 0.
   Scalar rate = Scalar(2);                ///< Growth of the scale while above it [1/s], >= 0.
   /// Slip speed that raises the grip [m/s], > 0 (and also sets kFlagSlip,

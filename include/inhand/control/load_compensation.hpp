@@ -9,7 +9,7 @@
 
 namespace inhand {
 
-/// Load compensation (an extension of the paper's method, off by default):
+/// Load compensation (off by default):
 /// the planner's targets have a zero resultant, so an object's weight (unknown)
 /// must be carried by friction alone, and where gravity points along the grasp
 /// axis it cannot be: the object sinks onto the opposing finger, whose force
@@ -22,7 +22,7 @@ namespace inhand {
 /// grasp (fewer than two contacts) and reset().
 template <typename Scalar>
 struct LoadCompensationOptions {
-  bool enabled = false;                 ///< Off: a zero resultant (the paper).
+  bool enabled = false;                 ///< Off: a zero resultant.
   Scalar stiffness = Scalar(100);       ///< P gain [N/m], >= 0.
   Scalar integral_gain = Scalar(1000);  ///< I gain [N/(m s)], >= 0.
   Scalar max_force = Scalar(5);         ///< Largest resultant [N], >= 0.

@@ -122,35 +122,38 @@ struct ExperimentGraspOptions {
   inhand::Pose<double> object_offset;
 };
 
-/// The controller's settings for the run (ExperimentConfig::controller).
+/// The library's controller defaults for the simulated hand
+/// (inhand::ControllerConfig(shadowHand()), built once): the defaults of
+/// ExperimentControllerOptions are read from it, so that a run uses the
+/// library's values unless an option changes one.
+const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults();
+
+/// The controller's settings for the run (ExperimentConfig::controller):
+/// what the command line can change of inhand::ControllerConfig. Each
+/// default is the library's.
 struct ExperimentControllerOptions {
-  /// Composite controller gains (inhand::CompositeGains). kIf 0: the IK
-  /// integrates the force loop's velocity into the servo target, so kPf alone
-  /// integrates the force error. kPp 0.1 with the velocity feed-forward
-  /// below; the paper's law without it uses 0.3 (usePaperLaw()).
-  double kPp = 0.1, kPf = 0.02, kIf = 0.0;
-  bool paper_planner = false;  ///< The paper's opposing planner instead of the general one.
-  /// General planner: inhand::ForcePlannerOptions::balance_weight. 100: exact
-  /// balance of measured (quantised, noisy) normals turns their errors into
-  /// large force swings.
-  double balance_weight = 100;
+  /// Composite controller gains, the same on every finger (inhand::CompositeGains).
+  double kPp = libraryControllerDefaults().gains[0].kPp;
+  double kPf = libraryControllerDefaults().gains[0].kPf;  ///< See kPp.
+  double kIf = libraryControllerDefaults().gains[0].kIf;  ///< See kPp.
+  /// The paper's opposing planner instead of the general one (inhand::ForcePlannerType).
+  bool paper_planner = libraryControllerDefaults().planner.type == inhand::ForcePlannerType::kOpposing;
+  /// General planner: inhand::ForcePlannerOptions::balance_weight.
+  double balance_weight = libraryControllerDefaults().planner.balance_weight;
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
-  bool balance_moment = false;
+  bool balance_moment = libraryControllerDefaults().planner.balance_moment;
   /// inhand::ControllerConfig::force_rigid_rejection: share of the force
   /// loop's rigid object motion removed.
-  double force_rigid_rejection = 0;
-  /// inhand::ControllerConfig::velocity_feedforward: the plan's own motion
-  /// moves the contacts at gain 1, kPp acts on the error alone (false: kPp of
-  /// the step to the plan at t + dt).
-  bool velocity_feedforward = true;
-  /// Speed limits of the object correction (inhand::FingerMotionOptions):
-  /// 0.05 m/s and 3 rad/s of pose error per cycle.
-  inhand::FingerMotionOptions<double> motion{0.05, 3.0};
-  double period = 1e-3;  ///< Control period [s].
+  double force_rigid_rejection = libraryControllerDefaults().force_rigid_rejection;
+  /// inhand::ControllerConfig::velocity_feedforward.
+  bool velocity_feedforward = libraryControllerDefaults().velocity_feedforward;
+  /// Speed limits of the object correction (inhand::FingerMotionOptions).
+  inhand::FingerMotionOptions<double> motion = libraryControllerDefaults().motion;
+  double period = libraryControllerDefaults().period;  ///< Control period [s].
   /// Grip adaptation (inhand::GripAdaptationOptions, defaults): raise the
   /// desired forces while a contact slips or the object is more than 2 mm off its target.
-  bool grip_adaptation = false;
+  bool grip_adaptation = libraryControllerDefaults().grip.enabled;
   /// A firm grip at the release (grip adaptation with relaxation,
   /// inhand::GripAdaptationOptions::start_scale): the squeeze grips with
   /// release_scale times the grip, the controller starts at that scale and,
@@ -167,7 +170,7 @@ struct ExperimentControllerOptions {
   bool relax_once = true;
   /// Load compensation (inhand::LoadCompensationOptions; off by default): the
   /// planner's resultant from a PI law on the object's position error.
-  inhand::LoadCompensationOptions<double> load;
+  inhand::LoadCompensationOptions<double> load = libraryControllerDefaults().load;
   /// Start the controller from the measured joint angles instead of the
   /// squeeze's servo targets (HierarchicalController::setStartCommand), which
   /// drops the grip's preload at the hand-over.
@@ -187,14 +190,9 @@ struct ExperimentConfig {
   std::string csv_path;                    ///< Per-cycle CSV log (empty: none).
 };
 
-/// The paper's position law as published: kPp 0.3 of the step to the plan at
-/// t + dt, no velocity feed-forward, the library's 1 rad/s clip (the
-/// experiments' defaults before the feed-forward; docs/reliability.md).
-inline void usePaperLaw(ExperimentConfig& config) {
-  config.controller.kPp = 0.3;
-  config.controller.velocity_feedforward = false;
-  config.controller.motion = inhand::FingerMotionOptions<double>{};
-}
+/// The paper's position law (inhand::ControllerConfig::paper()): its kPp,
+/// feed-forward and speed limits in @p config.
+void usePaperLaw(ExperimentConfig& config);
 
 /// Tracking during one phase (or task segment).
 struct PhaseMetrics {
