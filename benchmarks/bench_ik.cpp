@@ -72,7 +72,7 @@ void registerHandIk(const std::string& hand, const Model& model, const std::vect
       for (int f : fingers)
         (void)inhand::setContact(model, data.back(), f, in.contact[std::size_t(f)].point,
                                  in.contact[std::size_t(f)].normal);
-      inhand::computeContactJacobians(model, data.back());
+      (void)inhand::computeContactJacobians(model, data.back());  // every finger in contact: kOk
     }
     inhand::HandIkParameters<S, Model::kFingers, Model::kMaxJoints> params(model);
     params.options.method = method;

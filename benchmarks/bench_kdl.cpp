@@ -141,7 +141,7 @@ bool jacobiansAgree(const Setup& s) {
   KDL::Jacobian jac(s.model.nq());
   for (std::size_t k = 0; k < s.inputs.size(); ++k) {
     (void)inhand::forwardKinematics(s.model, data, s.inputs[k].q);
-    inhand::computeContactJacobians(s.model, data);
+    (void)inhand::computeContactJacobians(s.model, data);  // every finger in contact: kOk
     for (int f = 0; f < kF; ++f) {
       if (jac_solver.JntToJac(s.q_kdl[k], jac, s.endpoints[std::size_t(f)]) < 0) return false;
       const int off = s.model.fingerOffset(f), n = s.model.fingers[std::size_t(f)].numJoints();
@@ -160,7 +160,7 @@ bool wdlsAgrees(const Setup& s) {
   KDL::JntArray qdot(s.model.nq());
   for (std::size_t k = 0; k < s.inputs.size(); ++k) {
     (void)inhand::forwardKinematics(s.model, data, s.inputs[k].q);
-    inhand::computeContactJacobians(s.model, data);
+    (void)inhand::computeContactJacobians(s.model, data);  // every finger in contact: kOk
     if (inhand::isFailure(inhand::solveHandIk(s.model, data, s.u, s.inputs[k].q, 0.001, params, result))) return false;
     if (solver.CartToJnt(s.q_kdl[k], s.twists, qdot) < 0) return false;
     if ((result.qdot - qdot.data).norm() > 1e-9 * qdot.data.norm()) return false;
@@ -253,7 +253,7 @@ void wdlsInhand(benchmark::State& state) {
   for (auto _ : state) {
     const auto& q = s.inputs[k++ & 63].q;
     benchmark::DoNotOptimize(inhand::forwardKinematics(s.model, data, q));
-    inhand::computeContactJacobians(s.model, data);
+    (void)inhand::computeContactJacobians(s.model, data);  // every finger in contact: kOk
     benchmark::DoNotOptimize(inhand::solveHandIk(s.model, data, s.u, q, 0.001, params, result));
     benchmark::ClobberMemory();
   }

@@ -58,7 +58,7 @@ void registerHand(const Model& model, int fingers, int joints) {
       for (int f : all)
         (void)inhand::setContact(model, data.back(), f, x.contact[std::size_t(f)].point,
                                  x.contact[std::size_t(f)].normal);
-      inhand::computeContactJacobians(model, data.back());
+      (void)inhand::computeContactJacobians(model, data.back());  // every finger in contact: kOk
     }
     inhand::HandIkParameters<S, Model::kFingers, Model::kMaxJoints> params(model);
     inhand::HandIkResult<S, Model::kFingers, Model::kMaxJoints> result(model);

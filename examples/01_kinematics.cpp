@@ -46,7 +46,7 @@ bool printPose(const char* title, const inhand::ShadowHandModel<double>& model, 
       return false;
     }
   }
-  inhand::computeContactJacobians(model, data);
+  if (inhand::computeContactJacobians(model, data) != inhand::Status::kOk) return false;
   std::printf("contact Jacobians dc/dq [m/rad] (rows x, y, z; columns from the palm outward):\n");
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto& fd = data.finger[std::size_t(f)];

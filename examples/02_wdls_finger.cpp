@@ -59,7 +59,7 @@ bool attachContact(const Model& model, Data& data, const Eigen::VectorXd& q, boo
   if (inhand::setContact(model, data, inhand::kShadowFF, distal.act(local), (-distal.rotation.col(1)).eval()) !=
       inhand::Status::kOk)
     return false;
-  inhand::computeContactJacobians(model, data);
+  if (inhand::computeContactJacobians(model, data) != inhand::Status::kOk) return false;
   return true;
 }
 

@@ -61,8 +61,8 @@ double largestDifference(const ModelA& a, const ModelB& b, const Eigen::VectorXd
         inhand::setContact(b, db, f, point, normal) != inhand::Status::kOk)
       return 1e300;
   }
-  inhand::computeContactJacobians(a, da);
-  inhand::computeContactJacobians(b, db);
+  if (inhand::computeContactJacobians(a, da) != inhand::Status::kOk) return 1e300;
+  if (inhand::computeContactJacobians(b, db) != inhand::Status::kOk) return 1e300;
   for (int f = 0; f < a.numFingers(); ++f)
     worst = std::max(worst,
                      (da.finger[std::size_t(f)].jacobian - db.finger[std::size_t(f)].jacobian).cwiseAbs().maxCoeff());

@@ -251,7 +251,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   const inhand::Pose<double> p0 = sim.objectPose();
   const Eigen::Vector3d x_r = plan.reference.col(0), y_r = plan.reference.col(1);
   Trajectory trajectory = Trajectory::hold(p0);
-  controller.setTrajectory(trajectory);
+  if (!controller.setTrajectory(trajectory)) {
+    result.message = "the object's pose after the grasp is not a valid pose to hold";
+    return result;
+  }
   Accumulator* acc = nullptr;
   int worst = 0;
   // Faults (phase 2): their state.
@@ -362,9 +365,13 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   sim.unfreezeObject();
   release_time = sim.time();
 
+  std::string refused;  // a phase whose trajectory the controller refused (NaN, negative times)
   const auto run_phase = [&](const std::string& name, const Trajectory& t, Measure measure, int phase) {
     trajectory = t;
-    controller.setTrajectory(t);
+    if (!controller.setTrajectory(t)) {
+      if (refused.empty()) refused = name;
+      return;
+    }
     Accumulator a;
     a.m.name = name;
     a.m.start = sim.time();
@@ -432,8 +439,9 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   result.visualizer = sim.visualizerStatus();
   result.visualizer_frames = sim.visualizerFrames();
   result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.controller.period));
-  result.ok = !result.dropped;
+  result.ok = !result.dropped && refused.empty();
   if (result.dropped) result.message = "object dropped";
+  if (!refused.empty()) result.message = "the controller refused the " + refused + " trajectory";
   return result;
 }
 

@@ -36,7 +36,7 @@ TEST(SimbodyKinematics, LinkFramesAndStationJacobiansEqualInhands) {
       const auto& c = model.fingers[std::size_t(f)].fingertip;
       const Eigen::Vector3d local = c.center + c.radius * randomUnitVector(rng);
       ASSERT_EQ(inhand::setContact(model, data, f, data.finger[std::size_t(f)].link.back().act(local)), Status::kOk);
-      inhand::computeContactJacobians(model, data);
+      EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
       const Eigen::MatrixXd js = sim.stationJacobian(f, local);
       const int off = model.fingerOffset(f), n = model.fingers[std::size_t(f)].numJoints();
       worst_j = std::max(worst_j, (js.middleCols(off, n) - data.finger[std::size_t(f)].jacobian).cwiseAbs().maxCoeff());

@@ -40,6 +40,10 @@ TEST(ControllerFlags, MostSevereStatusFollowsTheOrderOfSeverity) {
   using inhand::Status;
   EXPECT_EQ(inhand::mostSevereStatus(0, Status::kOk), Status::kOk);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded, Status::kOk), Status::kDamped);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkVelocityLimited, Status::kOk),
+            Status::kVelocityLimited);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkVelocityLimited | inhand::kFlagJointsOutOfLimits, Status::kOk),
+            Status::kJointOutOfLimits);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkFailure, Status::kNonFiniteInput),
             Status::kNonFiniteInput);
   EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkFailure | inhand::kFlagJointsOutOfLimits, Status::kSizeMismatch),

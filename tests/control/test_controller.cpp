@@ -29,7 +29,9 @@ struct ClosedLoop {
   double t = 0;
   const double dt = 0.001;
 
-  explicit ClosedLoop(inhand::ForcePlannerType planner = inhand::ForcePlannerType::kGeneral) {
+  explicit ClosedLoop(inhand::ForcePlannerType planner = inhand::ForcePlannerType::kGeneral,
+                      const std::function<void(inhand::ShadowHandModel<double>&)>& change_model = {}) {
+    if (change_model) change_model(model);
     config.planner.type = planner;
     controller = std::make_unique<Controller>(model, config);
   }
@@ -135,7 +137,7 @@ TEST(ControllerClosedLoop, FollowsThePapersTranslation) {
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
   const inhand::Pose<double> start = loop.grasp.object;
   const auto traj = inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
-  loop.controller->setTrajectory(traj);
+  ASSERT_TRUE(loop.controller->setTrajectory(traj));
   double worst_p = 0, worst_r = 0, worst_f = 0;
   while (loop.t < traj.startTime() + traj.duration() + 0.5) {
     ASSERT_TRUE(inhand::isUsable(loop.cycle()));
@@ -157,7 +159,7 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   const inhand::Pose<double> start = loop.grasp.object;
   const auto traj =
       inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5);
-  loop.controller->setTrajectory(traj);
+  ASSERT_TRUE(loop.controller->setTrajectory(traj));
   double worst_p = 0, worst_r = 0;
   while (loop.t < traj.startTime() + traj.duration() + 0.5) {
     ASSERT_TRUE(inhand::isUsable(loop.cycle()));
@@ -187,7 +189,7 @@ TEST(ControllerClosedLoop, FeedForwardRemovesTheLagOfALowPositionGain) {
     const inhand::Pose<double> start = loop.grasp.object;
     const auto traj =
         inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5);
-    loop.controller->setTrajectory(traj);
+    ASSERT_TRUE(loop.controller->setTrajectory(traj));
     double planned = 0;
     while (loop.t < traj.startTime() + traj.duration() + 0.5) {
       ASSERT_TRUE(inhand::isUsable(loop.cycle()));
@@ -221,8 +223,8 @@ TEST(ControllerClosedLoop, FeedForwardIsClippedToTheSpeedLimits) {
   config.motion.max_angular_speed = 0.1;  // the plan peaks at 0.375 rad/s
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
   const inhand::Pose<double> start = loop.grasp.object;
-  loop.controller->setTrajectory(
-      inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5));
+  ASSERT_TRUE(loop.controller->setTrajectory(
+      inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0, 0.5)));
   bool clipped = false;
   double planned = 0;
   for (int k = 0; k < 600; ++k) {
@@ -614,6 +616,31 @@ TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
 // resultant asked of the planner is stiffness e + integral_gain int e dt,
 // bounded by max_force, held while the data are stale, and forgotten with the
 // grasp; off by default.
+// A finger whose joints cannot move as fast as the task asks: its IK is
+// scaled down to the velocity limits, and step() says so (kVelocityLimited,
+// kFlagIkVelocityLimited) while the hand goes on moving the object.
+TEST(ControllerClosedLoop, AVelocityLimitedFingerIsNamed) {
+  ClosedLoop loop(inhand::ForcePlannerType::kGeneral, [](inhand::ShadowHandModel<double>& model) {
+    for (auto& j : model.fingers[inhand::kShadowFF].joints) j.velocity_limit = 1e-3;  // [rad/s]
+  });
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  const inhand::Pose<double> start = loop.grasp.object;
+  ASSERT_TRUE(loop.controller->setTrajectory(
+      inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, 0.5, 0.0)));
+  int limited = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Status s = loop.cycle();
+    ASSERT_TRUE(inhand::isUsable(s)) << k;
+    if (s == Status::kVelocityLimited) {
+      ++limited;
+      EXPECT_TRUE(loop.out.flags & inhand::kFlagIkVelocityLimited);
+      EXPECT_TRUE(loop.out.flags & inhand::kFlagIkDegraded);
+      EXPECT_EQ(loop.out.finger[inhand::kShadowFF].ik.status, Status::kVelocityLimited);
+    }
+  }
+  EXPECT_GT(limited, 100);
+}
+
 TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));  // settled to < 10 um
   // A near-exact balance, so that the planner meets the resultant it is asked for.

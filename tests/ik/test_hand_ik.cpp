@@ -30,7 +30,7 @@ class HandIkTest : public ::testing::Test {
       const inhand::Vector3<Scalar> local = c.fingertip.center - c.fingertip.radius * inhand::Vector3<Scalar>::UnitY();
       EXPECT_EQ(inhand::setContact(model, data, f, distal.act(local), (-distal.rotation.col(1)).eval()), Status::kOk);
     }
-    inhand::computeContactJacobians(model, data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
     return qs;
   }
 

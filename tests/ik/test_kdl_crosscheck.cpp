@@ -79,7 +79,7 @@ TYPED_TEST(KdlCrossCheck, ChainForwardKinematicsAndJacobiansAgree) {
     KDL::Jacobian jk(n);
     ASSERT_GE(KDL::ChainJntToJacSolver(chain).JntToJac(qk, jk), 0);
     ASSERT_EQ(inhand::setContact(model, data, f, p), Status::kOk);
-    inhand::computeContactJacobians(model, data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
     const auto& fd = data.finger[std::size_t(f)];
     worst_j = std::max(worst_j, (fd.frame_jacobian - jk.data).cwiseAbs().maxCoeff());
     inhand::clearContact(data, f);
@@ -123,7 +123,7 @@ TYPED_TEST(KdlCrossCheck, TreeWdlsJointVelocitiesAgree) {
       ASSERT_EQ(
           inhand::setContact(model, data, f, data.finger[std::size_t(f)].link.back().act(contacts[std::size_t(f)])),
           Status::kOk);
-    inhand::computeContactJacobians(model, data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
     ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, q, 1e-3, params, result)));
 
     std::vector<std::string> endpoints;

@@ -61,7 +61,7 @@ class WdlsTest : public ::testing::Test {
     EXPECT_EQ(inhand::forwardKinematics(model, data, q), Status::kOk);
     const auto& c = model.fingers[0];
     EXPECT_EQ(inhand::setContact(model, data, 0, data.finger[0].link.back().act(c.tip.translation)), Status::kOk);
-    inhand::computeContactJacobians(model, data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
     return data.finger[0].jacobian.template cast<Scalar>();
   }
 };

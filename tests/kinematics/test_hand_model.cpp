@@ -122,7 +122,7 @@ TEST(HandModel, ShadowWristMountAddsSharedColumns) {
     EXPECT_LT((d.palm.actInverse(d.finger[f].tip.translation) - dp.finger[f].tip.translation).norm(), 1e-12);
     const Eigen::Vector3d local = wrist.fingers[f].fingertip.center;
     ASSERT_EQ(inhand::setContact(wrist, d, f, d.finger[f].link.back().act(local)), Status::kOk);
-    inhand::computeContactJacobians(wrist, d);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(wrist, d)));
     inhand::computeHandJacobian(wrist, d);
     // Mount columns against central differences.
     for (int k = 0; k < 2; ++k) {

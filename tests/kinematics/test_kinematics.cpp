@@ -154,7 +154,7 @@ TYPED_TEST(KinematicsTest, ContactJacobianMatchesFiniteDifferencesAndAutodiff) {
     this->fk(q);
     const int f = trial % this->model.numFingers();
     const Eigen::Vector3d local = this->attachRandomContact(f, rng);
-    inhand::computeContactJacobians(this->model, this->data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(this->model, this->data)));
     const Eigen::MatrixXd jac = toDouble(this->data.finger[std::size_t(f)].jacobian);
     ASSERT_EQ(jac.cols(), this->ref.fingers[std::size_t(f)].numJoints());
     worst_fd = std::max(worst_fd, (jac - this->finiteDifferenceJacobian(q, f, local)).cwiseAbs().maxCoeff());
@@ -173,7 +173,7 @@ TYPED_TEST(KinematicsTest, FrameJacobianAngularRowsMatchFiniteDifferences) {
     this->fk(q);
     const int f = trial % this->model.numFingers();
     this->attachRandomContact(f, rng);
-    inhand::computeContactJacobians(this->model, this->data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(this->model, this->data)));
     const auto& fd = this->data.finger[std::size_t(f)];
     const Eigen::MatrixXd j6 = toDouble(fd.frame_jacobian);
     worst_lin = std::max(worst_lin, (j6.topRows(3) - toDouble(fd.jacobian)).cwiseAbs().maxCoeff());
@@ -209,7 +209,7 @@ TYPED_TEST(KinematicsTest, StretchedFingersAreExactAndSingular) {
     const Eigen::Vector3d local = this->ref.fingers[std::size_t(f)].tip.translation;
     const Eigen::Vector3d point = this->ref_data.finger[std::size_t(f)].link.back().act(local);
     ASSERT_EQ(inhand::setContact(this->model, this->data, f, point.cast<Scalar>().eval()), Status::kOk);
-    inhand::computeContactJacobians(this->model, this->data);
+    EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(this->model, this->data)));
     const Eigen::MatrixXd jac = toDouble(this->data.finger[std::size_t(f)].jacobian);
     EXPECT_LT((jac - this->finiteDifferenceJacobian(q, f, local)).cwiseAbs().maxCoeff(), Tol<Scalar>::kFiniteDiff);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac);
@@ -262,7 +262,7 @@ TYPED_TEST(KinematicsTest, FingersWithoutContactAreInactiveAndHandJacobianIsBloc
     EXPECT_EQ((h.middleRows(3 * f, 3) - expected_rows).cwiseAbs().maxCoeff(), 0.0) << "finger " << f;
   }
   inhand::clearContact(this->data, 0);
-  inhand::computeContactJacobians(this->model, this->data);
+  EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(this->model, this->data)));
   EXPECT_FALSE(this->data.finger[0].in_contact);
   EXPECT_EQ(toDouble(this->data.finger[0].jacobian).cwiseAbs().maxCoeff(), 0.0);
 }
@@ -298,7 +298,7 @@ TYPED_TEST(KinematicsTest, BadInputsAreRejectedWithANamedStatus) {
   // A non-unit normal is accepted and normalised.
   EXPECT_EQ(inhand::setContact(this->model, this->data, 0, p, V3(Scalar(0), Scalar(-3), Scalar(0))), Status::kOk);
   EXPECT_LT((toDouble(this->data.finger[0].contact_normal) - Eigen::Vector3d(0, -1, 0)).norm(), Tol<Scalar>::kExact);
-  inhand::computeContactJacobians(this->model, this->data);
+  EXPECT_TRUE(inhand::isUsable(inhand::computeContactJacobians(this->model, this->data)));
   EXPECT_TRUE(toDouble(this->data.finger[0].jacobian).allFinite());
 }
 

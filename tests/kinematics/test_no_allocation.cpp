@@ -86,9 +86,9 @@ void controllerAllocations(bool coupled) {
   }
   const auto traj =
       inhand::reciprocatingTranslation<double>(grasp.object, 0.0, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
-  controller.setTrajectory(traj);
+  ASSERT_TRUE(controller.setTrajectory(traj));
   controller.reset();
-  controller.setTrajectory(traj);
+  ASSERT_TRUE(controller.setTrajectory(traj));
   int usable = 0;
   long allocations = 0;
   {

@@ -19,9 +19,9 @@ namespace inhand {
 /// in q order and sized alike; @p q_target and @p qdot are written.
 /// @return kFlagCommandLeadLimited or 0.
 template <typename Scalar, typename Vector>
-std::uint32_t limitCommand(const Vector& ik_target, const Vector& ik_qdot, const Vector& q, const Vector& q_previous,
-                           const Vector& lower, const Vector& upper, const Scalar& max_lead, Vector& q_target,
-                           Vector& qdot) {
+[[nodiscard]] std::uint32_t limitCommand(const Vector& ik_target, const Vector& ik_qdot, const Vector& q,
+                                         const Vector& q_previous, const Vector& lower, const Vector& upper,
+                                         const Scalar& max_lead, Vector& q_target, Vector& qdot) {
   std::uint32_t flags = 0;
   for (Eigen::Index i = 0; i < q.size(); ++i) {
     const Scalar lead = max_lead;

@@ -31,10 +31,11 @@ enum ControllerFlag : std::uint32_t {
   kFlagStaleInput = 1u << 16,          ///< The measurements are older than max_sensor_age: held the command.
   kFlagGripRaised = 1u << 17,          ///< Grip adaptation raised the grip (slip, or the object off its target).
   kFlagSlip = 1u << 18,                ///< A contact slides faster than GripAdaptationOptions::slip_speed.
+  kFlagIkVelocityLimited = 1u << 19,   ///< Some finger's IK was scaled down to the joint velocity limits.
 };
 
 /// Number of ControllerFlag bits: the flags are 1u << i for 0 <= i < this.
-constexpr int kControllerFlagCount = 19;
+constexpr int kControllerFlagCount = 20;
 
 /// Name of one ControllerFlag bit (static string, never null); "unknown flag"
 /// for 0, a combination of bits or an unused bit. To name every flag of
@@ -80,20 +81,25 @@ constexpr const char* toString(ControllerFlag f) {
       return "grip raised";
     case kFlagSlip:
       return "slip";
+    case kFlagIkVelocityLimited:
+      return "IK velocity limited";
   }
   return "unknown flag";
 }
 
 /// The most severe problem among @p flags (ControllerFlag bits) of a cycle that
-/// ran to the end: kInvalidObjectPose, kInvalidContact, kContactLost,
-/// kJointOutOfLimits, @p ik_status (solveHandIk()'s failure, with
-/// kFlagIkFailure), kDamped (kFlagIkDegraded), in this order; else kOk.
-constexpr Status mostSevereStatus(std::uint32_t flags, Status ik_status) {
+/// ran to the end, in this order of severity: kInvalidObjectPose,
+/// kInvalidContact, kContactLost, kJointOutOfLimits, @p ik_status
+/// (solveHandIk()'s failure, with kFlagIkFailure), kVelocityLimited
+/// (kFlagIkVelocityLimited: the motion was slowed), kDamped
+/// (kFlagIkDegraded alone); else kOk.
+[[nodiscard]] constexpr Status mostSevereStatus(std::uint32_t flags, Status ik_status) {
   if (flags & kFlagInvalidObjectPose) return Status::kInvalidObjectPose;
   if (flags & kFlagInvalidContact) return Status::kInvalidContact;
   if (flags & kFlagContactLost) return Status::kContactLost;
   if (flags & kFlagJointsOutOfLimits) return Status::kJointOutOfLimits;
   if (flags & kFlagIkFailure) return ik_status;
+  if (flags & kFlagIkVelocityLimited) return Status::kVelocityLimited;
   if (flags & kFlagIkDegraded) return Status::kDamped;
   return Status::kOk;
 }

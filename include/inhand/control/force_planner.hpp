@@ -97,7 +97,8 @@ struct ForcePlan {
 ///         domain, a non-finite resultant, or an opposing finger without contact (kOpposing), with the
 ///         targets then equal to the clamped desired forces.
 template <typename Scalar, int MaxContacts>
-Status planContactForces(const ForcePlannerOptions<Scalar>& options, ForcePlan<Scalar, MaxContacts>& plan) {
+[[nodiscard]] Status planContactForces(const ForcePlannerOptions<Scalar>& options,
+                                       ForcePlan<Scalar, MaxContacts>& plan) {
   const int n = plan.size();
   int active = 0;
   const auto lower = [&](int i) {

@@ -20,9 +20,10 @@ namespace inhand {
 /// @return kFlagForcePlanner when the planner rejected its input (the targets
 ///         are then the clamped desired forces), else 0.
 template <typename Scalar, int Fingers, int MaxJoints>
-std::uint32_t planGraspForces(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
-                              const HandData<Scalar, Fingers, MaxJoints>& data, const Vector3<Scalar>& reference,
-                              ForcePlan<Scalar, Fingers>& plan, ControllerOutput<Scalar, Fingers, MaxJoints>& out) {
+[[nodiscard]] std::uint32_t planGraspForces(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+                                            const HandData<Scalar, Fingers, MaxJoints>& data,
+                                            const Vector3<Scalar>& reference, ForcePlan<Scalar, Fingers>& plan,
+                                            ControllerOutput<Scalar, Fingers, MaxJoints>& out) {
   for (std::size_t f = 0; f < out.finger.size(); ++f) {
     plan.active[f] = out.finger[f].active;
     plan.normal[f] = data.finger[f].contact_normal;

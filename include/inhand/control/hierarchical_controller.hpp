@@ -94,7 +94,7 @@ class HierarchicalController {
   /// at the hand-over. Call it after construction or reset(), before the first
   /// step(). @return false, nothing changed, for a wrong size or a NaN/Inf.
   template <typename Derived>
-  bool setStartCommand(const Eigen::MatrixBase<Derived>& q_command) {
+  [[nodiscard]] bool setStartCommand(const Eigen::MatrixBase<Derived>& q_command) {
     const int nq = model_.nq();
     if (q_command.size() != nq || !allFinite(q_command)) return false;
     for (int i = 0; i < nq; ++i) q_cmd_[i] = clamp(Scalar(q_command[i]), lower_[i], upper_[i]);
@@ -105,14 +105,14 @@ class HierarchicalController {
   /// Follows @p trajectory from now on (absolute times, as step()'s input.time).
   /// @return false (and the previous trajectory stays) when the trajectory is
   ///         not valid() (a NaN, a non-rotation, a negative duration).
-  bool setTrajectory(const Trajectory& trajectory) {
+  [[nodiscard]] bool setTrajectory(const Trajectory& trajectory) {
     if (!trajectory.valid()) return false;
     trajectory_ = trajectory;
     has_trajectory_ = true;
     return true;
   }
   /// Holds @p pose from now on (false, nothing changed, for an invalid pose).
-  bool holdPose(const Pose<Scalar>& pose) { return setTrajectory(Trajectory::hold(pose)); }
+  [[nodiscard]] bool holdPose(const Pose<Scalar>& pose) { return setTrajectory(Trajectory::hold(pose)); }
   /// The current trajectory (valid after setTrajectory(), holdPose() or the first valid step()).
   const Trajectory& trajectory() const { return trajectory_; }
   /// Settings (may be changed between steps, e.g. gains; step() only reads them).
@@ -185,7 +185,7 @@ class HierarchicalController {
 
     // Inverse kinematics from the previous command (the servo target carries the
     // contact preload), then bounds: lead over the measurement, joint limits.
-    computeContactJacobians(model_, data_);
+    (void)computeContactJacobians(model_, data_);  // kInactive for a finger without contact: no matter
     const Status ik_status = solveHandIk(model_, data_, u_, q_cmd_, dt, config_.ik, ik_enabled_, actuation_, ik_);
     if (isFailure(ik_status)) out.flags |= kFlagIkFailure;
     out.flags |= limitCommand(ik_.q_target, ik_.qdot, q_, q_cmd_, lower_, upper_, config_.max_command_lead,
@@ -220,7 +220,7 @@ class HierarchicalController {
   /// and with feed-forward the plan's own motion over the cycle, which passes
   /// at gain 1 while the gains act on the error to where the plan is now.
   void objectMotion(Scalar time, Scalar dt, const Pose<Scalar>& pose, bool pose_ok, Output& out) {
-    if (!has_trajectory_ && pose_ok) holdPose(pose);
+    if (!has_trajectory_ && pose_ok) (void)holdPose(pose);  // a validated pose: always taken
     out.desired = trajectory_.evaluate(time + dt);
     out.planned_step = ObjectStep<Scalar>();
     out.object_error = PoseError<Scalar>();
@@ -237,7 +237,7 @@ class HierarchicalController {
   }
 
   /// Safe output: keep the previous command (clamped into the limits); zero velocities.
-  Status hold(const Input& in, Output& out, Status s, bool size_error) {
+  [[nodiscard]] Status hold(const Input& in, Output& out, Status s, bool size_error) {
     const int nq = model_.nq();
     if (out.q_target.size() != nq) out.q_target.resize(nq);  // only a run-time-sized output can differ
     if (out.qdot.size() != nq) out.qdot.resize(nq);

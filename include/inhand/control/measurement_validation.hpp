@@ -31,8 +31,9 @@ struct MeasurementClock {
 /// @return 0, kFlagInvalidTimeStep (time not finite, dt out of range) or
 ///         kFlagStaleInput (time - sensor_time > max_sensor_age, or NaN).
 template <typename Scalar, int Fingers, int MaxJoints>
-std::uint32_t validateTiming(const ControllerConfig<Scalar, Fingers, MaxJoints>& config, const Scalar& time,
-                             const Scalar& sensor_time, MeasurementClock<Scalar>& clock, Scalar& dt) {
+[[nodiscard]] std::uint32_t validateTiming(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+                                           const Scalar& time, const Scalar& sensor_time,
+                                           MeasurementClock<Scalar>& clock, Scalar& dt) {
   const bool time_ok = isFinite(time);
   dt = clock.initialized ? Scalar(time - clock.last_time) : config.period;
   if (!time_ok || !(dt >= config.min_period) || dt > config.max_period) {
@@ -53,8 +54,8 @@ std::uint32_t validateTiming(const ControllerConfig<Scalar, Fingers, MaxJoints>&
 /// @return kFlagNonFiniteJoints (a NaN/Inf in q; @p q_out untouched), else
 ///         kFlagJointsOutOfLimits or 0.
 template <typename Scalar, typename DerivedQ, typename Vector>
-std::uint32_t validateJoints(const Eigen::MatrixBase<DerivedQ>& q, const Vector& lower, const Vector& upper,
-                             const Scalar& tolerance, Vector& q_out) {
+[[nodiscard]] std::uint32_t validateJoints(const Eigen::MatrixBase<DerivedQ>& q, const Vector& lower,
+                                           const Vector& upper, const Scalar& tolerance, Vector& q_out) {
   if (!allFinite(q)) return kFlagNonFiniteJoints;
   std::uint32_t flags = 0;
   q_out = q;
@@ -75,9 +76,9 @@ std::uint32_t validateJoints(const Eigen::MatrixBase<DerivedQ>& q, const Vector&
 /// @p accepted is set to whether the measurement is valid and usable.
 /// @return the flags found (0 for no contact, m.valid false).
 template <typename Scalar, int Fingers, int MaxJoints>
-std::uint32_t validateContact(const ContactMeasurement<Scalar>& m, const Vector3<Scalar>& tip_position,
-                              const ControllerConfig<Scalar, Fingers, MaxJoints>& config, bool& accepted,
-                              Vector3<Scalar>& normal, Scalar& force) {
+[[nodiscard]] std::uint32_t validateContact(const ContactMeasurement<Scalar>& m, const Vector3<Scalar>& tip_position,
+                                            const ControllerConfig<Scalar, Fingers, MaxJoints>& config, bool& accepted,
+                                            Vector3<Scalar>& normal, Scalar& force) {
   accepted = m.valid;
   force = m.force;
   normal = m.normal;
@@ -106,11 +107,11 @@ std::uint32_t validateContact(const ContactMeasurement<Scalar>& m, const Vector3
 /// FingerOutput of @p finger starts afresh with `active` and `force_measured`.
 /// @return the flags found.
 template <typename Scalar, int Fingers, int MaxJoints>
-std::uint32_t updateContacts(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                             HandData<Scalar, Fingers, MaxJoints>& data,
-                             const FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers>& contacts,
-                             const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
-                             FixedOrDynamicArray<FingerOutput<Scalar>, Fingers>& finger) {
+[[nodiscard]] std::uint32_t updateContacts(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                                           HandData<Scalar, Fingers, MaxJoints>& data,
+                                           const FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers>& contacts,
+                                           const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+                                           FixedOrDynamicArray<FingerOutput<Scalar>, Fingers>& finger) {
   std::uint32_t flags = 0;
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto fu = std::size_t(f);
@@ -134,8 +135,9 @@ std::uint32_t updateContacts(const HandModel<Scalar, Fingers, MaxJoints>& model,
 /// of the contact points of @p data (written here; zero without contacts).
 /// @return kFlagInvalidObjectPose or 0.
 template <typename Scalar, int Fingers, int MaxJoints>
-std::uint32_t validateObjectPose(const Pose<Scalar>& pose, const HandData<Scalar, Fingers, MaxJoints>& data,
-                                 const Scalar& max_object_distance, Vector3<Scalar>& centroid) {
+[[nodiscard]] std::uint32_t validateObjectPose(const Pose<Scalar>& pose,
+                                               const HandData<Scalar, Fingers, MaxJoints>& data,
+                                               const Scalar& max_object_distance, Vector3<Scalar>& centroid) {
   bool pose_ok = allFinite(pose.translation) && isRotation<Scalar>(pose.rotation);
   int active = 0;
   centroid.setZero();

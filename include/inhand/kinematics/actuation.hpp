@@ -125,7 +125,7 @@ class Actuation {
   /// a = A q (actuated coordinates of the joint angles @p q, or of velocities).
   /// @return false, @p a untouched, when q has the wrong size.
   template <typename Derived>
-  bool toActuators(const Eigen::MatrixBase<Derived>& q, JointVector& a) const {
+  [[nodiscard]] bool toActuators(const Eigen::MatrixBase<Derived>& q, JointVector& a) const {
     if (q.size() != numJoints()) return false;
     a.setZero(numActuators());
     for (int j = 0; j < numJoints(); ++j) a[actuator_of_[j]] += coefficient_[j] * q[j];
@@ -143,7 +143,7 @@ class Actuation {
   }
   /// q <- S A q: onto the rigid split (coupled joints in their split ratio,
   /// the sum a kept; uncoupled joints unchanged). False for a wrong size.
-  bool project(JointVector& q) const {
+  [[nodiscard]] bool project(JointVector& q) const {
     JointVector a;
     if (!toActuators(q, a)) return false;
     return split(a, q);

@@ -122,8 +122,8 @@ void pointJacobian(const HandModel<Scalar, Fingers, MaxJoints>& model, const Han
 /// Never allocates for compile-time sizes.
 /// @return kOk, or kInactive when no finger is in contact.
 template <typename Scalar, int Fingers, int MaxJoints>
-Status computeContactJacobians(const HandModel<Scalar, Fingers, MaxJoints>& model,
-                               HandData<Scalar, Fingers, MaxJoints>& data) {
+[[nodiscard]] Status computeContactJacobians(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                                             HandData<Scalar, Fingers, MaxJoints>& data) {
   bool any = false;
   for (int f = 0; f < model.numFingers(); ++f) {
     auto& fd = data.finger[static_cast<std::size_t>(f)];
