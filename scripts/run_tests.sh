@@ -5,8 +5,8 @@
 # end-to-end simulations, the clang-format check), then a second build without
 # the simulator (Simbody not searched) under AddressSanitizer +
 # UndefinedBehaviorSanitizer (CMakePresets.json "sanitize", build-sanitize/):
-# the unit tests, the fuzz corpus, the Eigen-only tutorials and the benchmarks'
-# smoke runs. Extra arguments go to the first ctest run;
+# the unit tests, the fuzz corpus and the Eigen-only tutorials. Extra
+# arguments go to the first ctest run;
 # INHAND_SANITIZE_TESTS=0 skips the sanitizer pass (quicker local iterations).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
