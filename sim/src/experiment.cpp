@@ -93,15 +93,23 @@ const char* toString(Task t) {
   return "unknown";
 }
 
-const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults() {
+namespace {
+
+/// The Shadow hand the controller presets are sized for, built once.
+const Model& presetModel() {
   static const Model model = inhand::shadowHand<double>();
-  static const Controller::Config defaults(model);
+  return model;
+}
+
+}  // namespace
+
+const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults() {
+  static const Controller::Config defaults(presetModel());
   return defaults;
 }
 
 void usePaperLaw(ExperimentConfig& config) {
-  static const Model model = inhand::shadowHand<double>();
-  const Controller::Config paper = Controller::Config::paper(model);
+  const Controller::Config paper = Controller::Config::paper(presetModel());
   config.controller.kPp = paper.gains[0].kPp;
   config.controller.velocity_feedforward = paper.velocity_feedforward;
   config.controller.motion = paper.motion;
