@@ -23,7 +23,7 @@
 #include "inhand_sim/cli.hpp"
 
 int main(int argc, char** argv) {
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   const auto fail = [](const std::string& message) {
     std::fprintf(stderr, "paper_experiment: %s (see --help)\n", message.c_str());
     return 2;

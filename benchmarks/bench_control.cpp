@@ -72,7 +72,8 @@ void registerParts() {
         options.type = kind == 0 ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
         options.opposing_finger = 4;
         options.balance_moment = kind == 2;
-        std::vector<inhand::ForcePlan<Scalar, 5>> plans(in.size());
+        std::vector<inhand::ForcePlanInput<Scalar, 5>> plans(in.size());
+        inhand::ForcePlanResult<Scalar, 5> planned;
         for (std::size_t k = 0; k < in.size(); ++k) {
           for (std::size_t f = 0; f < 5; ++f) {
             plans[k].active[f] = in[k].contact[f].valid;
@@ -85,7 +86,7 @@ void registerParts() {
         std::size_t i = 0;
         inhand_bench::AllocationScope allocs;
         for (auto _ : state) {
-          benchmark::DoNotOptimize(inhand::planContactForces(options, plans[i++ & 255]));
+          benchmark::DoNotOptimize(inhand::planContactForces(options, plans[i++ & 255], planned));
           benchmark::ClobberMemory();
         }
         allocs.report(state);
@@ -113,7 +114,7 @@ void registerParts() {
     const auto model = inhand::shadowHand<Scalar>();
     const auto in = shadowInputs<Scalar>(5);
     const inhand::StateMonitorOptions<Scalar> options;
-    inhand::WdlsReport<Scalar, 3> report;
+    inhand::WdlsResult<Scalar, 3> report;
     report.singular_values = V3(Scalar(0.08), Scalar(0.04), Scalar(0.02));
     report.manipulability = Scalar(6.4e-5);
     inhand::FingerMonitor<Scalar> out;

@@ -32,7 +32,7 @@ template <typename Controller>
 void runSteps(benchmark::State& state, const typename Controller::Model& model,
               std::vector<typename Controller::Input> inputs) {
   using S = typename Controller::Model::Scalar;
-  Controller controller(model, typename Controller::Config(model));
+  Controller controller(model, typename Controller::Options(model));
   typename Controller::Output out(model);
   const std::size_t n = inputs.size();
   std::size_t k = 0;
@@ -70,7 +70,7 @@ std::vector<typename inhand::HierarchicalController<Scalar, 5, 5>::Input> spring
   const auto model_d = inhand::shadowHand<double>();
   const auto model = inhand::shadowHand<Scalar>();
   inhand_test::SpringGrasp grasp(model_d, inhand_test::shadowGraspPose(model_d), {0, 1, 2, 4}, 0.5);
-  ControllerD recorder(model_d, typename ControllerD::Config(model_d));
+  ControllerD recorder(model_d, typename ControllerD::Options(model_d));
   typename ControllerD::Output out_d(model_d);
   std::vector<typename Controller::Input> inputs;
   for (int k = 0; k < 1000; ++k) {
@@ -111,7 +111,7 @@ void latency(benchmark::State& state) {
   std::vector<double> ns(kCalls);
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
-    Controller controller(model, Controller::Config(model));
+    Controller controller(model, Controller::Options(model));
     Controller::Output out(model);
     for (int k = 0; k < kCalls; ++k) {
       auto& in = inputs[std::size_t(k) % inputs.size()];

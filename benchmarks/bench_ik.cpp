@@ -42,7 +42,7 @@ void registerWdls(inhand::WdlsMethod method, bool joint_limits, int n) {
     opt.joint_limit_weighting = joint_limits;
     const inhand::Vector3<Scalar> wx = inhand::Vector3<Scalar>::Ones();
     inhand::BoundedVector<Scalar, 5> qdot;
-    inhand::WdlsReport<Scalar, 3> rep;
+    inhand::WdlsResult<Scalar, 3> rep;
     std::size_t i = 0;
     inhand_bench::AllocationScope allocs;
     for (auto _ : state) {
@@ -74,7 +74,7 @@ void registerHandIk(const std::string& hand, const Model& model, const std::vect
                                  in.contact[std::size_t(f)].normal);
       (void)inhand::computeContactJacobians(model, data.back());  // every finger in contact: kOk
     }
-    inhand::HandIkParameters<S, Model::kFingers, Model::kMaxJoints> params(model);
+    inhand::HandIkOptions<S, Model::kFingers, Model::kMaxJoints> params(model);
     params.options.method = method;
     inhand::HandIkResult<S, Model::kFingers, Model::kMaxJoints> result(model);
     Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Model::kMaxContactRows, 1> u;

@@ -91,8 +91,8 @@ struct Setup {
 
   /// The IK settings KDL's TreeIkSolverVel_wdls implements: constant damping,
   /// unit weights, no joint-limit weights, no velocity limits.
-  inhand::HandIkParameters<double, 5, 5> ikParameters() const {
-    inhand::HandIkParameters<double, 5, 5> p(model);
+  inhand::HandIkOptions<double, 5, 5> ikParameters() const {
+    inhand::HandIkOptions<double, 5, 5> p(model);
     p.options.damping = inhand::DampingMode::kConstant;
     p.options.lambda = kLambda;
     p.options.joint_limit_weighting = false;
@@ -292,7 +292,7 @@ void pipelineKdlTree(benchmark::State& state) {
 void pipelineInhand(benchmark::State& state) { wdlsInhand(state); }  // FK + Jacobians + IK is the same pipeline
 void pipelineInhandStep(benchmark::State& state) {
   const Setup& s = setup();
-  Controller controller(s.model, Controller::Config(s.model));
+  Controller controller(s.model, Controller::Options(s.model));
   Controller::Output out(s.model);
   auto inputs = s.inputs;
   std::size_t k = 0;

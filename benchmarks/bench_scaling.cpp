@@ -60,7 +60,7 @@ void registerHand(const Model& model, int fingers, int joints) {
                                  x.contact[std::size_t(f)].normal);
       (void)inhand::computeContactJacobians(model, data.back());  // every finger in contact: kOk
     }
-    inhand::HandIkParameters<S, Model::kFingers, Model::kMaxJoints> params(model);
+    inhand::HandIkOptions<S, Model::kFingers, Model::kMaxJoints> params(model);
     inhand::HandIkResult<S, Model::kFingers, Model::kMaxJoints> result(model);
     Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Model::kMaxContactRows, 1> u;
     u.setZero(3 * fingers);
@@ -76,7 +76,7 @@ void registerHand(const Model& model, int fingers, int joints) {
   });
   benchmark::RegisterBenchmark(("Step" + sfx).c_str(), [=](benchmark::State& state) {
     auto in = inhand_bench::graspInputs<Controller>(model, all, 1000);
-    Controller controller(model, typename Controller::Config(model));
+    Controller controller(model, typename Controller::Options(model));
     typename Controller::Output out(model);
     std::size_t k = 0;
     inhand_bench::AllocationScope allocs;

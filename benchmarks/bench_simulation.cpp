@@ -19,7 +19,7 @@ namespace {
 void BM_HoldRealTimeFactor(benchmark::State& state) {
   const auto shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.object.shape = shape;
   const auto plan = inhand_sim::planGrasp(model, config.object);
   if (!plan.ok) {
@@ -28,7 +28,7 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
   }
   inhand_sim::placeForGrasp(config, plan);
   inhand_sim::HandSimulation sim(model, config);
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   inhand_sim::ControlLoop loop(sim, sensors);
   const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
   if (!grasp.ok) {
@@ -58,7 +58,7 @@ BENCHMARK(BM_HoldRealTimeFactor)->ArgName("object")->DenseRange(0, 3)->Unit(benc
 // inside the control loop.
 void BM_ControlledHoldRealTimeFactor(benchmark::State& state) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
   config.task.kind = inhand_sim::Task::kHold;
   double rtf = 0;

@@ -5,7 +5,7 @@
 // What it teaches (include/inhand/ik/wdls.hpp, hand_ik.hpp; docs/inverse_kinematics.md):
 //  * the controller asks each finger in contact for a contact-point velocity
 //    u [m/s]; solveWdls() turns it into joint velocities q_dot [rad/s] for
-//    that finger's 3 x n contact Jacobian, and fills a WdlsReport (status,
+//    that finger's 3 x n contact Jacobian, and fills a WdlsResult (status,
 //    singular values, damping, velocity scale, residual |J q_dot - u|);
 //  * near a singularity (a stretched finger) the undamped solution explodes;
 //    adaptive damping switches on below sigma_min = epsilon (status kDamped)
@@ -25,7 +25,7 @@ namespace {
 
 using Model = inhand::ShadowHandModel<double>;
 using Data = inhand::HandData<double, 5, 5>;
-using Report = inhand::WdlsReport<double, 3>;
+using Report = inhand::WdlsResult<double, 3>;
 using FingerVector = inhand::BoundedVector<double, 5>;
 
 int failures = 0;
@@ -174,7 +174,7 @@ int main() {
   // --- 5. The hand solve: the same block inside solveHandIk(). ------------------
   // Only FF has a contact (the others hold): q_target = q + q_dot dt, clamped.
   if (!attachContact(model, data, q_grasp)) return 1;
-  inhand::HandIkParameters<double, 5, 5> params(model);
+  inhand::HandIkOptions<double, 5, 5> params(model);
   inhand::HandIkResult<double, 5, 5> result(model);
   Eigen::VectorXd u_hand = Eigen::VectorXd::Zero(3 * model.numFingers());
   u_hand.segment<3>(3 * inhand::kShadowFF) = u_grasp;

@@ -129,7 +129,7 @@ bool outputSafe(const Model& model, const Controller::Output& out) {
 int main() {
   // ---- start-up: may allocate and throw ----------------------------------------
   const Model model = inhand::shadowHand<double>();
-  Controller::Config config(model);  // the defaults: 1 N per finger, velocity feed-forward, kPp 0.1
+  Controller::Options config(model);  // the defaults: 1 N per finger, velocity feed-forward, kPp 0.1
   config.planner.type = inhand::ForcePlannerType::kOpposing;  // the paper's planner: the thumb (last finger) opposes
   config.period = 0.001;
   Controller controller(model, config);
@@ -157,10 +157,10 @@ int main() {
   const int cycles = 40;
   for (int k = 0; k < cycles; ++k, t += dt) {
     hand.read(in, t);
-    const inhand::Status status = controller.step(in, out);
+    const inhand::ControllerStatus status = controller.step(in, out);
     hand.write(out);
-    all_ok = all_ok && status == inhand::Status::kOk && outputSafe(model, out);
-    if (k % 4 == 0 || k == cycles - 1 || status != inhand::Status::kOk)
+    all_ok = all_ok && status == inhand::ControllerStatus::kOk && outputSafe(model, out);
+    if (k % 4 == 0 || k == cycles - 1 || status != inhand::ControllerStatus::kOk)
       std::printf("%5d  %6.1f  %-12s  %-26s  %15.1f  %14.1f  %13.3f  %13.3f\n", k, t * 1e3, inhand::toString(status),
                   flagNames(out.flags).c_str(), (out.desired.pose.translation.y() - start.translation.y()) * 1e6,
                   (in.object_pose.translation.y() - start.translation.y()) * 1e6,
@@ -208,11 +208,11 @@ int main() {
   std::printf("\nbad input: FF's contact point x = NaN\n");
   hand.read(in, t);
   in.contact[inhand::kShadowFF].point.x() = std::nan("");
-  const inhand::Status bad = controller.step(in, out);
+  const inhand::ControllerStatus bad = controller.step(in, out);
   hand.write(out);
   std::printf("  status %s, flags %s, FF active %d, active contacts %d\n", inhand::toString(bad),
               flagNames(out.flags).c_str(), int(out.finger[inhand::kShadowFF].active), out.active_contacts);
-  check(bad == inhand::Status::kInvalidContact, "step() names it: kInvalidContact");
+  check(bad == inhand::ControllerStatus::kInvalidContact, "step() names it: kInvalidContact");
   check((out.flags & inhand::kFlagInvalidContact) && (out.flags & inhand::kFlagContactLost),
         "flags InvalidContact and ContactLost");
   check(!out.finger[inhand::kShadowFF].active && out.active_contacts == 3, "FF is left out, the other three go on");
@@ -220,9 +220,9 @@ int main() {
 
   t += dt;
   hand.read(in, t);
-  const inhand::Status again = controller.step(in, out);
+  const inhand::ControllerStatus again = controller.step(in, out);
   std::printf("next cycle, good input: status %s, flags %s\n", inhand::toString(again), flagNames(out.flags).c_str());
-  check(again == inhand::Status::kOk && (out.flags & inhand::kFlagContactAcquired), "FF re-acquired, kOk");
+  check(again == inhand::ControllerStatus::kOk && (out.flags & inhand::kFlagContactAcquired), "FF re-acquired, kOk");
 
   std::printf("\n%s\n", failures == 0 ? "all checks passed" : "SOME CHECKS FAILED");
   return failures == 0 ? 0 : 1;

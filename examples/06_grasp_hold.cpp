@@ -55,7 +55,7 @@ bool parseTriple(const char* text, Eigen::Vector3d* v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   inhand_sim::GraspOptions grasp_options;
   double hold = 2.0;
   std::string csv;
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   }
   inhand_sim::placeForGrasp(config, plan);
   inhand_sim::HandSimulation sim(model, config);
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   inhand_sim::ControlLoop loop(sim, sensors);
   std::unique_ptr<inhand_sim::CsvLog> log;
   if (!csv.empty()) {

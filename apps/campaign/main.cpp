@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
       std::string word;
       o.demo_args.clear();
       while (ss >> word) o.demo_args.push_back(word);
-      inhand_sim::ExperimentConfig probe;
+      inhand_sim::ExperimentOptions probe;
       const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, probe);
       const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
       if (!parsed.ok || parsed.help || own)

@@ -29,7 +29,7 @@ double positionBound(const Trial& t) {
 /// Runs one trial (in a child process) and returns its CSV row.
 std::string runTrial(const Trial& t) {
   const auto start = std::chrono::steady_clock::now();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(t.args, config);
   std::string reason;
   inhand_sim::ExperimentResult r;

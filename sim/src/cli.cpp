@@ -122,7 +122,7 @@ void printExperimentUsage(std::FILE* out) {
       "  --help\n");
 }
 
-ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig& config) {
+ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentOptions& config) {
   ParsedArgs r;
   const auto fail = [&r](const std::string& message) {
     r.ok = false;
@@ -272,7 +272,7 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentC
       if (value == "none") {
         config.sensing.noise.position_sigma = config.sensing.noise.force_sigma = 0;
       } else if (value == "paper") {
-        const auto paper = inhand_sim::NoiseParams::paper();
+        const auto paper = inhand_sim::NoiseOptions::paper();
         config.sensing.noise.position_sigma = paper.position_sigma;
         config.sensing.noise.force_sigma = paper.force_sigma;
       } else if (numbers(value, &v, 2) && v[0] >= 0 && v[1] >= 0) {

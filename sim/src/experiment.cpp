@@ -103,19 +103,19 @@ const Model& presetModel() {
 
 }  // namespace
 
-const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults() {
-  static const Controller::Config defaults(presetModel());
+const inhand::ControllerOptions<double, 5, 5>& libraryControllerDefaults() {
+  static const Controller::Options defaults(presetModel());
   return defaults;
 }
 
-void usePaperLaw(ExperimentConfig& config) {
-  const Controller::Config paper = Controller::Config::paper(presetModel());
+void usePaperLaw(ExperimentOptions& config) {
+  const Controller::Options paper = Controller::Options::paper(presetModel());
   config.controller.kPp = paper.gains[0].kPp;
   config.controller.velocity_feedforward = paper.velocity_feedforward;
   config.controller.motion = paper.motion;
 }
 
-std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config) {
+std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& config) {
   std::vector<inhand::Pose<double>> moves;
   const auto translation = [&] {
     inhand::Pose<double> m;
@@ -152,9 +152,9 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& conf
   return moves;
 }
 
-ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig& config) {
+ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions& config) {
   ExperimentResult result;
-  // ExperimentConfig::hand.joint_limits: a copy of the model with those limits.
+  // ExperimentOptions::hand.joint_limits: a copy of the model with those limits.
   std::unique_ptr<Model> changed;
   for (const JointLimitOverride& o : config.hand.joint_limits) {
     if (!changed) changed = std::make_unique<Model>(given_model);
@@ -177,7 +177,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
     return result;
   }
   const GraspPlan& plan = result.plan;
-  SimConfig sim_config = config.sim;
+  SimOptions sim_config = config.sim;
   result.palm_shift =
       placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.hand.coupled;
@@ -220,7 +220,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   }
 
   // The inhand controller.
-  Controller::Config cc(model);
+  Controller::Options cc(model);
   cc.period = config.controller.period;
   for (auto& g : cc.gains) {
     g.kPp = config.controller.kPp;
@@ -266,7 +266,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   Accumulator* acc = nullptr;
   int worst = 0;
   // Faults (phase 2): their state.
-  const FaultParams& faults = config.faults;
+  const FaultOptions& faults = config.faults;
   double t2 = -1;  // start of phase 2
   Controller::Input stale_in(model);
   int stale_left = 0;
@@ -315,7 +315,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
       sim.setObjectExternalForce(force);
       applied_force = force;
     }
-    const inhand::Status s = controller.step(stale ? stale_in : in, out);
+    const inhand::ControllerStatus s = controller.step(stale ? stale_in : in, out);
     c.q_target = out.q_target;
     // A stuck finger: its servos keep the targets they had when it stuck.
     const bool stuck = t_rel >= 0 && faults.stuck_finger >= 0 && t_rel >= faults.stuck_start - 1e-9 &&
@@ -334,15 +334,15 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
     }
     if (c.phase > 0) {
       result.flags_seen |= out.flags;
-      if (s == inhand::Status::kStaleInput) ++result.stale_cycles_reported;
+      if (s == inhand::ControllerStatus::kStaleInput) ++result.stale_cycles_reported;
       for (std::size_t f = 0; f < c.truth.size(); ++f)
         result.hidden_contacts += c.truth[f].in_contact && !c.measured[f].valid ? 1 : 0;
       const bool finite = out.q_target.allFinite() && out.qdot.allFinite() && out.actuator_target.allFinite();
       if (!finite || (out.q_target.array() < lower.array()).any() || (out.q_target.array() > upper.array()).any())
         ++result.bad_outputs;
     }
-    if (c.phase > 0 && std::abs(int(s)) > std::abs(worst) && s != inhand::Status::kDamped &&
-        s != inhand::Status::kVelocityLimited)
+    if (c.phase > 0 && std::abs(int(s)) > std::abs(worst) && s != inhand::ControllerStatus::kDamped &&
+        s != inhand::ControllerStatus::kVelocityLimited)
       worst = int(s);
     const inhand::Pose<double> desired = trajectory.evaluate(c.time).pose;
     if (acc) acc->add(c.object_pose, desired, c, out);
@@ -453,7 +453,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentConfig&
   return result;
 }
 
-std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
+std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
   std::ostringstream o;
   o.precision(6);
   o << "{\n  \"object\": \"" << toString(config.sim.object.shape) << "\",\n";
@@ -488,7 +488,7 @@ std::string toJson(const ExperimentConfig& config, const ExperimentResult& r) {
   o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
   o << "  \"contact\": {\"soft_finger\": " << config.sim.contact.soft_finger
     << ", \"transition_velocity\": " << config.sim.contact.transition_velocity << "},\n";
-  const FaultParams& f = config.faults;
+  const FaultOptions& f = config.faults;
   o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
     << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "
     << f.impulse.z() << "], \"mass_change_time\": " << f.mass_change_time << ", \"added_mass\": " << f.added_mass

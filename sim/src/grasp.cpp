@@ -19,7 +19,7 @@ constexpr int kGraspFingers[] = {inhand::kShadowFF, inhand::kShadowMF, inhand::k
 constexpr double kReject = -1e9;  // score of an infeasible candidate
 
 /// Signed distance in the object's own frame.
-double localSignedDistance(const ObjectParams& o, const Eigen::Vector3d& p, Eigen::Vector3d* n) {
+double localSignedDistance(const ObjectOptions& o, const Eigen::Vector3d& p, Eigen::Vector3d* n) {
   Eigen::Vector3d grad = Eigen::Vector3d::UnitZ();
   double d = 0;
   switch (o.shape) {
@@ -80,7 +80,7 @@ double localSignedDistance(const ObjectParams& o, const Eigen::Vector3d& p, Eige
 }
 
 /// The object's half extent along palm y (for the palm clearance).
-double extentAlongY(const ObjectParams& o, const Eigen::Matrix3d& rotation) {
+double extentAlongY(const ObjectOptions& o, const Eigen::Matrix3d& rotation) {
   const Eigen::Vector3d ey = rotation.transpose().col(1);  // palm y in object coordinates
   switch (o.shape) {
     case ObjectShape::kSphere:
@@ -98,7 +98,7 @@ double extentAlongY(const ObjectParams& o, const Eigen::Matrix3d& rotation) {
 }
 
 /// Point where the ray start + t dir (start inside) leaves the surface.
-bool surfacePoint(const ObjectParams& o, const Eigen::Vector3d& start, const Eigen::Vector3d& dir,
+bool surfacePoint(const ObjectOptions& o, const Eigen::Vector3d& start, const Eigen::Vector3d& dir,
                   Eigen::Vector3d* point, Eigen::Vector3d* normal) {
   if (objectSignedDistance(o, start) >= 0) return false;
   double lo = 0, hi = 0.2;
@@ -133,7 +133,7 @@ double jointMargin(const Model& model, const Eigen::VectorXd& q, const Eigen::Ve
 /// centres to @p centre. Returns the largest remaining error [m].
 double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q,
                  bool coupled, const std::vector<int>& fingers = {std::begin(kGraspFingers), std::end(kGraspFingers)}) {
-  inhand::HandIkParameters<double, 5, 5> params(model);
+  inhand::HandIkOptions<double, 5, 5> params(model);
   params.options.velocity_limits = false;
   params.use_couplings = coupled;
   for (int f = 0; f < model.numFingers(); ++f) params.enabled[std::size_t(f)] = false;
@@ -218,7 +218,7 @@ GraspTaskReach taskReachImpl(const Model& model, Data& data, const GraspPlan& pl
 }
 
 /// Smallest clearance of the hand's links (fingertip pads excepted) from the object.
-double linkClearance(const Model& model, const Data& data, const ObjectParams& o, double link_radius) {
+double linkClearance(const Model& model, const Data& data, const ObjectOptions& o, double link_radius) {
   double worst = 1;
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto& fd = data.finger[std::size_t(f)];
@@ -242,11 +242,11 @@ double linkClearance(const Model& model, const Data& data, const ObjectParams& o
 
 }  // namespace
 
-double palmOverlap(const ObjectParams& object, double palm_face_y) {
+double palmOverlap(const ObjectOptions& object, double palm_face_y) {
   return object.pose.translation.y() + extentAlongY(object, object.pose.rotation) - palm_face_y;
 }
 
-double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
+double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
   config.object.pose = plan.object_pose;
   config.object.pose.translation += plan.reference * offset.translation;
   config.object.pose.rotation =
@@ -259,7 +259,7 @@ double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pos
   return shift;
 }
 
-GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectParams& object,
+GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectOptions& object,
                         const GraspPlanOptions& options) {
   GraspPlan moved = plan;
   moved.ok = false;
@@ -278,7 +278,7 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectP
     const Eigen::Matrix3d dr = inhand::expSO3<double>(Eigen::Vector3d(s * w));
     const Eigen::Vector3d centre = plan.object_pose.translation + s * shift;
     // The object where the grasp is carried to (for the clearance check).
-    ObjectParams there = object;
+    ObjectOptions there = object;
     there.pose.rotation = dr * plan.object_pose.rotation;
     there.pose.translation = centre;
     std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
@@ -323,7 +323,7 @@ Eigen::Matrix3d referenceRotation(double theta) {
   return inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), theta);
 }
 
-double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point, Eigen::Vector3d* normal) {
+double objectSignedDistance(const ObjectOptions& object, const Eigen::Vector3d& point, Eigen::Vector3d* normal) {
   const Eigen::Vector3d local = object.pose.rotation.transpose() * (point - object.pose.translation);
   Eigen::Vector3d n;
   const double d = localSignedDistance(object, local, &n);
@@ -336,9 +336,9 @@ namespace {
 /// planGrasp() and replanGrasp(): with @p around the object stays where
 /// object_in.pose puts it, in around's reference frame, and only the contacts
 /// are searched (the IK starting from around's postures).
-GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const GraspPlanOptions& options,
+GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, const GraspPlanOptions& options,
                         const GraspPlan* around) {
-  ObjectParams object = object_in;
+  ObjectOptions object = object_in;
   // The object's own axes in the reference frame: its z (the cylinder's axis,
   // the box's 21 cm edge) along x_r, its y across the grasp (y_r).
   const Eigen::Matrix3d r_object = object.shape == ObjectShape::kSphere
@@ -384,7 +384,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectParams& object_in, const
       plan.object_pose.translation = Eigen::Vector3d(knuckle_x[inhand::kShadowMF],
                                                      options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
     }
-    ObjectParams placed = object;
+    ObjectOptions placed = object;
     placed.pose = plan.object_pose;
     const Eigen::Vector3d c = plan.object_pose.translation;
     // The rays to the contacts: along +-y_r of the reference from points on the
@@ -540,11 +540,11 @@ GraspTaskReach taskReach(const Model& model, const GraspPlan& plan, const std::v
   return taskReachImpl(model, data, plan, task);
 }
 
-GraspPlan planGrasp(const Model& model, const ObjectParams& object, const GraspPlanOptions& options) {
+GraspPlan planGrasp(const Model& model, const ObjectOptions& object, const GraspPlanOptions& options) {
   return planGraspImpl(model, object, options, nullptr);
 }
 
-GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectParams& object,
+GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectOptions& object,
                       const GraspPlanOptions& options) {
   if (!plan.ok) {
     GraspPlan none;
@@ -624,7 +624,8 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
   if (options.balance_moment) {  // shares that balance the moment as well, close to those
     // On the contacts as the fingers touched them (the object may not be where it was planned).
     const auto touched = sim.contacts();
-    inhand::ForcePlan<double, 5> shares;
+    inhand::ForcePlanInput<double, 5> shares;
+    inhand::ForcePlanResult<double, 5> planned;
     bool all_touch = true;  // (a finger that bounced off: every finger keeps the uniform share)
     for (int f : plan.fingers) {
       const std::size_t i = std::size_t(f);
@@ -668,7 +669,7 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
     o.balance_weight = 1e4;  // a near-exact balance of the contacts as touched
     o.balance_moment = true;
     o.min_force_ratio = options.min_share;
-    if (all_touch && inhand::planContactForces(o, shares) == inhand::Status::kOk) {
+    if (all_touch && inhand::planContactForces(o, shares, planned) == inhand::Status::kOk) {
       // Balance is homogeneous in the forces: scale the shares so that the
       // fingers grip with grip_force on average (the least-squares fit alone
       // also shrinks the whole grip where a moment is left).
@@ -676,11 +677,11 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
       int fingers = 0;
       for (int f : plan.fingers)
         if (std::size_t(f) != th) {
-          finger_sum += shares.target[std::size_t(f)];
+          finger_sum += planned.target[std::size_t(f)];
           ++fingers;
         }
       const double scale = finger_sum > 0 ? fingers * options.grip_force / finger_sum : 1.0;
-      for (int f : plan.fingers) result.force_target[std::size_t(f)] = scale * shares.target[std::size_t(f)];
+      for (int f : plan.fingers) result.force_target[std::size_t(f)] = scale * planned.target[std::size_t(f)];
     }
   }
 

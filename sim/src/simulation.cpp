@@ -27,7 +27,7 @@ const char* toString(ObjectShape s) {
   return "unknown";
 }
 
-double ObjectParams::effectiveRadius() const {
+double ObjectOptions::effectiveRadius() const {
   if (radius > 0) return radius;
   return shape == ObjectShape::kSphere ? 0.025 : 0.014;
 }
@@ -84,7 +84,7 @@ PolygonalMesh meshWithEdge(const Make& make, double edge) {
 /// The triangle mesh of a meshed object (cylinder along z, box): the
 /// coarsest resolution whose mean edge is <= object.mesh_edge. Empty for the
 /// exact shapes (sphere, ellipsoid).
-PolygonalMesh objectMesh(const ObjectParams& object) {
+PolygonalMesh objectMesh(const ObjectOptions& object) {
   switch (object.shape) {
     case ObjectShape::kCylinder:
       return meshWithEdge(
@@ -102,11 +102,11 @@ PolygonalMesh objectMesh(const ObjectParams& object) {
 
 }  // namespace
 
-double meshMeanEdge(const ObjectParams& object) { return meanEdge(objectMesh(object)); }
+double meshMeanEdge(const ObjectOptions& object) { return meanEdge(objectMesh(object)); }
 
 struct HandSimulation::Impl {
   const Model& model;
-  SimConfig config;
+  SimOptions config;
   MultibodySystem system;
   SimbodyMatterSubsystem matter{system};
   GeneralForceSubsystem forces{system};
@@ -123,13 +123,13 @@ struct HandSimulation::Impl {
   bool frozen = false;
   State state;
   std::unique_ptr<Integrator> integrator;
-  // SimConfig::visualize.
+  // SimOptions::visualize.
   std::unique_ptr<Visualizer> viz;
   std::string viz_status;
   double next_frame = 0;
   long frames = 0;
 
-  /// ContactParams::soft_finger as a force element: calls applyTorsion().
+  /// ContactOptions::soft_finger as a force element: calls applyTorsion().
   struct Torsion : Force::Custom::Implementation {
     const Impl* impl;
     explicit Torsion(const Impl* i) : impl(i) {}
@@ -139,7 +139,7 @@ struct HandSimulation::Impl {
     Real calcPotentialEnergy(const State&) const override { return 0; }
   };
 
-  Impl(const Model& m, const SimConfig& c) : model(m), config(c), actuation(m) {
+  Impl(const Model& m, const SimOptions& c) : model(m), config(c), actuation(m) {
     if (m.numMountJoints() != 0) throw std::invalid_argument("HandSimulation: build the hand without the wrist mount");
     contact.setTransitionVelocity(c.contact.transition_velocity);
     if (c.gravity) Force::UniformGravity(forces, matter, toVec3(c.gravity_vector));
@@ -228,7 +228,7 @@ struct HandSimulation::Impl {
   }
 
   void addObject(const ContactMaterial& material) {
-    const ObjectParams& o = config.object;
+    const ObjectOptions& o = config.object;
     Body::Rigid body;
     const double m = o.mass;
     const double r = o.effectiveRadius();
@@ -293,11 +293,11 @@ struct HandSimulation::Impl {
     }
   }
 
-  /// The soft-finger moments (ContactParams::soft_finger) of the fingertip
+  /// The soft-finger moments (ContactOptions::soft_finger) of the fingertip
   /// contacts on the object and, opposite, on the distal links. The state is
   /// realized to Velocity (the contact forces are evaluated on demand).
   void applyTorsion(const State& s, Vector_<SpatialVec>& body_forces) const {
-    const ContactParams& p = config.contact;
+    const ContactOptions& p = config.contact;
     if (!has_object || tip_surface.empty()) return;
     // Simbody's Hertz law for two surfaces of stiffness E: it combines
     // E^(2/3) in series, so the effective modulus is E / 2^(3/2).
@@ -421,7 +421,7 @@ struct HandSimulation::Impl {
   const State& current() const { return integrator->getState(); }
 };
 
-HandSimulation::HandSimulation(const Model& model, const SimConfig& config)
+HandSimulation::HandSimulation(const Model& model, const SimOptions& config)
     : impl_(std::make_unique<Impl>(model, config)) {}
 HandSimulation::~HandSimulation() = default;
 

@@ -13,7 +13,7 @@ namespace {
 
 TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
@@ -35,7 +35,7 @@ double forceRms(const inhand_sim::PhaseMetrics& p);
 
 TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
   const auto model = inhand::shadowHand<double>();
-  const inhand_sim::ExperimentConfig config;  // the demo's default
+  const inhand_sim::ExperimentOptions config;  // the demo's default
   const auto r = inhand_sim::runExperiment(model, config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
@@ -61,10 +61,10 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
 // thumb's THJ5 comes within 0.09 rad of its 1.047 rad limit, its joint-limit
 // weight and then the IK's damping hold it back, and the object tilts (0.016
 // rad) with the forces off (0.086 N RMS). The same grasp on a thumb with more
-// THJ5 range (1.5 rad; ExperimentConfig::hand.joint_limits) meets them.
+// THJ5 range (1.5 rad; ExperimentOptions::hand.joint_limits) meets them.
 TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.task.kind = inhand_sim::Task::kTranslate;
   config.hand.joint_limits.push_back({"THJ5", -1.0472, 1.5});
   const auto r = inhand_sim::runExperiment(model, config);
@@ -109,11 +109,11 @@ double forceRms(const inhand_sim::PhaseMetrics& p) {
 
 TEST_P(TranslateTargets, MeetsTheIssueTargets) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
   config.task.kind = inhand_sim::Task::kTranslate;
   if (GetParam().sensing == 1) {
-    const auto paper = inhand_sim::NoiseParams::paper();
+    const auto paper = inhand_sim::NoiseOptions::paper();
     config.sensing.noise.position_sigma = paper.position_sigma;
     config.sensing.noise.force_sigma = paper.force_sigma;
   }
@@ -165,7 +165,7 @@ std::string rotateCaseName(const ::testing::TestParamInfo<inhand_sim::ObjectShap
 
 TEST_P(RotateTargets, MeetsTheIssueTargets) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam();
   config.task.kind = inhand_sim::Task::kRotate;
   const auto r = inhand_sim::runExperiment(model, config);
@@ -186,7 +186,7 @@ INSTANTIATE_TEST_SUITE_P(Objects, RotateTargets,
 // The experiments' position law: the feed-forward with kPp 0.1 and the 3 rad/s
 // clip by default; --paper-law restores the paper's, and later options win.
 TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) {
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   EXPECT_TRUE(config.controller.velocity_feedforward);
   EXPECT_EQ(config.controller.kPp, 0.1);
   EXPECT_EQ(config.controller.motion.max_linear_speed, 0.05);
@@ -194,13 +194,13 @@ TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) 
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law"}, config).ok);
   EXPECT_FALSE(config.controller.velocity_feedforward);
   EXPECT_EQ(config.controller.kPp, 0.3);
-  // The library's preset of the paper's law, ControllerConfig::paper().
-  const auto paper = inhand::ControllerConfig<double, 5, 5>::paper(inhand::shadowHand<double>());
+  // The library's preset of the paper's law, ControllerOptions::paper().
+  const auto paper = inhand::ControllerOptions<double, 5, 5>::paper(inhand::shadowHand<double>());
   EXPECT_EQ(config.controller.motion.max_angular_speed, 1.0);
   EXPECT_EQ(config.controller.motion.max_angular_speed, paper.motion.max_angular_speed);
   EXPECT_EQ(config.controller.kPp, paper.gains[0].kPp);
   EXPECT_EQ(config.controller.velocity_feedforward, paper.velocity_feedforward);
-  inhand_sim::ExperimentConfig later;
+  inhand_sim::ExperimentOptions later;
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--paper-law", "--kpp", "0.2", "--feedforward"}, later).ok);
   EXPECT_TRUE(later.controller.velocity_feedforward);
   EXPECT_EQ(later.controller.kPp, 0.2);
@@ -210,18 +210,18 @@ TEST(ExperimentArgs, TheFeedForwardLawIsTheDefaultAndPaperLawRestoresThePapers) 
 // --release-grip S[,DELAY,RATE]: off by default; S alone keeps the delay and
 // rate; nonsense is refused.
 TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   EXPECT_EQ(config.controller.release_scale, 1.0);
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "2"}, config).ok);
   EXPECT_EQ(config.controller.release_scale, 2.0);
-  EXPECT_EQ(config.controller.relax_delay, inhand_sim::ExperimentConfig{}.controller.relax_delay);
-  EXPECT_EQ(config.controller.relax_rate, inhand_sim::ExperimentConfig{}.controller.relax_rate);
+  EXPECT_EQ(config.controller.relax_delay, inhand_sim::ExperimentOptions{}.controller.relax_delay);
+  EXPECT_EQ(config.controller.relax_rate, inhand_sim::ExperimentOptions{}.controller.relax_rate);
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--release-grip", "1.5,0.5,0.25"}, config).ok);
   EXPECT_EQ(config.controller.release_scale, 1.5);
   EXPECT_EQ(config.controller.relax_delay, 0.5);
   EXPECT_EQ(config.controller.relax_rate, 0.25);
   for (const char* bad : {"0.5", "2,1", "2,-1,0.25", "2,1,0", "nan", "2,1,inf"}) {
-    inhand_sim::ExperimentConfig c;
+    inhand_sim::ExperimentOptions c;
     EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--release-grip", bad}, c).ok) << bad;
   }
 }
@@ -229,23 +229,23 @@ TEST(ExperimentArgs, ReleaseGripTakesAScaleAndOptionallyItsRelaxation) {
 // --soft-finger S and --slip-velocity V set the contact model; point
 // contacts and the reference's 1 mm/s by default; nonsense is refused.
 TEST(ExperimentArgs, SoftFingerAndSlipVelocitySetTheContactModel) {
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   EXPECT_EQ(config.sim.contact.soft_finger, 0.0);
   EXPECT_EQ(config.sim.contact.transition_velocity, 1e-3);
   ASSERT_TRUE(inhand_sim::parseExperimentArgs({"--soft-finger", "1", "--slip-velocity", "1e-4"}, config).ok);
   EXPECT_EQ(config.sim.contact.soft_finger, 1.0);
   EXPECT_EQ(config.sim.contact.transition_velocity, 1e-4);
   for (const char* bad : {"-1", "11", "nan", "x"}) {
-    inhand_sim::ExperimentConfig c;
+    inhand_sim::ExperimentOptions c;
     EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--soft-finger", bad}, c).ok) << bad;
   }
   for (const char* bad : {"0", "1e-7", "0.2", "inf"}) {
-    inhand_sim::ExperimentConfig c;
+    inhand_sim::ExperimentOptions c;
     EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--slip-velocity", bad}, c).ok) << bad;
   }
 }
 
-// Velocity feed-forward (ControllerConfig::velocity_feedforward) in the
+// Velocity feed-forward (ControllerOptions::velocity_feedforward) in the
 // Simbody hand: campaign trial 129 (seed 1; a 167 g sphere, the paper's noise
 // and the tactile array, 1.5 N grip). The paper's law (kPp 0.3) asks for at
 // most kPp times the 1 rad/s clip, 0.3 rad/s, below the rotation's 0.375 rad/s
@@ -256,7 +256,7 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
   const auto model = inhand::shadowHand<double>();
   double rms[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
-    inhand_sim::ExperimentConfig config;
+    inhand_sim::ExperimentOptions config;
     std::vector<std::string> args{"--object",   "sphere",
                                   "--radius",   "0.027044",
                                   "--mass",     "0.167258",
@@ -318,7 +318,7 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
                                        "1000007"};
   inhand_sim::ExperimentResult r[2];
   for (int on = 0; on < 2; ++on) {
-    inhand_sim::ExperimentConfig config;
+    inhand_sim::ExperimentOptions config;
     std::vector<std::string> args = trial;
     if (on) args.insert(args.end(), {"--release-grip", "2,1,0.25"});
     const auto parsed = inhand_sim::parseExperimentArgs(args, config);
@@ -341,7 +341,7 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
 // 20 ms (the campaign's median release is 3 cm/s) and is held.
 TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   const std::vector<std::string> args{
       "--object",   "box",
       "--box",      "0.0499518,0.0329825,0.173783",
@@ -380,7 +380,7 @@ std::string coupledCaseName(const ::testing::TestParamInfo<CoupledCase>& info) {
 
 TEST_P(CoupledHandTargets, MeetsTheUncoupledTargets) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
   config.task.kind = GetParam().task;
   config.hand.coupled = true;
@@ -420,7 +420,7 @@ INSTANTIATE_TEST_SUITE_P(Objects, CoupledHandTargets,
 // finite and inside the limits; the box survives them and a 30 g added weight.
 TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
   config.task.kind = inhand_sim::Task::kTranslate;
   config.faults.stale_start = 0.5;
@@ -451,7 +451,7 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
 // touches it where the plan did, and it is held; so is the grasp re-planned there.
 TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentConfig config;
+  inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
   config.sim.object.semi_axes = Eigen::Vector3d(0.0168231, 0.0282952, 0.0301493);
   config.sim.object.mass = 0.0717467;
@@ -471,7 +471,7 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   const auto balanced = inhand_sim::runExperiment(model, config);
   EXPECT_FALSE(balanced.dropped);
   EXPECT_LT(balanced.phases.back().max_position, 2e-3);
-  config.controller.kIf = inhand_sim::ExperimentConfig().controller.kIf;
+  config.controller.kIf = inhand_sim::ExperimentOptions().controller.kIf;
 
   config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
   const auto moved = inhand_sim::runExperiment(model, config);

@@ -16,8 +16,8 @@ namespace {
 
 using inhand_sim::ObjectShape;
 
-inhand_sim::ObjectParams objectOf(ObjectShape shape) {
-  inhand_sim::ObjectParams o;
+inhand_sim::ObjectOptions objectOf(ObjectShape shape) {
+  inhand_sim::ObjectOptions o;
   o.shape = shape;
   return o;
 }
@@ -25,18 +25,18 @@ inhand_sim::ObjectParams objectOf(ObjectShape shape) {
 // The simulated hand with the object placed for @p plan (@p offset off its
 // planned pose, reference frame), exact sensing, the default control period.
 struct GraspRig {
-  GraspRig(const inhand::ShadowHandModel<double>& model, inhand_sim::SimConfig c, const inhand_sim::GraspPlan& plan,
+  GraspRig(const inhand::ShadowHandModel<double>& model, inhand_sim::SimOptions c, const inhand_sim::GraspPlan& plan,
            const inhand::Pose<double>& offset = {})
       : config(placed(std::move(c), plan, offset)),
         sim(model, config),
-        sensors(model, inhand_sim::NoiseParams{}),
+        sensors(model, inhand_sim::NoiseOptions{}),
         loop(sim, sensors) {}
-  static inhand_sim::SimConfig placed(inhand_sim::SimConfig c, const inhand_sim::GraspPlan& plan,
-                                      const inhand::Pose<double>& offset) {
+  static inhand_sim::SimOptions placed(inhand_sim::SimOptions c, const inhand_sim::GraspPlan& plan,
+                                       const inhand::Pose<double>& offset) {
     inhand_sim::placeForGrasp(c, plan, offset);
     return c;
   }
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   inhand_sim::HandSimulation sim;
   inhand_sim::SensorModel sensors;
   inhand_sim::ControlLoop loop;
@@ -54,7 +54,7 @@ TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
   EXPECT_GT(plan.joint_margin, 0.02);
   EXPECT_TRUE(inhand::isRotation(plan.reference, 1e-12));
   const Eigen::Vector3d y_r = plan.reference.col(1);
-  inhand_sim::ObjectParams placed = object;
+  inhand_sim::ObjectOptions placed = object;
   placed.pose = plan.object_pose;
   inhand::HandData<double, 5, 5> data(model);
   ASSERT_EQ(inhand::forwardKinematics(model, data, plan.q_contact), inhand::Status::kOk);
@@ -107,7 +107,7 @@ TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
 TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
   const auto model = inhand::shadowHand<double>();
   for (double radius : {0.0112, 0.0126}) {
-    inhand_sim::ObjectParams object = objectOf(ObjectShape::kCylinder);
+    inhand_sim::ObjectOptions object = objectOf(ObjectShape::kCylinder);
     object.radius = radius;
     const auto plan = inhand_sim::planGrasp(model, object);
     ASSERT_TRUE(plan.ok) << radius << ": " << plan.message;
@@ -122,7 +122,7 @@ TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
 // for it (apps/paper_experiment --task-grasp).
 TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::ObjectParams box = objectOf(ObjectShape::kBox);
+  inhand_sim::ObjectOptions box = objectOf(ObjectShape::kBox);
   box.box_size = Eigen::Vector3d(0.065677, 0.0427288, 0.235148);
   inhand::Pose<double> turn;
   turn.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), -0.2);
@@ -157,7 +157,7 @@ TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
 // THJ1's limits short of the object; closing on to q_through reaches it.
 TEST(GraspClosing, AThumbClosingPastItsContactReachesAnOffsetThinCylinder) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.object = objectOf(ObjectShape::kCylinder);
   config.object.radius = 0.0117354;
   config.object.height = 0.077806;
@@ -186,7 +186,7 @@ TEST_P(GraspEachObject, ReplanForTheObjectWhereItIsTouchesItAndKeepsTheThumbOppo
   const auto object = objectOf(GetParam());
   const auto plan = inhand_sim::planGrasp(model, object);
   ASSERT_TRUE(plan.ok) << plan.message;
-  inhand_sim::ObjectParams placed = object;
+  inhand_sim::ObjectOptions placed = object;
   placed.pose = plan.object_pose;
   const auto same = inhand_sim::replanGrasp(model, plan, placed);
   ASSERT_TRUE(same.ok) << same.message;
@@ -220,7 +220,7 @@ TEST_P(GraspEachObject, ReplanForTheObjectWhereItIsTouchesItAndKeepsTheThumbOppo
 // reference frame's -z (across the contact normals: friction carries the weight).
 TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTargets) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.object = objectOf(GetParam());
   const auto plan = inhand_sim::planGrasp(model, config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
@@ -279,7 +279,7 @@ struct SqueezedCylinder {
 SqueezedCylinder squeezeCylinder(const inhand::ShadowHandModel<double>& model,
                                  const inhand_sim::GraspOptions& options) {
   SqueezedCylinder out;
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.object = objectOf(ObjectShape::kCylinder);
   const auto plan = inhand_sim::planGrasp(model, config.object);
   if (!plan.ok) {
@@ -354,7 +354,7 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
   const auto model = inhand::shadowHand<double>();
   const auto plan = inhand_sim::planGrasp(model, objectOf(GetParam()));
   ASSERT_TRUE(plan.ok) << plan.message;
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.object = objectOf(GetParam());
   EXPECT_EQ(inhand_sim::placeForGrasp(config, plan), 0.0);
   EXPECT_LT((config.object.pose.translation - plan.object_pose.translation).norm(), 1e-15);
@@ -364,7 +364,7 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
   const double clear = -inhand_sim::palmOverlap(config.object, config.palm_face_y);
   inhand::Pose<double> toward;
   toward.translation = plan.reference.transpose() * Eigen::Vector3d(0.001, clear + 0.003, -0.002);
-  inhand_sim::SimConfig into = config;
+  inhand_sim::SimOptions into = config;
   const double shift = inhand_sim::placeForGrasp(into, plan, toward);
   EXPECT_NEAR(shift, 0.003 + inhand_sim::kPalmGap, 1e-12);
   EXPECT_NEAR(inhand_sim::palmOverlap(into.object, into.palm_face_y), -inhand_sim::kPalmGap, 1e-12);
@@ -376,7 +376,7 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
 
   inhand::Pose<double> away;
   away.translation = plan.reference.transpose() * Eigen::Vector3d(0, -0.005, 0);
-  inhand_sim::SimConfig out = config;
+  inhand_sim::SimOptions out = config;
   EXPECT_EQ(inhand_sim::placeForGrasp(out, plan, away), 0.0);
   EXPECT_NEAR(out.object.pose.translation.y(), plan.object_pose.translation.y() - 0.005, 1e-12);
 }
@@ -386,7 +386,7 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
 // found here by brute force), past the face.
 TEST(PalmOverlap, IsTheReachOfTheNearestCornerOrRimPoint) {
   const double face = -0.011;
-  inhand_sim::ObjectParams box = objectOf(ObjectShape::kBox);
+  inhand_sim::ObjectOptions box = objectOf(ObjectShape::kBox);
   box.pose.translation = Eigen::Vector3d(0.01, -0.05, 0.08);
   box.pose.rotation = inhand::expSO3<double>(Eigen::Vector3d(0.3, -0.7, 0.2));
   double reach = -1;
@@ -396,7 +396,7 @@ TEST(PalmOverlap, IsTheReachOfTheNearestCornerOrRimPoint) {
     reach = std::max(reach, (box.pose.translation + box.pose.rotation * corner).y());
   }
   EXPECT_NEAR(inhand_sim::palmOverlap(box, face), reach - face, 1e-12);
-  inhand_sim::ObjectParams cylinder = objectOf(ObjectShape::kCylinder);
+  inhand_sim::ObjectOptions cylinder = objectOf(ObjectShape::kCylinder);
   cylinder.pose = box.pose;
   reach = -1;
   const double r = cylinder.effectiveRadius();
@@ -415,7 +415,7 @@ TEST(PalmOverlap, IsTheReachOfTheNearestCornerOrRimPoint) {
 TEST(SimbodyPalm, ObjectFallingOntoThePalmFaceStopsThere) {
   const auto model = inhand::shadowHand<double>();
   for (bool palm : {true, false}) {
-    inhand_sim::SimConfig config;
+    inhand_sim::SimOptions config;
     config.object.shape = ObjectShape::kSphere;
     config.object.pose.translation = Eigen::Vector3d(0.0, -0.045, 0.05);  // below the fingers, in front of the palm
     config.gravity_vector = Eigen::Vector3d(0, 9.81, 0);                  // toward the palm
@@ -439,7 +439,7 @@ TEST(SimbodyPalm, ObjectFallingOntoThePalmFaceStopsThere) {
 TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
   const auto model = inhand::shadowHand<double>();
   for (ObjectShape shape : {ObjectShape::kCylinder, ObjectShape::kBox}) {
-    inhand_sim::SimConfig config;
+    inhand_sim::SimOptions config;
     config.object = objectOf(shape);
     config.gravity = false;
     const auto plan = inhand_sim::planGrasp(model, config.object);
@@ -448,12 +448,12 @@ TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
     Eigen::VectorXd q_target;
     {
       inhand_sim::HandSimulation sim(model, config);
-      inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+      inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
       inhand_sim::ControlLoop loop(sim, sensors);
       q_target = inhand_sim::runGrasp(sim, loop, model, plan).q_target;
     }
     const auto forces = [&](double edge) {
-      inhand_sim::SimConfig c = config;
+      inhand_sim::SimOptions c = config;
       c.object.mesh_edge = edge;
       EXPECT_LE(inhand_sim::meshMeanEdge(c.object), edge);
       EXPECT_GT(inhand_sim::meshMeanEdge(c.object), 0.6 * edge);

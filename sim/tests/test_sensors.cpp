@@ -37,7 +37,7 @@ TEST(SensorModel, ExactByDefault) {
   const auto model = inhand::shadowHand<double>();
   const auto& tip = model.fingers[0].fingertip;
   const Truth t = oneContact(model, tip.center - tip.radius * Eigen::Vector3d::UnitY());
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   const auto m = sensors.measure(t.readings, t.distal);
   ASSERT_TRUE(m[0].valid);
   EXPECT_EQ(m[0].point, t.readings[0].point);
@@ -50,7 +50,7 @@ TEST(SensorModel, GaussianNoiseHasTheConfiguredMeanAndSigma) {
   const auto model = inhand::shadowHand<double>();
   const auto& tip = model.fingers[0].fingertip;
   const Truth t = oneContact(model, tip.center - tip.radius * Eigen::Vector3d::UnitY());
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams::paper());
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions::paper());
   const int n = 40000;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
   double fs = 0, fs2 = 0;
@@ -71,7 +71,7 @@ TEST(SensorModel, GaussianNoiseHasTheConfiguredMeanAndSigma) {
   EXPECT_LT(std::abs(fs / n), 4 * 0.3 / std::sqrt(double(n)));
   EXPECT_NEAR(std::sqrt(fs2 / n - (fs / n) * (fs / n)), 0.3, 0.3 * 0.03);
   // Seeded: the same seed gives the same sequence.
-  inhand_sim::SensorModel a(model, inhand_sim::NoiseParams::paper()), b(model, inhand_sim::NoiseParams::paper());
+  inhand_sim::SensorModel a(model, inhand_sim::NoiseOptions::paper()), b(model, inhand_sim::NoiseOptions::paper());
   EXPECT_EQ(a.measure(t.readings, t.distal)[0].point, b.measure(t.readings, t.distal)[0].point);
 }
 
@@ -79,7 +79,7 @@ TEST(SensorModel, DropoutsHideContactsForKCycles) {
   const auto model = inhand::shadowHand<double>();
   const auto& tip = model.fingers[0].fingertip;
   const Truth t = oneContact(model, tip.center - tip.radius * Eigen::Vector3d::UnitY());
-  inhand_sim::NoiseParams p;
+  inhand_sim::NoiseOptions p;
   p.dropout_probability = 0.01;
   p.dropout_cycles = 5;
   inhand_sim::SensorModel sensors(model, p);
@@ -103,7 +103,7 @@ TEST(SensorModel, DropoutsHideContactsForKCycles) {
 
 TEST(SensorModel, TactileArrayQuantisesToTaxelsOnThePad) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::NoiseParams p;
+  inhand_sim::NoiseOptions p;
   p.tactile_array = true;
   inhand_sim::SensorModel sensors(model, p);
   EXPECT_EQ(sensors.taxels(0).size(), 34u);

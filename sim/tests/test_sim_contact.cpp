@@ -14,13 +14,13 @@ using namespace inhand_test;
 
 /// Neutral hand (fingers straight up, pads facing -y); a 2.5 cm sphere
 /// touching the FF pad sphere with @p penetration.
-inhand_sim::SimConfig sphereOnFirstFinger(double penetration) {
+inhand_sim::SimOptions sphereOnFirstFinger(double penetration) {
   const auto model = inhand::shadowHand<double>();
   inhand::HandData<double, 5, 5> data(model);
   EXPECT_EQ(inhand::forwardKinematics(model, data, model.neutralConfiguration()), inhand::Status::kOk);
   const auto& tip = model.fingers[0].fingertip;
   const Eigen::Vector3d centre = data.finger[0].link.back().act(tip.center);
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.gravity = false;
   config.object.shape = inhand_sim::ObjectShape::kSphere;
   config.object.pose.translation = centre - Eigen::Vector3d::UnitY() * (tip.radius + 0.025 - penetration);
@@ -98,14 +98,14 @@ TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
   EXPECT_EQ(sim.objectPose().translation, later.translation);
 }
 
-// The soft-finger contact (ContactParams::soft_finger): an object pushed
+// The soft-finger contact (ContactOptions::soft_finger): an object pushed
 // onto the FF pad with 1 N (no gravity) and turned about the contact normal
 // by a moment tau. The pad's torsional friction is limited to
 // M = (3 pi / 16) mu_d a f_n, a the Hertz radius of the pad against a plane.
 struct SpinRig {
   inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
   double fn = 1.0;
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   double a = 0, limit = 0, inertia = 0;
 
   explicit SpinRig(inhand_sim::ObjectShape shape) {
@@ -196,7 +196,7 @@ TEST(ControlLoop, RunsWholePeriodsAppliesTargetsAndLogs) {
   inhand_sim::HandSimulation sim(model, config);
   sim.setJointAngles(model.neutralConfiguration());
   sim.freezeObject();
-  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseParams{});
+  inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   inhand_sim::ControlLoop loop(sim, sensors, 1e-3);
   const std::string path = ::testing::TempDir() + "/inhand_loop.csv";
   int calls = 0;

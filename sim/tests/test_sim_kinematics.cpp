@@ -15,7 +15,7 @@ using namespace inhand_test;
 
 TEST(SimbodyKinematics, LinkFramesAndStationJacobiansEqualInhands) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.with_object = false;
   inhand_sim::HandSimulation sim(model, config);
   inhand::HandData<double, 5, 5> data(model);
@@ -52,12 +52,12 @@ TEST(SimbodyKinematics, LinkFramesAndStationJacobiansEqualInhands) {
   EXPECT_LT(worst_j, 1e-12);
 }
 
-// The coupled hand (SimConfig::coupled_joints): a CoordinateCoupler per J0
+// The coupled hand (SimOptions::coupled_joints): a CoordinateCoupler per J0
 // keeps J1 = J2 while the servos move the fingers, and the actuator's servo
 // reaches its target a = J1 + J2 (gravity off: no load on the servos).
 TEST(SimbodyCoupledHand, CouplingConstraintHoldsAndActuatorTargetsAreReached) {
   const auto model = inhand::shadowHand<double>();
-  inhand_sim::SimConfig config;
+  inhand_sim::SimOptions config;
   config.with_object = false;
   config.gravity = false;
   config.coupled_joints = true;

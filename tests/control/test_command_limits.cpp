@@ -37,28 +37,26 @@ TYPED_TEST(CommandLimits, LeadLimitsAndNonFiniteTargets) {
 }
 
 TEST(ControllerFlags, MostSevereStatusFollowsTheOrderOfSeverity) {
-  using inhand::Status;
-  EXPECT_EQ(inhand::mostSevereStatus(0, Status::kOk), Status::kOk);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded, Status::kOk), Status::kDamped);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkVelocityLimited, Status::kOk),
-            Status::kVelocityLimited);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkVelocityLimited | inhand::kFlagJointsOutOfLimits, Status::kOk),
-            Status::kJointOutOfLimits);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkFailure, Status::kNonFiniteInput),
-            Status::kNonFiniteInput);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkFailure | inhand::kFlagJointsOutOfLimits, Status::kSizeMismatch),
-            Status::kJointOutOfLimits);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagJointsOutOfLimits, Status::kOk),
-            Status::kContactLost);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagInvalidContact, Status::kOk),
-            Status::kInvalidContact);
-  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagInvalidObjectPose | inhand::kFlagInvalidContact, Status::kOk),
-            Status::kInvalidObjectPose);
-  // Flags that are reported but not a status of their own.
-  EXPECT_EQ(
-      inhand::mostSevereStatus(inhand::kFlagSlip | inhand::kFlagMotionClipped | inhand::kFlagLimitNear, Status::kOk),
-      Status::kOk);
-  static_assert(inhand::mostSevereStatus(0, Status::kOk) == Status::kOk, "usable at compile time");
+  using inhand::ControllerStatus;
+  EXPECT_EQ(inhand::mostSevereStatus(0), ControllerStatus::kOk);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded), ControllerStatus::kDamped);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkVelocityLimited),
+            ControllerStatus::kVelocityLimited);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkVelocityLimited | inhand::kFlagJointsOutOfLimits),
+            ControllerStatus::kJointOutOfLimits);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkDegraded | inhand::kFlagIkFailure), ControllerStatus::kIkFailure);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagIkFailure | inhand::kFlagJointsOutOfLimits),
+            ControllerStatus::kJointOutOfLimits);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagJointsOutOfLimits),
+            ControllerStatus::kContactLost);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagContactLost | inhand::kFlagInvalidContact),
+            ControllerStatus::kInvalidContact);
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagInvalidObjectPose | inhand::kFlagInvalidContact),
+            ControllerStatus::kInvalidObjectPose);
+  // Flags that are not problems leave kOk.
+  EXPECT_EQ(inhand::mostSevereStatus(inhand::kFlagSlip | inhand::kFlagMotionClipped | inhand::kFlagLimitNear),
+            ControllerStatus::kOk);
+  static_assert(inhand::mostSevereStatus(0) == ControllerStatus::kOk, "usable at compile time");
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ template <typename S>
 class ContactVelocities : public ::testing::Test {
  protected:
   inhand::ShadowHandModel<S> model = inhand::shadowHand<S>();
-  inhand::ControllerConfig<S, 5, 5> config{model};
+  inhand::ControllerOptions<S, 5, 5> config{model};
   inhand::HandData<S, 5, 5> data{model};
   inhand::FixedOrDynamicArray<inhand::CompositeState<S>, 5> state{};
   inhand::ControllerOutput<S, 5, 5> out{model};

@@ -188,7 +188,8 @@ TYPED_TEST(ControlParts, MicroManipulationTargetsAreARigidMotionOfTheContacts) {
 
 TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   using S = TypeParam;
-  inhand::ForcePlan<S, 5> plan;
+  inhand::ForcePlanInput<S, 5> plan;
+  inhand::ForcePlanResult<S, 5> plan_out;
   // The paper's grasp: three fingers push along -y, the thumb (index 4) along +y.
   for (int i = 0; i < 5; ++i) {
     plan.active[std::size_t(i)] = i != 3;
@@ -198,24 +199,25 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   inhand::ForcePlannerOptions<S> paper;
   paper.type = inhand::ForcePlannerType::kOpposing;
   paper.opposing_finger = 4;
-  ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
-  EXPECT_NEAR(double(plan.target[4]), 3.0, 1e-6);
-  EXPECT_NEAR(double(plan.target[0]), 1.0, 1e-6);
-  EXPECT_EQ(double(plan.target[3]), 0.0);
-  EXPECT_LT(toDouble(plan.residual_force).norm(), 1e-6);
+  ASSERT_EQ(inhand::planContactForces(paper, plan, plan_out), Status::kOk);
+  EXPECT_NEAR(double(plan_out.target[4]), 3.0, 1e-6);
+  EXPECT_NEAR(double(plan_out.target[0]), 1.0, 1e-6);
+  EXPECT_EQ(double(plan_out.target[3]), 0.0);
+  EXPECT_LT(toDouble(plan_out.residual_force).norm(), 1e-6);
   inhand::ForcePlannerOptions<S> general = paper;
   general.type = inhand::ForcePlannerType::kGeneral;
   general.balance_weight = S(1e4);  // near exact: the paper's targets to 1e-3
-  ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
-  EXPECT_NEAR(double(plan.target[4]), 3.0, 1e-3);
-  EXPECT_NEAR(double(plan.target[1]), 1.0, 1e-3);
-  EXPECT_LT(toDouble(plan.residual_force).norm(), 1e-3);
+  ASSERT_EQ(inhand::planContactForces(general, plan, plan_out), Status::kOk);
+  EXPECT_NEAR(double(plan_out.target[4]), 3.0, 1e-3);
+  EXPECT_NEAR(double(plan_out.target[1]), 1.0, 1e-3);
+  EXPECT_LT(toDouble(plan_out.residual_force).norm(), 1e-3);
 
   // Arbitrary normals (three contacts around an object): zero resultant, f >= f_min, as close as possible.
   std::mt19937 rng(5);
   int solved = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    inhand::ForcePlan<S, 5> p;
+    inhand::ForcePlanInput<S, 5> p;
+    inhand::ForcePlanResult<S, 5> p_out;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int i = 0; i < 4; ++i) {
       p.active[std::size_t(i)] = true;
@@ -233,21 +235,21 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
     o.min_force = S(0.1);
     o.max_force = S(50);
     o.balance_moment = true;
-    ASSERT_EQ(inhand::planContactForces(o, p), Status::kOk);
+    ASSERT_EQ(inhand::planContactForces(o, p, p_out), Status::kOk);
     for (int i = 0; i < 4; ++i) {
-      EXPECT_GE(double(p.target[std::size_t(i)]), 0.1 - 1e-6);
-      EXPECT_LE(double(p.target[std::size_t(i)]), 50 + 1e-6);
+      EXPECT_GE(double(p_out.target[std::size_t(i)]), 0.1 - 1e-6);
+      EXPECT_LE(double(p_out.target[std::size_t(i)]), 50 + 1e-6);
     }
     // Normals through the centre: moments vanish identically.
-    EXPECT_LT(toDouble(p.residual_moment).norm(), 1e-5);
-    if (toDouble(p.residual_force).norm() < 1e-2) ++solved;
+    EXPECT_LT(toDouble(p_out.residual_moment).norm(), 1e-5);
+    if (toDouble(p_out.residual_force).norm() < 1e-2) ++solved;
     // KKT check: no feasible direction improves the objective (projected gradient ~ 0).
     const double rho = double(o.balance_weight);
     Eigen::MatrixXd a(3, 4);
     Eigen::VectorXd f(4), fd(4);
     for (int i = 0; i < 4; ++i) {
       a.col(i) = toDouble(p.normal[std::size_t(i)]);
-      f[i] = double(p.target[std::size_t(i)]);
+      f[i] = double(p_out.target[std::size_t(i)]);
       fd[i] = double(p.desired[std::size_t(i)]);
     }
     const Eigen::VectorXd g = (f - fd) + rho * a.transpose() * (a * f);
@@ -268,25 +270,27 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   EXPECT_GT(solved, 15);  // ~1/8 of random 4-normal sets admit a balance (Wendel); those are solved
 
   // Fewer than two contacts, and a missing opposing finger.
-  inhand::ForcePlan<S, 5> one;
+  inhand::ForcePlanInput<S, 5> one;
+  inhand::ForcePlanResult<S, 5> one_out;
   one.active[0] = true;
   one.desired[0] = S(1);
   one.normal[0] = inhand::Vector3<S>::UnitY();
-  EXPECT_EQ(inhand::planContactForces(paper, one), Status::kInactive);
+  EXPECT_EQ(inhand::planContactForces(paper, one, one_out), Status::kInactive);
   one.active[1] = true;
   one.desired[1] = S(1);
   one.normal[1] = -inhand::Vector3<S>::UnitY();
-  EXPECT_EQ(inhand::planContactForces(paper, one), Status::kInvalidParameter);  // thumb (4) not in contact
+  EXPECT_EQ(inhand::planContactForces(paper, one, one_out), Status::kInvalidParameter);  // thumb (4) not in contact
   auto bad = general;
   bad.balance_weight = S(-1);
-  EXPECT_EQ(inhand::planContactForces(bad, plan), Status::kInvalidParameter);
+  EXPECT_EQ(inhand::planContactForces(bad, plan, plan_out), Status::kInvalidParameter);
 }
 
 TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
   using S = TypeParam;
   // The paper's grasp (three fingers along -y, the thumb along +y) and a
   // load to carry: a resultant r pushing the object along +y, then along -y.
-  inhand::ForcePlan<S, 5> plan;
+  inhand::ForcePlanInput<S, 5> plan;
+  inhand::ForcePlanResult<S, 5> plan_out;
   for (int i = 0; i < 5; ++i) {
     plan.active[std::size_t(i)] = i != 3;
     plan.normal[std::size_t(i)] = inhand::Vector3<S>(S(0.1) * S(i - 2), i == 4 ? S(1) : S(-1), S(0)).normalized();
@@ -298,24 +302,24 @@ TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
   inhand::ForcePlannerOptions<S> general = paper;
   general.type = inhand::ForcePlannerType::kGeneral;
   general.balance_weight = S(1e6);
-  const auto sum = [&](const inhand::ForcePlan<S, 5>& p) {
+  const auto sum = [&](const inhand::ForcePlanInput<S, 5>& p, const inhand::ForcePlanResult<S, 5>& p_out) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     for (int i = 0; i < 5; ++i)
       if (p.active[std::size_t(i)])
-        f += double(p.target[std::size_t(i)]) * Eigen::Vector3d(toDouble(p.normal[std::size_t(i)]));
+        f += double(p_out.target[std::size_t(i)]) * Eigen::Vector3d(toDouble(p.normal[std::size_t(i)]));
     return f;
   };
-  const auto residual = [&] { return Eigen::Vector3d(toDouble(plan.residual_force)); };
+  const auto residual = [&] { return Eigen::Vector3d(toDouble(plan_out.residual_force)); };
   // Zero first: the thumb carries the others.
-  ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
-  const double thumb0 = double(plan.target[4]);
+  ASSERT_EQ(inhand::planContactForces(paper, plan, plan_out), Status::kOk);
+  const double thumb0 = double(plan_out.target[4]);
   plan.resultant = inhand::Vector3<S>(S(0), S(2), S(0));
-  ASSERT_EQ(inhand::planContactForces(paper, plan), Status::kOk);
+  ASSERT_EQ(inhand::planContactForces(paper, plan, plan_out), Status::kOk);
   // The paper's planner adds r along the thumb's normal to the thumb alone.
-  EXPECT_NEAR(double(plan.target[4]), thumb0 + 2 * double(plan.normal[4].y()), 1e-5);
-  EXPECT_NEAR(double(plan.target[0]), 1.0, 1e-6);
+  EXPECT_NEAR(double(plan_out.target[4]), thumb0 + 2 * double(plan.normal[4].y()), 1e-5);
+  EXPECT_NEAR(double(plan_out.target[0]), 1.0, 1e-6);
   const Eigen::Vector3d n_thumb(toDouble(plan.normal[4]));
-  EXPECT_NEAR(sum(plan).dot(n_thumb), 2 * n_thumb.y(), 1e-5) << "balanced along the thumb's normal";
+  EXPECT_NEAR(sum(plan, plan_out).dot(n_thumb), 2 * n_thumb.y(), 1e-5) << "balanced along the thumb's normal";
   EXPECT_NEAR(residual().dot(n_thumb), 0.0, 1e-5) << "the residual is sum - r";
   // The general one meets any r the normals can make with f >= f_d: r = sum
   // f*_i n_i for a feasible f*, first with the thumb pushing harder, then the fingers.
@@ -330,24 +334,24 @@ TYPED_TEST(ControlParts, ForcePlannersMeetAGivenResultant) {
   };
   for (const Eigen::Vector3d& r : {resultantOf({1.5, 1.2, 1.0, 5.0}), resultantOf({2.0, 1.5, 2.0, 1.0})}) {
     plan.resultant = r.cast<S>();
-    ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
-    EXPECT_LT((sum(plan) - r).norm(), pick<S>(2e-2, 1e-4));
+    ASSERT_EQ(inhand::planContactForces(general, plan, plan_out), Status::kOk);
+    EXPECT_LT((sum(plan, plan_out) - r).norm(), pick<S>(2e-2, 1e-4));
     EXPECT_LT(residual().norm(), pick<S>(2e-2, 1e-4));
-    for (int i : {0, 1, 2, 4}) EXPECT_GE(double(plan.target[std::size_t(i)]), 1.0 - 1e-6);
+    for (int i : {0, 1, 2, 4}) EXPECT_GE(double(plan_out.target[std::size_t(i)]), 1.0 - 1e-6);
   }
-  EXPECT_GT(double(plan.target[0] + plan.target[1] + plan.target[2]), 4.0) << "the fingers push harder";
+  EXPECT_GT(double(plan_out.target[0] + plan_out.target[1] + plan_out.target[2]), 4.0) << "the fingers push harder";
   // A resultant no normal force can make (along z, every normal in x-y):
   // the planner gets as close as it can, and says how far it is.
   plan.resultant = inhand::Vector3<S>(S(0), S(0), S(1));
-  ASSERT_EQ(inhand::planContactForces(general, plan), Status::kOk);
+  ASSERT_EQ(inhand::planContactForces(general, plan, plan_out), Status::kOk);
   EXPECT_NEAR(residual().z(), -1.0, 1e-5);
   // Not finite: rejected, the desired forces, the residual is the plain sum.
   plan.resultant = inhand::Vector3<S>(std::numeric_limits<S>::quiet_NaN(), S(0), S(0));
   for (const auto& o : {paper, general}) {
-    EXPECT_EQ(inhand::planContactForces(o, plan), Status::kInvalidParameter);
-    for (int i : {0, 1, 2, 4}) EXPECT_EQ(double(plan.target[std::size_t(i)]), 1.0);
+    EXPECT_EQ(inhand::planContactForces(o, plan, plan_out), Status::kInvalidParameter);
+    for (int i : {0, 1, 2, 4}) EXPECT_EQ(double(plan_out.target[std::size_t(i)]), 1.0);
     EXPECT_TRUE(residual().allFinite());
-    EXPECT_LT((residual() - sum(plan)).norm(), 1e-6);
+    EXPECT_LT((residual() - sum(plan, plan_out)).norm(), 1e-6);
   }
 }
 
@@ -408,7 +412,7 @@ TYPED_TEST(ControlParts, CompositeControllerSumsPartsAndLimitsItsIntegral) {
 TYPED_TEST(ControlParts, StateMonitorFlagsLimitsAndSingularities) {
   using S = TypeParam;
   const auto model = inhand::shadowHand<S>();
-  inhand::WdlsReport<S, 3> ik;
+  inhand::WdlsResult<S, 3> ik;
   ik.singular_values = inhand::Vector3<S>(S(0.1), S(0.05), S(0.02));
   ik.manipulability = S(1e-4);
   inhand::StateMonitorOptions<S> opt;

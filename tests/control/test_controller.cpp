@@ -15,6 +15,7 @@
 
 namespace {
 
+using inhand::ControllerStatus;
 using inhand::Status;
 using namespace inhand_test;
 using Controller = inhand::HierarchicalController<double, 5, 5>;
@@ -22,7 +23,7 @@ using Controller = inhand::HierarchicalController<double, 5, 5>;
 struct ClosedLoop {
   inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
   SpringGrasp grasp{model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5};
-  Controller::Config config{model};
+  Controller::Options config{model};
   std::unique_ptr<Controller> controller;
   Controller::Input in{model};
   Controller::Output out{model};
@@ -36,10 +37,10 @@ struct ClosedLoop {
     controller = std::make_unique<Controller>(model, config);
   }
   std::function<void(Controller::Input&)> corrupt;  // applied to each measurement, if set
-  Status cycle() {
+  ControllerStatus cycle() {
     grasp.measure(in, t);
     if (corrupt) corrupt(in);
-    const Status s = controller->step(in, out);
+    const ControllerStatus s = controller->step(in, out);
     grasp.apply(out.q_target);
     t += dt;
     return s;
@@ -77,7 +78,7 @@ TEST(ControllerFlags, EveryBitHasItsOwnName) {
 TEST(ControllerClosedLoop, ReachesForceTargetsAndHoldsThePose) {
   for (const double weight : {0.0, 1e4}) {
     ClosedLoop loop;
-    if (weight > 0) loop.controller->config().planner.balance_weight = weight;
+    if (weight > 0) loop.controller->options().planner.balance_weight = weight;
     for (int k = 0; k < 3000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle())) << k;
     EXPECT_LT(loop.forceError(), 0.02) << weight;
     double targets = 0;
@@ -100,7 +101,7 @@ TEST(ControllerClosedLoop, RigidRejectionKeepsTheObjectStillWhileTheGripChanges)
   double peak_position[2] = {0, 0}, peak_angle[2] = {0, 0}, force_error[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
     ClosedLoop loop;
-    auto& config = loop.controller->config();
+    auto& config = loop.controller->options();
     for (auto& g : config.gains) g.kPp = 0.3;
     config.force_rigid_rejection = on;
     loop.corrupt = [](Controller::Input& in) {
@@ -173,7 +174,7 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   EXPECT_LT(loop.forceError(), 0.02);
 }
 
-// Velocity feed-forward (ControllerConfig::velocity_feedforward) on the
+// Velocity feed-forward (ControllerOptions::velocity_feedforward) on the
 // paper's rotation with a low position gain: the paper's law asks each cycle
 // for kPp of the step to the plan at t + dt and lags behind a moving plan;
 // with feed-forward the plan's own motion moves the contacts at gain 1 and the
@@ -182,7 +183,7 @@ TEST(ControllerClosedLoop, FeedForwardRemovesTheLagOfALowPositionGain) {
   double worst[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
     ClosedLoop loop;
-    auto& config = loop.controller->config();
+    auto& config = loop.controller->options();
     for (auto& g : config.gains) g.kPp = 0.01;
     config.velocity_feedforward = on;
     for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
@@ -218,7 +219,7 @@ TEST(ControllerClosedLoop, FeedForwardRemovesTheLagOfALowPositionGain) {
 // contacts no faster than the limit allows.
 TEST(ControllerClosedLoop, FeedForwardIsClippedToTheSpeedLimits) {
   ClosedLoop loop;
-  auto& config = loop.controller->config();
+  auto& config = loop.controller->options();
   config.velocity_feedforward = true;
   config.motion.max_angular_speed = 0.1;  // the plan peaks at 0.375 rad/s
   for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
@@ -247,7 +248,7 @@ TEST(ControllerClosedLoop, CoupledHandTracksThePapersTrajectories) {
     inhand::Actuation<double, 5, 5>::JointVector q0 = shadowGraspPose(model);
     ASSERT_TRUE(act.project(q0));
     SpringGrasp grasp{model, q0, {0, 1, 2, 4}, 0.5};
-    Controller::Config config{model};
+    Controller::Options config{model};
     config.planner.type = inhand::ForcePlannerType::kGeneral;
     config.ik.use_couplings = true;
     Controller controller(model, config);
@@ -256,7 +257,7 @@ TEST(ControllerClosedLoop, CoupledHandTracksThePapersTrajectories) {
     double t = 0;
     const auto cycle = [&] {
       grasp.measure(in, t);
-      const Status s = controller.step(in, out);
+      const ControllerStatus s = controller.step(in, out);
       grasp.apply(out.q_target);
       t += 0.001;
       return s;
@@ -301,7 +302,7 @@ void closedLoopHold(double* force_error, double* position_error) {
   const auto model_d = inhand::shadowHand<double>();
   const auto model = inhand::shadowHand<double>().resized<F, M>().template cast<Scalar>();
   SpringGrasp grasp(model_d, shadowGraspPose(model_d), {0, 1, 2, 4}, 0.5);
-  typename C::Config config(model);
+  typename C::Options config(model);
   config.planner.type = inhand::ForcePlannerType::kGeneral;
   C controller(model, config);
   Controller::Input in_d(model_d);
@@ -341,7 +342,7 @@ TEST(ControllerClosedLoop, LoadCompensationCarriesAWeightAlongTheGraspAxis) {
   double error[2] = {0, 0}, thumb[2] = {0, 0}, load[2] = {0, 0}, force_error[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
     ClosedLoop loop;
-    auto& lc = loop.controller->config().load;
+    auto& lc = loop.controller->options().load;
     lc.enabled = on == 1;
     // Faster than the defaults (100 N/m, 1000 N/(m s), 5 N, which did not
     // disturb the Simbody campaign, docs/reliability_history.md): these springs give
@@ -397,10 +398,10 @@ class ControllerBadInput : public ::testing::Test {
   void SetUp() override {
     for (int k = 0; k < 200; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
   }
-  Status stepWith(const std::function<void(Controller::Input&)>& corrupt) {
+  ControllerStatus stepWith(const std::function<void(Controller::Input&)>& corrupt) {
     loop.grasp.measure(loop.in, loop.t);
     corrupt(loop.in);
-    const Status s = loop.controller->step(loop.in, loop.out);
+    const ControllerStatus s = loop.controller->step(loop.in, loop.out);
     loop.t += loop.dt;
     expectSafe();
     return s;
@@ -426,24 +427,24 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST_F(ControllerBadInput, NonFiniteJointsHoldTheCommand) {
   const Eigen::VectorXd before = loop.out.q_target;
-  EXPECT_EQ(stepWith([](auto& in) { in.q[3] = kNaN; }), Status::kNonFiniteInput);
+  EXPECT_EQ(stepWith([](auto& in) { in.q[3] = kNaN; }), ControllerStatus::kNonFiniteInput);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNonFiniteJoints);
   EXPECT_EQ(loop.out.q_target, before);
-  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = kInf; }), Status::kNonFiniteInput);
+  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = kInf; }), ControllerStatus::kNonFiniteInput);
 }
 
 TEST_F(ControllerBadInput, JointsPastTheirLimitsAreClamped) {
-  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = 5.0; }), Status::kJointOutOfLimits);
+  EXPECT_EQ(stepWith([](auto& in) { in.q[0] = 5.0; }), ControllerStatus::kJointOutOfLimits);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
   // LF (no contact) resting on its limit overshoots by a hair: within the
   // tolerance that is no fault; beyond it, it is.
   const int lf = loop.model.fingerOffset(inhand::kShadowLF);
   const double lower = loop.model.lowerLimits()[lf];
-  const double tol = loop.controller->config().joint_limit_tolerance;
+  const double tol = loop.controller->options().joint_limit_tolerance;
   EXPECT_FALSE(inhand::isFailure(stepWith([&](auto& in) { in.q[lf] = lower - 0.5 * tol; })));
   EXPECT_FALSE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
   EXPECT_GE(loop.out.q_target[lf], lower);
-  EXPECT_EQ(stepWith([&](auto& in) { in.q[lf] = lower - 2 * tol; }), Status::kJointOutOfLimits);
+  EXPECT_EQ(stepWith([&](auto& in) { in.q[lf] = lower - 2 * tol; }), ControllerStatus::kJointOutOfLimits);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagJointsOutOfLimits);
   EXPECT_GE(loop.out.q_target[lf], lower);
 }
@@ -451,28 +452,28 @@ TEST_F(ControllerBadInput, JointsPastTheirLimitsAreClamped) {
 TEST_F(ControllerBadInput, BadTimeStepsHold) {
   const Eigen::VectorXd before = loop.out.q_target;
   const double last_valid = loop.t - loop.dt;
-  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid - 0.01; }), Status::kInvalidTimeStep);  // backwards
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid - 0.01; }), ControllerStatus::kInvalidTimeStep);  // backwards
   EXPECT_EQ(loop.out.q_target, before);
-  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid; }), Status::kInvalidTimeStep);  // dt = 0
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid; }), ControllerStatus::kInvalidTimeStep);  // dt = 0
   // dt far below min_period (found by the fuzzer: position corrections divide by
   // dt, the IK residual overflowed); just above it the cycle runs.
-  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-300; }), Status::kInvalidTimeStep);
-  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-7; }), Status::kInvalidTimeStep);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-300; }), ControllerStatus::kInvalidTimeStep);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = last_valid + 1e-7; }), ControllerStatus::kInvalidTimeStep);
   EXPECT_EQ(loop.out.q_target, before);
-  EXPECT_EQ(stepWith([](auto& in) { in.time = kNaN; }), Status::kInvalidTimeStep);
-  EXPECT_EQ(stepWith([&](auto& in) { in.time = loop.t + 10.0; }), Status::kInvalidTimeStep);  // huge
+  EXPECT_EQ(stepWith([](auto& in) { in.time = kNaN; }), ControllerStatus::kInvalidTimeStep);
+  EXPECT_EQ(stepWith([&](auto& in) { in.time = loop.t + 10.0; }), ControllerStatus::kInvalidTimeStep);  // huge
   loop.t += 10.0;  // the controller re-anchored at the huge time: the next regular cycle works
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
 }
 
 TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
-  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.x() = kNaN; }), Status::kInvalidObjectPose);
-  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation(0, 0) = 3.0; }), Status::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.x() = kNaN; }), ControllerStatus::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation(0, 0) = 3.0; }), ControllerStatus::kInvalidObjectPose);
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation = -in.object_pose.rotation; }),
-            Status::kInvalidObjectPose);  // det = -1
+            ControllerStatus::kInvalidObjectPose);  // det = -1
   // Finite but absurd: metres away from the contacts (found by the fuzzer).
-  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() += 2.0; }), Status::kInvalidObjectPose);
-  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() = 1.7e308; }), Status::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() += 2.0; }), ControllerStatus::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.z() = 1.7e308; }), ControllerStatus::kInvalidObjectPose);
   EXPECT_TRUE(loop.out.finger[0].active) << "force control goes on";
   EXPECT_GT(loop.out.finger[4].force_target, 0.0);
 }
@@ -517,7 +518,7 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
   EXPECT_FALSE(loop.out.flags & inhand::kFlagGripRaised);
   const double unscaled = target_sum();
 
-  auto& grip = loop.controller->config().grip;
+  auto& grip = loop.controller->options().grip;
   grip.enabled = true;
   grip.rate = 2.0;
   grip.max_scale = 1.5;
@@ -554,7 +555,7 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileTheObjectIsOffTarget)
 TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
   const auto off_target = [](auto& in) { in.object_pose.translation.z() -= 0.005; };
   const auto on_target = [](auto&) {};
-  auto& grip = loop.controller->config().grip;
+  auto& grip = loop.controller->options().grip;
   grip.enabled = true;
   grip.slip_speed = std::numeric_limits<double>::infinity();  // the position trigger alone (as above)
   grip.rate = 2.0;
@@ -629,9 +630,9 @@ TEST(ControllerClosedLoop, AVelocityLimitedFingerIsNamed) {
       inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, 0.5, 0.0)));
   int limited = 0;
   for (int k = 0; k < 300; ++k) {
-    const Status s = loop.cycle();
+    const ControllerStatus s = loop.cycle();
     ASSERT_TRUE(inhand::isUsable(s)) << k;
-    if (s == Status::kVelocityLimited) {
+    if (s == ControllerStatus::kVelocityLimited) {
       ++limited;
       EXPECT_TRUE(loop.out.flags & inhand::kFlagIkVelocityLimited);
       EXPECT_TRUE(loop.out.flags & inhand::kFlagIkDegraded);
@@ -644,12 +645,12 @@ TEST(ControllerClosedLoop, AVelocityLimitedFingerIsNamed) {
 TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));  // settled to < 10 um
   // A near-exact balance, so that the planner meets the resultant it is asked for.
-  loop.controller->config().planner.balance_weight = 1e4;
+  loop.controller->options().planner.balance_weight = 1e4;
   const Eigen::Vector3d e(0, 0, 0.001);  // the object 1 mm below its target
   const auto low = [&](auto& in) { in.object_pose.translation -= e; };
   EXPECT_TRUE(inhand::isUsable(stepWith(low)));
   EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero()) << "off by default";
-  auto& lc = loop.controller->config().load;
+  auto& lc = loop.controller->options().load;
   lc.enabled = true;
   lc.stiffness = 500;
   lc.integral_gain = 2e4;
@@ -669,7 +670,7 @@ TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
               low(in);
               in.sensor_time = in.time - 1.0;
             }),
-            Status::kStaleInput);
+            ControllerStatus::kStaleInput);
   loop.in.sensor_time = kNaN;  // unstamped again
   EXPECT_TRUE(inhand::isUsable(stepWith(low)));
   EXPECT_LT((loop.out.load_force - (integral_before + (2e4 * loop.dt + 500) * err)).norm(), 1e-9);
@@ -686,7 +687,7 @@ TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
   EXPECT_EQ(stepWith([](auto& in) {
               for (auto& c : in.contact) c.valid = false;
             }),
-            Status::kNoGrasp);
+            ControllerStatus::kNoGrasp);
   EXPECT_EQ(loop.out.load_force, Eigen::Vector3d::Zero());
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
   EXPECT_LT(loop.out.load_force.norm(), 500 * 1e-5) << "the integral starts from zero";
@@ -723,7 +724,7 @@ TEST_F(ControllerBadInput, RigidRejectionLeavesTheForcePartsNoObjectTwist) {
     }
     return t;
   };
-  auto& config = loop.controller->config();
+  auto& config = loop.controller->options();
   std::vector<Twist> twist;
   std::vector<double> force_norm;
   for (double share : {0.0, 1.0, 0.5, kNaN, 7.0}) {
@@ -832,7 +833,7 @@ TEST_F(ControllerBadInput, SlipSpeedAtANoisyContactPointIsFilteredInTheTipFrame)
   Controller::Input probe(loop.model);
   loop.grasp.measure(probe, loop.t);
   const Eigen::Vector3d p0 = probe.contact[std::size_t(f0)].point, w(0, 1.0, 0);
-  auto& grip = loop.controller->config().grip;
+  auto& grip = loop.controller->options().grip;
   const inhand::Pose<double> start = loop.grasp.object;
   const auto peakSlip = [&](double contact_filter) {
     grip.contact_filter = contact_filter;
@@ -865,7 +866,7 @@ TEST_F(ControllerBadInput, SlipSpeedAtANoisyContactPointIsFilteredInTheTipFrame)
 // The slip trigger of grip adaptation: while a contact slips, the grip grows
 // at slip_rate; it stops growing when the slip stops.
 TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileAContactSlips) {
-  auto& grip = loop.controller->config().grip;
+  auto& grip = loop.controller->options().grip;
   grip.enabled = true;
   grip.position_error = std::numeric_limits<double>::infinity();  // the slip trigger alone
   grip.slip_rate = 10.0;
@@ -897,12 +898,12 @@ TEST_F(ControllerBadInput, GripAdaptationRaisesTheGripWhileAContactSlips) {
 }
 
 TEST_F(ControllerBadInput, StaleMeasurementsHoldTheCommand) {
-  const double age = loop.controller->config().max_sensor_age;
+  const double age = loop.controller->options().max_sensor_age;
   // Fresh stamps (and unstamped input, the default) run as usual.
   EXPECT_TRUE(inhand::isUsable(stepWith([&](auto& in) { in.sensor_time = loop.t - 0.5 * age; })));
   EXPECT_FALSE(loop.out.flags & inhand::kFlagStaleInput);
   const Eigen::VectorXd fresh = loop.out.q_target;
-  EXPECT_EQ(stepWith([&](auto& in) { in.sensor_time = loop.t - 2 * age; }), Status::kStaleInput);
+  EXPECT_EQ(stepWith([&](auto& in) { in.sensor_time = loop.t - 2 * age; }), ControllerStatus::kStaleInput);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagStaleInput);
   EXPECT_EQ(loop.out.q_target, fresh) << "holds the last command";
   EXPECT_EQ(loop.out.qdot.cwiseAbs().maxCoeff(), 0.0);
@@ -948,28 +949,28 @@ TEST_F(ControllerBadInput, InvalidTrajectoriesAreRefused) {
 }
 
 TEST_F(ControllerBadInput, ContactLossAndReappearance) {
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[1].valid = false; }), Status::kContactLost);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[1].valid = false; }), ControllerStatus::kContactLost);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagContactLost);
   EXPECT_FALSE(loop.out.finger[1].active);
   EXPECT_EQ(loop.out.finger[1].force_integral, 0.0);
   EXPECT_EQ(loop.out.qdot.segment(loop.model.fingerOffset(1), 4).cwiseAbs().maxCoeff(), 0.0);
-  const Status back = stepWith([](auto&) {});
+  const ControllerStatus back = stepWith([](auto&) {});
   EXPECT_TRUE(inhand::isUsable(back));
   EXPECT_TRUE(loop.out.flags & inhand::kFlagContactAcquired);
   EXPECT_TRUE(loop.out.finger[1].active);
 }
 
 TEST_F(ControllerBadInput, BadContactMeasurementsAreRejected) {
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.y() = kNaN; }), Status::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.y() = kNaN; }), ControllerStatus::kInvalidContact);
   EXPECT_FALSE(loop.out.finger[0].active);
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].normal.setZero(); }), Status::kInvalidContact);
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = kInf; }), Status::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].normal.setZero(); }), ControllerStatus::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = kInf; }), ControllerStatus::kInvalidContact);
   // Finite but absurd (found by the fuzzer: the contact target overflowed).
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() += 0.5; }), Status::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() += 0.5; }), ControllerStatus::kInvalidContact);
   EXPECT_FALSE(loop.out.finger[0].active);
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() = 1e300; }), Status::kInvalidContact);
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), Status::kInvalidContact);  // absurd
-  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));      // noise: used as 0
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() = 1e300; }), ControllerStatus::kInvalidContact);
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), ControllerStatus::kInvalidContact);  // absurd
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));  // noise: used as 0
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNegativeForce);
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].normal *= 3.0; })));
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNonUnitNormal);
@@ -980,25 +981,25 @@ TEST_F(ControllerBadInput, FewerThanTwoContactsIsNoGrasp) {
   EXPECT_EQ(stepWith([](auto& in) {
               for (int f : {0, 1, 2}) in.contact[std::size_t(f)].valid = false;
             }),
-            Status::kNoGrasp);
+            ControllerStatus::kNoGrasp);
   EXPECT_EQ(loop.out.q_target, before);
   EXPECT_EQ(stepWith([](auto& in) {
               for (auto& c : in.contact) c.valid = false;
             }),
-            Status::kNoGrasp);
+            ControllerStatus::kNoGrasp);
 }
 
 TEST(ControllerBadInput2, FirstStepWithGarbageStillGivesAnInLimitCommand) {
   const auto model = inhand::shadowHand<double>();
-  Controller c(model, Controller::Config(model));
+  Controller c(model, Controller::Options(model));
   Controller::Input in(model);
   Controller::Output out(model);
   in.q.setConstant(kNaN);
-  EXPECT_EQ(c.step(in, out), Status::kNonFiniteInput);
+  EXPECT_EQ(c.step(in, out), ControllerStatus::kNonFiniteInput);
   EXPECT_EQ(out.q_target, model.neutralConfiguration());
   Controller::Input wrong(model);
   wrong.q.resize(3);
-  EXPECT_EQ(c.step(wrong, out), Status::kSizeMismatch);
+  EXPECT_EQ(c.step(wrong, out), ControllerStatus::kSizeMismatch);
   EXPECT_TRUE(out.q_target.allFinite());
 }
 
@@ -1006,7 +1007,7 @@ TEST(ControllerBadInput2, FirstStepWithGarbageStillGivesAnInLimitCommand) {
 // the output is always finite, inside the joint limits, with a status.
 TEST(ControllerFuzz, RandomInputsGiveFiniteInLimitOutputs) {
   const auto model = inhand::shadowHand<double>();
-  Controller c(model, Controller::Config(model));
+  Controller c(model, Controller::Options(model));
   Controller::Input in(model);
   Controller::Output out(model);
   std::mt19937 rng(12345);
@@ -1040,7 +1041,7 @@ TEST(ControllerFuzz, RandomInputsGiveFiniteInLimitOutputs) {
     const double r = u(rng);
     time = r < 0.9 ? time + 0.001 : (r < 0.95 ? value(1.0) : time + value(0.1));
     in.time = time;
-    const Status s = c.step(in, out);
+    const ControllerStatus s = c.step(in, out);
     ++statuses[(static_cast<int>(s) + 16) & 31];
     ASSERT_EQ(s, out.status);
     for (int i = 0; i < model.nq(); ++i) {

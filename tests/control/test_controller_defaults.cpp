@@ -1,5 +1,5 @@
 // The controller's defaults are the settings the closed-loop experiments run
-// with, and ControllerConfig::paper() is the paper's position law on top of
+// with, and ControllerOptions::paper() is the paper's position law on top of
 // them (what paper_experiment --paper-law runs).
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@ TYPED_TEST_SUITE(ControllerDefaults, Scalars);
 TYPED_TEST(ControllerDefaults, AreTheExperimentsSettings) {
   using S = TypeParam;
   const auto model = inhand::shadowHand<S>();
-  const inhand::ControllerConfig<S, 5, 5> config(model);
+  const inhand::ControllerOptions<S, 5, 5> config(model);
   EXPECT_TRUE(config.velocity_feedforward);
   for (const auto& g : config.gains) {
     EXPECT_EQ(g.kPp, S(0.1));
@@ -37,8 +37,8 @@ TYPED_TEST(ControllerDefaults, AreTheExperimentsSettings) {
 TYPED_TEST(ControllerDefaults, PaperIsThePapersPositionLawOnTheDefaults) {
   using S = TypeParam;
   const auto model = inhand::shadowHand<S>();
-  const inhand::ControllerConfig<S, 5, 5> defaults(model);
-  const auto paper = inhand::ControllerConfig<S, 5, 5>::paper(model);
+  const inhand::ControllerOptions<S, 5, 5> defaults(model);
+  const auto paper = inhand::ControllerOptions<S, 5, 5>::paper(model);
   EXPECT_FALSE(paper.velocity_feedforward);
   EXPECT_EQ(paper.motion.max_angular_speed, S(1));
   EXPECT_EQ(paper.motion.max_linear_speed, defaults.motion.max_linear_speed);
@@ -55,12 +55,12 @@ TYPED_TEST(ControllerDefaults, PaperIsThePapersPositionLawOnTheDefaults) {
 // The run-time-sized controller has the same defaults.
 TEST(ControllerDefaultsDynamic, MatchTheFixedSizeOnes) {
   const auto model = inhand::shadowHand<double>().resized<inhand::Dynamic, inhand::Dynamic>();
-  const inhand::ControllerConfig<double, inhand::Dynamic, inhand::Dynamic> config(model);
+  const inhand::ControllerOptions<double, inhand::Dynamic, inhand::Dynamic> config(model);
   ASSERT_EQ(config.gains.size(), std::size_t(5));
   EXPECT_EQ(config.gains[4].kPp, 0.1);
   EXPECT_TRUE(config.velocity_feedforward);
   EXPECT_EQ(config.planner.opposing_finger, 4);
-  const auto paper = inhand::ControllerConfig<double, inhand::Dynamic, inhand::Dynamic>::paper(model);
+  const auto paper = inhand::ControllerOptions<double, inhand::Dynamic, inhand::Dynamic>::paper(model);
   EXPECT_EQ(paper.gains[2].kPp, 0.3);
   EXPECT_FALSE(paper.velocity_feedforward);
 }

@@ -12,7 +12,7 @@ using Controller = inhand::HierarchicalController<double, 5, 5>;
 TEST(ControllerOwnership, StepNeverWritesTheSettings) {
   const inhand::ShadowHandModel<double> model = inhand::shadowHand<double>();
   inhand_test::SpringGrasp grasp{model, inhand_test::shadowGraspPose(model), {0, 1, 2, 4}, 0.5};
-  Controller::Config config(model);
+  Controller::Options config(model);
   config.ik.enabled[2] = false;                             // the ring finger touches but is kept out of the IK
   config.ik.actuation = inhand::Actuation<double, 5, 5>();  // not read by the controller
   Controller controller(model, config);
@@ -30,8 +30,8 @@ TEST(ControllerOwnership, StepNeverWritesTheSettings) {
     ASSERT_NE(out.finger[0].ik.status, inhand::Status::kInactive) << k;
   }
   const Controller& read_only = controller;
-  for (std::size_t f = 0; f < 5; ++f) EXPECT_EQ(read_only.config().ik.enabled[f], f != 2) << f;
-  EXPECT_EQ(read_only.config().ik.actuation.numJoints(), 0);
+  for (std::size_t f = 0; f < 5; ++f) EXPECT_EQ(read_only.options().ik.enabled[f], f != 2) << f;
+  EXPECT_EQ(read_only.options().ik.actuation.numJoints(), 0);
 }
 
 }  // namespace

@@ -10,9 +10,10 @@ template <typename S>
 class GraspForces : public ::testing::Test {
  protected:
   inhand::ShadowHandModel<S> model = inhand::shadowHand<S>();
-  inhand::ControllerConfig<S, 5, 5> config{model};
+  inhand::ControllerOptions<S, 5, 5> config{model};
   inhand::HandData<S, 5, 5> data{model};
-  inhand::ForcePlan<S, 5> plan;
+  inhand::ForcePlanInput<S, 5> plan;
+  inhand::ForcePlanResult<S, 5> plan_out;
   inhand::ControllerOutput<S, 5, 5> out{model};
 
   GraspForces() {
@@ -31,7 +32,8 @@ TYPED_TEST_SUITE(GraspForces, Scalars);
 TYPED_TEST(GraspForces, ScaledDesiredForcesAndZeroResultant) {
   using S = TypeParam;
   this->out.grip_scale = S(2);
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
+                                    this->plan_out, this->out),
             0u);
   EXPECT_NEAR(double(this->out.finger[0].force_target), 2.0, 1e-6);
   EXPECT_NEAR(double(this->out.finger[4].force_target), 2.0, 1e-6);
@@ -43,7 +45,8 @@ TYPED_TEST(GraspForces, TheLoadIsCarriedByTheOpposingFinger) {
   using S = TypeParam;
   this->config.planner.min_force_ratio = S(0);  // the thumb may grip less than asked
   this->out.load_force = inhand::Vector3<S>(S(0.5), S(0), S(0));
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
+                                    this->plan_out, this->out),
             0u);
   EXPECT_NEAR(double(this->out.finger[0].force_target), 1.0, 1e-6);
   EXPECT_NEAR(double(this->out.finger[4].force_target), 0.5, 1e-6);  // 1 N against, 0.5 N of load along +x
@@ -55,7 +58,8 @@ TYPED_TEST(GraspForces, APlannerRejectionIsFlagged) {
   this->out.finger[4].active = false;  // the opposing finger without contact
   this->out.finger[1].active = true;
   this->data.finger[1].contact_normal = inhand::Vector3<S>(S(-1), S(0), S(0));
-  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan, this->out),
+  EXPECT_EQ(inhand::planGraspForces(this->config, this->data, inhand::Vector3<S>::Zero().eval(), this->plan,
+                                    this->plan_out, this->out),
             std::uint32_t(inhand::kFlagForcePlanner));
   EXPECT_NEAR(double(this->out.finger[0].force_target), 1.0, 1e-6);  // the desired forces
 }

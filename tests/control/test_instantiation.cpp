@@ -10,17 +10,17 @@
 namespace inhand {
 
 #define INHAND_INSTANTIATE_STAGES(S, F, J)                                                                             \
-  template struct ControllerConfig<S, F, J>;                                                                           \
+  template struct ControllerOptions<S, F, J>;                                                                          \
   template struct ControllerInput<S, F, J>;                                                                            \
   template struct ControllerOutput<S, F, J>;                                                                           \
   template struct SlipState<S, F>;                                                                                     \
-  template std::uint32_t validateTiming<S, F, J>(const ControllerConfig<S, F, J>&, const S&, const S&,                 \
+  template std::uint32_t validateTiming<S, F, J>(const ControllerOptions<S, F, J>&, const S&, const S&,                \
                                                  MeasurementClock<S>&, S&);                                            \
   template std::uint32_t validateContact<S, F, J>(const ContactMeasurement<S>&, const Vector3<S>&,                     \
-                                                  const ControllerConfig<S, F, J>&, bool&, Vector3<S>&, S&);           \
+                                                  const ControllerOptions<S, F, J>&, bool&, Vector3<S>&, S&);          \
   template std::uint32_t updateContacts<S, F, J>(                                                                      \
       const HandModel<S, F, J>&, HandData<S, F, J>&, const FixedOrDynamicArray<ContactMeasurement<S>, F>&,             \
-      const ControllerConfig<S, F, J>&, FixedOrDynamicArray<FingerOutput<S>, F>&);                                     \
+      const ControllerOptions<S, F, J>&, FixedOrDynamicArray<FingerOutput<S>, F>&);                                    \
   template std::uint32_t validateObjectPose<S, F, J>(const Pose<S>&, const HandData<S, F, J>&, const S&, Vector3<S>&); \
   template std::uint32_t validateJoints<S>(const Eigen::MatrixBase<typename HandModel<S, F, J>::JointVector>&,         \
                                            const typename HandModel<S, F, J>::JointVector&,                            \
@@ -75,13 +75,15 @@ template std::uint32_t limitCommand<AD>(const HandModel<AD, 5, 5>::JointVector&,
                                         const HandModel<AD, 5, 5>::JointVector&,
                                         const HandModel<AD, 5, 5>::JointVector&, const AD&,
                                         HandModel<AD, 5, 5>::JointVector&, HandModel<AD, 5, 5>::JointVector&);
-template bool ldltSolve<AD, 3>(const Eigen::Matrix<AD, 3, 3>&, const Eigen::Matrix<AD, 3, 1>&, Eigen::Matrix<AD, 3, 1>&,
-                               AD&);
+template bool ldltSolve<AD, 3>(const Eigen::MatrixBase<Eigen::Matrix<AD, 3, 3>>&,
+                               const Eigen::MatrixBase<Eigen::Matrix<AD, 3, 1>>&, Eigen::Matrix<AD, 3, 1>&, AD&);
 template AD principalMinorSum3<AD>(const Matrix3<AD>&);
 template bool psdEigenvalues3<AD>(const Matrix3<AD>&, Vector3<AD>&);
 template void hestenesSvd<AD, 3, 5>(BoundedColsMatrix<AD, 3, 5>&, Eigen::Matrix<AD, 3, 3>&, Eigen::Matrix<AD, 3, 1>&);
-template void boxQp<AD, 5>(const BoundedMatrix<AD, 5, 5>&, const BoundedVector<AD, 5>&, const BoundedVector<AD, 5>&,
-                           const BoundedVector<AD, 5>&, BoundedVector<AD, 5>&);
+template void boxQp<AD, 5>(const Eigen::MatrixBase<BoundedMatrix<AD, 5, 5>>&,
+                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
+                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
+                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&, BoundedVector<AD, 5>&);
 
 template class HierarchicalController<float, 5, 5>;
 template class HierarchicalController<double, 5, 5>;
@@ -97,7 +99,7 @@ template <typename S, int F, int J>
 constexpr bool refusesATemporaryModel() {
   using Controller = inhand::HierarchicalController<S, F, J>;
   using Model = typename Controller::Model;
-  using Config = typename Controller::Config;
+  using Config = typename Controller::Options;
   return std::is_constructible<Controller, const Model&, const Config&>::value &&
          std::is_constructible<Controller, Model&, const Config&>::value &&
          !std::is_constructible<Controller, Model&&, const Config&>::value &&
@@ -112,12 +114,12 @@ static_assert(refusesATemporaryModel<double, inhand::Dynamic, inhand::Dynamic>()
 TEST(Instantiation, EveryScalarAndSizingCompiles) {
   // The work is done by the explicit instantiations above; one of them runs.
   const auto model = inhand::shadowHand<float>();
-  inhand::HierarchicalController<float, 5, 5>::Config config(model);
+  inhand::HierarchicalController<float, 5, 5>::Options config(model);
   inhand::HierarchicalController<float, 5, 5> controller(model, config);
   inhand::HierarchicalController<float, 5, 5>::Input in(model);
   inhand::HierarchicalController<float, 5, 5>::Output out(model);
   in.q = model.neutralConfiguration();
-  EXPECT_EQ(controller.step(in, out), inhand::Status::kNoGrasp);
+  EXPECT_EQ(controller.step(in, out), inhand::ControllerStatus::kNoGrasp);
 }
 
 }  // namespace

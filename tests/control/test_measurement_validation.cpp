@@ -12,7 +12,7 @@ template <typename S>
 class MeasurementValidation : public ::testing::Test {
  protected:
   inhand::ShadowHandModel<S> model = inhand::shadowHand<S>();
-  inhand::ControllerConfig<S, 5, 5> config{model};
+  inhand::ControllerOptions<S, 5, 5> config{model};
   inhand::HandData<S, 5, 5> data{model};
   static constexpr S kNaN = std::numeric_limits<S>::quiet_NaN();
 

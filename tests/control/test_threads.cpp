@@ -16,7 +16,7 @@ using Controller = inhand::HierarchicalController<double, 5, 5>;
 /// A closed loop on the spring grasp with @p model; the last command.
 Eigen::VectorXd run(const inhand::ShadowHandModel<double>& model, double grip, int cycles) {
   inhand_test::SpringGrasp grasp{model, inhand_test::shadowGraspPose(model), {0, 1, 2, 4}, 0.5};
-  Controller::Config config(model);
+  Controller::Options config(model);
   for (auto& f : config.desired_force) f = grip;
   config.grip.enabled = true;
   config.load.enabled = true;

@@ -102,7 +102,7 @@ void run(ByteReader& in, bool general_planner) {
   const auto lower = model.lowerLimits();
   const auto upper = model.upperLimits();
 
-  typename Controller::Config config(model);
+  typename Controller::Options config(model);
   config.planner.type = general_planner ? inhand::ForcePlannerType::kGeneral : inhand::ForcePlannerType::kOpposing;
   config.load.enabled = general_planner;  // load compensation: the planner's resultant from fuzzed poses
   config.force_rigid_rejection = general_planner ? Scalar(1) : Scalar(0);  // the twist fit on fuzzed contacts
@@ -190,7 +190,7 @@ void run(ByteReader& in, bool general_planner) {
     const bool stale =
         inhand::isFinite(input.sensor_time) && !(input.time - input.sensor_time <= config.max_sensor_age);
 
-    const inhand::Status status = controller.step(input, output);
+    const inhand::ControllerStatus status = controller.step(input, output);
 
     // --- properties ---------------------------------------------------------
     if (status != output.status) fail("returned status differs from out.status", 0);
@@ -217,18 +217,20 @@ void run(ByteReader& in, bool general_planner) {
     if (!inhand::allFinite(output.load_force) || output.load_force.norm() > config.load.max_force * Scalar(1.0001))
       fail("load compensation force not finite or above its bound", 0);
     // The status names what was wrong with the input (most severe first).
-    if (status == inhand::Status::kOk) {
+    if (status == inhand::ControllerStatus::kOk) {
       if (!q_finite) fail("kOk with non-finite joint angles", 0);
       if (stale) fail("kOk with stale measurements", 0);
       if (contact_bad) fail("kOk with an invalid contact", 0);
     }
-    if ((status == inhand::Status::kStaleInput) != (stale && status != inhand::Status::kInvalidTimeStep))
+    if ((status == inhand::ControllerStatus::kStaleInput) !=
+        (stale && status != inhand::ControllerStatus::kInvalidTimeStep))
       fail("stale measurements not reported, or reported when fresh", 0);
-    if (status == inhand::Status::kStaleInput && output.qdot.cwiseAbs().maxCoeff() != Scalar(0))
+    if (status == inhand::ControllerStatus::kStaleInput && output.qdot.cwiseAbs().maxCoeff() != Scalar(0))
       fail("stale measurements moved the hand", 0);
-    if (!q_finite && !stale && status != inhand::Status::kNonFiniteInput && status != inhand::Status::kInvalidTimeStep)
+    if (!q_finite && !stale && status != inhand::ControllerStatus::kNonFiniteInput &&
+        status != inhand::ControllerStatus::kInvalidTimeStep)
       fail("non-finite joint angles not reported", 0);
-    if (q_finite && !stale && contact_bad && status != inhand::Status::kInvalidTimeStep &&
+    if (q_finite && !stale && contact_bad && status != inhand::ControllerStatus::kInvalidTimeStep &&
         !(output.flags & inhand::kFlagInvalidContact))
       fail("invalid contact not flagged", 0);
   }

@@ -36,7 +36,7 @@ class HandIkTest : public ::testing::Test {
 
   Model model;
   inhand::HandData<Scalar, 5, 5> data;
-  inhand::HandIkParameters<Scalar, 5, 5> params;
+  inhand::HandIkOptions<Scalar, 5, 5> params;
   inhand::HandIkResult<Scalar, 5, 5> result;
 };
 using Scalars = ::testing::Types<float, double>;
@@ -69,7 +69,7 @@ TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
       joints.velocity_limit[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].velocity_limit;
     }
     inhand::BoundedVector<S, 5> qdot;
-    inhand::WdlsReport<S, 3> r;
+    inhand::WdlsResult<S, 3> r;
     const inhand::Vector3<S> uf = u.template segment<3>(3 * f);
     (void)inhand::solveWdls(this->data.finger[std::size_t(f)].jacobian, uf, joints, inhand::Vector3<S>::Ones().eval(),
                             this->params.options, qdot, r);
@@ -162,7 +162,7 @@ TYPED_TEST(HandIkTest, DisabledFingersAndBadInputs) {
 TEST(HandIkCoupled, SolvesInActuatedCoordinates) {
   const auto model = inhand::shadowHand<double>();
   inhand::HandData<double, 5, 5> data(model);
-  inhand::HandIkParameters<double, 5, 5> params(model);
+  inhand::HandIkOptions<double, 5, 5> params(model);
   params.options.joint_limit_weighting = false;
   params.options.velocity_limits = false;
   params.options.lambda_max = 0;  // undamped: the exact inverse
@@ -227,7 +227,7 @@ TEST(HandIkCoupled, SolvesInActuatedCoordinates) {
 TEST(HandIkCoupled, AnEmptyActuatorMapIsAnInvalidParameter) {
   const auto model = inhand::shadowHand<double>();
   inhand::HandData<double, 5, 5> data(model);
-  inhand::HandIkParameters<double, 5, 5> params(model);
+  inhand::HandIkOptions<double, 5, 5> params(model);
   inhand::HandIkResult<double, 5, 5> result(model);
   params.actuation = inhand::Actuation<double, 5, 5>();
   params.use_couplings = true;

@@ -98,7 +98,7 @@ TYPED_TEST(KdlCrossCheck, TreeWdlsJointVelocitiesAgree) {
   const auto model = TypeParam::make();
   using Model = std::decay_t<decltype(model)>;
   inhand::HandData<double, Model::kFingers, Model::kMaxJoints> data(model);
-  inhand::HandIkParameters<double, Model::kFingers, Model::kMaxJoints> params(model);
+  inhand::HandIkOptions<double, Model::kFingers, Model::kMaxJoints> params(model);
   inhand::HandIkResult<double, Model::kFingers, Model::kMaxJoints> result(model);
   params.options.damping = inhand::DampingMode::kConstant;
   params.options.joint_limit_weighting = false;

@@ -89,7 +89,7 @@ TYPED_TEST(WdlsTest, EqualsTheClosedFormWithWeightsAndDamping) {
       auto opt = this->constant(lambda);
       opt.method = method;
       typename TestFixture::V qdot;
-      inhand::WdlsReport<S, 3> rep;
+      inhand::WdlsResult<S, 3> rep;
       ASSERT_EQ(inhand::solveWdls(jac, u, joints, wx, opt, qdot, rep), Status::kOk);
       // q_dot = W^-1 J^T (J W^-1 J^T + lambda^2 Wx^-1)^-1 u, in double with dense inverses.
       const Eigen::MatrixXd jd = toDouble(jac);
@@ -119,7 +119,7 @@ TYPED_TEST(WdlsTest, ApproachesThePseudoInverseAsDampingVanishes) {
     const auto u = this->randomVelocity(rng);
     const Eigen::VectorXd pinv = svd.solve(toDouble(u));  // minimum-norm solution
     typename TestFixture::V qdot;
-    inhand::WdlsReport<S, 3> rep;
+    inhand::WdlsResult<S, 3> rep;
     ASSERT_TRUE(inhand::isUsable(inhand::solveWdls(jac, u, this->joints(n), Eigen::Matrix<S, 3, 1>::Ones().eval(),
                                                    this->constant(1e-7), qdot, rep)));
     EXPECT_LT((toDouble(qdot) - pinv).norm(), tolRel<S>() * 10 * pinv.norm());
@@ -142,7 +142,7 @@ TYPED_TEST(WdlsTest, ResidualShrinksMonotonicallyAsDampingShrinks) {
     double previous = std::numeric_limits<double>::infinity();
     for (double lambda : lambdas) {
       typename TestFixture::V qdot;
-      inhand::WdlsReport<S, 3> rep;
+      inhand::WdlsResult<S, 3> rep;
       ASSERT_EQ(inhand::solveWdls(jac, u, this->joints(n), Eigen::Matrix<S, 3, 1>::Ones().eval(),
                                   this->constant(lambda), qdot, rep),
                 Status::kOk);
@@ -171,7 +171,7 @@ TYPED_TEST(WdlsTest, BoundedAndSmoothThroughASingularity) {
   const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
 
   typename TestFixture::V qdot;
-  inhand::WdlsReport<S, 3> rep;
+  inhand::WdlsResult<S, 3> rep;
   const auto j0 = this->shadowFingerJacobian(Eigen::Vector4d::Zero());
   ASSERT_EQ(inhand::solveWdls(j0, u, this->joints(4), ones, opt, qdot, rep), Status::kDamped);
   EXPECT_TRUE(rep.damped);
@@ -214,7 +214,7 @@ TYPED_TEST(WdlsTest, VelocityLimitScalesUniformlyAndKeepsDirection) {
     joints.velocity_limit[0] = S(0.5);
     auto opt = this->constant(1e-3);
     typename TestFixture::V free_qdot, qdot;
-    inhand::WdlsReport<S, 3> rep;
+    inhand::WdlsResult<S, 3> rep;
     ASSERT_EQ(inhand::solveWdls(jac, u, joints, Eigen::Matrix<S, 3, 1>::Ones().eval(), opt, free_qdot, rep),
               Status::kOk);
     opt.velocity_limits = true;
@@ -246,7 +246,7 @@ TYPED_TEST(WdlsTest, HugeFiniteTaskVelocityGivesFiniteReport) {
   auto opt = this->constant(1e-3);
   opt.velocity_limits = true;
   typename TestFixture::V qdot;
-  inhand::WdlsReport<S, 3> rep;
+  inhand::WdlsResult<S, 3> rep;
   EXPECT_EQ(inhand::solveWdls(jac, u, joints, Eigen::Matrix<S, 3, 1>::Ones().eval(), opt, qdot, rep),
             Status::kVelocityLimited);
   EXPECT_TRUE(toDouble(qdot).allFinite());
@@ -268,7 +268,7 @@ TYPED_TEST(WdlsTest, JointLimitWeightsSlowJointsApproachingALimitOnly) {
     joints.upper.setConstant(4, S(1));
     auto opt = this->constant(1e-3);
     typename TestFixture::V free_qdot, qdot;
-    inhand::WdlsReport<S, 3> rep;
+    inhand::WdlsResult<S, 3> rep;
     const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
     ASSERT_EQ(inhand::solveWdls(jac, u, joints, ones, opt, free_qdot, rep), Status::kOk);
     // Put joint 0 close to the limit it is moving toward, joint 1 close to the other one.
@@ -290,7 +290,7 @@ TYPED_TEST(WdlsTest, JointLimitWeightsSlowJointsApproachingALimitOnly) {
   const auto u = this->randomVelocity(rng);
   auto opt = this->constant(1e-3);
   typename TestFixture::V a, b;
-  inhand::WdlsReport<S, 3> rep;
+  inhand::WdlsResult<S, 3> rep;
   const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
   auto joints = this->joints(4);
   joints.lower.setConstant(4, S(-1));
@@ -312,7 +312,7 @@ TYPED_TEST(WdlsTest, CholeskyAndSvdAgreeIncludingSingularValues) {
     opt.singular_region = S(0.05);
     auto joints = this->joints(n);
     typename TestFixture::V a, b;
-    inhand::WdlsReport<S, 3> ra, rb;
+    inhand::WdlsResult<S, 3> ra, rb;
     const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
     const Status sa = inhand::solveWdls(jac, u, joints, ones, opt, a, ra);
     opt.method = inhand::WdlsMethod::kSvd;
@@ -332,7 +332,7 @@ TYPED_TEST(WdlsTest, BadInputGivesZeroAndANamedStatus) {
   const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
   const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
   typename TestFixture::V qdot;
-  inhand::WdlsReport<S, 3> rep;
+  inhand::WdlsResult<S, 3> rep;
   const inhand::WdlsOptions<S> opt;
   auto expectZero = [&](Status got, Status want, const char* what) {
     EXPECT_EQ(got, want) << what;
@@ -379,6 +379,44 @@ TYPED_TEST(WdlsTest, BadInputGivesZeroAndANamedStatus) {
   const typename TestFixture::J zero = TestFixture::J::Zero(3, 4);
   EXPECT_EQ(inhand::solveWdls(zero, u, this->joints(4), ones, opt, qdot, rep), Status::kDamped);
   EXPECT_EQ(toDouble(qdot).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// J, u and the task weights may be any Eigen expression: a block of a larger
+// matrix, a run-time-sized matrix, a scaled vector give the answer of their
+// copies; shapes that do not fit the result are rejected.
+TYPED_TEST(WdlsTest, TakesExpressionsAndRejectsShapesThatDoNotFit) {
+  using S = TypeParam;
+  std::mt19937 rng(11);
+  const auto jac = this->randomJacobian(rng, 4);
+  const auto u = this->randomVelocity(rng);
+  const Eigen::Matrix<S, 3, 1> ones = Eigen::Matrix<S, 3, 1>::Ones();
+  const inhand::WdlsOptions<S> opt;
+  typename TestFixture::V qdot, qdot_expr;
+  inhand::WdlsResult<S, 3> rep, rep_expr;
+  const Status s = inhand::solveWdls(jac, u, this->joints(4), ones, opt, qdot, rep);
+  ASSERT_TRUE(inhand::isUsable(s));
+
+  Eigen::Matrix<S, 6, 8> big = Eigen::Matrix<S, 6, 8>::Zero();
+  big.template block<3, 4>(2, 3) = jac;
+  const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> dynamic = jac;
+  EXPECT_EQ(inhand::solveWdls(big.template block<3, 4>(2, 3), S(2) * (S(0.5) * u), this->joints(4),
+                              ones.array().matrix(), opt, qdot_expr, rep_expr),
+            s);
+  EXPECT_EQ(toDouble(qdot_expr), toDouble(qdot));
+  EXPECT_EQ(rep_expr.lambda, rep.lambda);
+  EXPECT_EQ(inhand::solveWdls(dynamic, u, this->joints(4), ones, opt, qdot_expr, rep_expr), s);
+  EXPECT_EQ(toDouble(qdot_expr), toDouble(qdot));
+
+  const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> two_rows = jac.topRows(2);
+  EXPECT_EQ(inhand::solveWdls(two_rows, u, this->joints(4), ones, opt, qdot_expr, rep_expr), Status::kInvalidParameter);
+  EXPECT_EQ(qdot_expr.size(), 0);
+  const Eigen::Matrix<S, 3, Eigen::Dynamic> six_cols = Eigen::Matrix<S, 3, Eigen::Dynamic>::Ones(3, 6);
+  EXPECT_EQ(inhand::solveWdls(six_cols, u, this->joints(4), ones, opt, qdot_expr, rep_expr), Status::kInvalidParameter)
+      << "6 columns, room for 5";
+  const Eigen::Matrix<S, Eigen::Dynamic, 1> short_u = u.head(2);
+  EXPECT_EQ(inhand::solveWdls(jac, short_u, this->joints(4), ones, opt, qdot_expr, rep_expr),
+            Status::kInvalidParameter);
+  EXPECT_EQ(rep_expr.status, Status::kInvalidParameter);
 }
 
 }  // namespace

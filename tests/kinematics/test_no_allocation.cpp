@@ -26,7 +26,7 @@ long allocationsInKinematicsLoop(const Model& model, int cycles) {
   for (int i = 0; i < 16; ++i) qs.push_back(randomConfiguration(model, rng).template cast<Scalar>());
   const inhand::Vector3<Scalar> normal(Scalar(0), Scalar(-1), Scalar(0));
 
-  inhand::HandIkParameters<Scalar, Model::kFingers, Model::kMaxJoints> ik_params(model);
+  inhand::HandIkOptions<Scalar, Model::kFingers, Model::kMaxJoints> ik_params(model);
   inhand::HandIkResult<Scalar, Model::kFingers, Model::kMaxJoints> ik(model);
   typename Model::JointVector u = Model::JointVector::Zero(3 * model.numFingers());
   for (int i = 0; i < u.size(); ++i) u[i] = Scalar(0.001 * (i % 5) - 0.002);
@@ -70,7 +70,7 @@ void controllerAllocations(bool coupled) {
   using Controller = inhand::HierarchicalController<double, 5, 5>;
   const auto model = inhand::shadowHand<double>();
   SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
-  Controller::Config config(model);
+  Controller::Options config(model);
   config.ik.use_couplings = coupled;
   config.grip.enabled = true;  // the extensions' paths too
   config.load.enabled = true;

@@ -6,11 +6,14 @@
 #include <inhand/math/box_qp.hpp>
 
 namespace inhand {
-template void boxQp<float, 5>(const BoundedMatrix<float, 5, 5>&, const BoundedVector<float, 5>&,
-                              const BoundedVector<float, 5>&, const BoundedVector<float, 5>&, BoundedVector<float, 5>&);
-template void boxQp<double, 5>(const BoundedMatrix<double, 5, 5>&, const BoundedVector<double, 5>&,
-                               const BoundedVector<double, 5>&, const BoundedVector<double, 5>&,
-                               BoundedVector<double, 5>&);
+template void boxQp<float, 5>(const Eigen::MatrixBase<BoundedMatrix<float, 5, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<float, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<float, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<float, 5>>&, BoundedVector<float, 5>&);
+template void boxQp<double, 5>(const Eigen::MatrixBase<BoundedMatrix<double, 5, 5>>&,
+                               const Eigen::MatrixBase<BoundedVector<double, 5>>&,
+                               const Eigen::MatrixBase<BoundedVector<double, 5>>&,
+                               const Eigen::MatrixBase<BoundedVector<double, 5>>&, BoundedVector<double, 5>&);
 }  // namespace inhand
 
 namespace {
@@ -56,6 +59,23 @@ TEST(BoxQp, RandomProblemsSatisfyKkt) {
         EXPECT_LE(grad[i], 1e-8) << trial;
     }
   }
+}
+
+TEST(BoxQp, TakesExpressions) {
+  // H as a block of a larger matrix and c as an expression: the same answer as
+  // their copies.
+  Eigen::Matrix<double, 6, 6> big = Eigen::Matrix<double, 6, 6>::Identity();
+  big.topLeftCorner<2, 2>() << 2, 0.5, 0.5, 1;
+  const Eigen::Vector2d c(-3, 1);
+  Vec x_expr, x_copy;
+  inhand::boxQp<double, 5>(big.topLeftCorner(2, 2), 2.0 * c, Eigen::Vector2d::Constant(-1), Eigen::Vector2d::Ones(),
+                           x_expr);
+  const Mat h = big.topLeftCorner(2, 2);
+  const Vec c2 = 2.0 * c, lo = Vec::Constant(2, -1), hi = Vec::Constant(2, 1);
+  inhand::boxQp<double, 5>(h, c2, lo, hi, x_copy);
+  ASSERT_EQ(x_expr.size(), 2);
+  EXPECT_EQ(x_expr, x_copy);
+  EXPECT_EQ(x_expr[0], 1.0);  // the unconstrained minimum lies past the upper bound
 }
 
 TEST(BoxQp, FloatClampsToTheBounds) {

@@ -9,10 +9,12 @@
 
 namespace inhand {
 // Every scalar and size the library uses compiles.
-template bool ldltSolve<float, 3>(const Eigen::Matrix<float, 3, 3>&, const Eigen::Matrix<float, 3, 1>&,
-                                  Eigen::Matrix<float, 3, 1>&, float&);
-template bool ldltSolve<double, 6>(const Eigen::Matrix<double, 6, 6>&, const Eigen::Matrix<double, 6, 1>&,
-                                   Eigen::Matrix<double, 6, 1>&, double&);
+template bool ldltSolve<float, 3>(const Eigen::MatrixBase<Eigen::Matrix<float, 3, 3>>&,
+                                  const Eigen::MatrixBase<Eigen::Matrix<float, 3, 1>>&, Eigen::Matrix<float, 3, 1>&,
+                                  float&);
+template bool ldltSolve<double, 6>(const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&,
+                                   const Eigen::MatrixBase<Eigen::Matrix<double, 6, 1>>&, Eigen::Matrix<double, 6, 1>&,
+                                   double&);
 }  // namespace inhand
 
 namespace {
@@ -51,6 +53,23 @@ TEST(Ldlt, RejectsAMatrixThatIsNotPositiveDefinite) {
   EXPECT_EQ(x, Eigen::Vector3d::Constant(42));  // left alone
   m(2, 2) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE((inhand::ldltSolve<double, 3>(m, b, x, det)));
+}
+
+TEST(Ldlt, TakesBlocksAndExpressions) {
+  // The top-left block of a larger matrix and an expression right-hand side
+  // give the same answer as their copies.
+  Eigen::Matrix<double, 5, 5> big = Eigen::Matrix<double, 5, 5>::Identity();
+  big.topLeftCorner<3, 3>() << 4, 1, 0, 1, 3, 1, 0, 1, 2;
+  const Eigen::Vector3d b(1, 2, 3);
+  Eigen::Vector3d x_block, x_copy;
+  double det_block = 0, det_copy = 0;
+  ASSERT_TRUE((inhand::ldltSolve<double, 3>(big.topLeftCorner<3, 3>(), 2.0 * b, x_block, det_block)));
+  const Eigen::Matrix3d m = big.topLeftCorner<3, 3>();
+  const Eigen::Vector3d b2 = 2.0 * b;
+  ASSERT_TRUE((inhand::ldltSolve<double, 3>(m, b2, x_copy, det_copy)));
+  EXPECT_EQ(x_block, x_copy);
+  EXPECT_EQ(det_block, det_copy);
+  EXPECT_LT((m * x_block - b2).norm(), 1e-12);
 }
 
 TEST(Ldlt, FloatSolvesADiagonalSystemExactly) {

@@ -16,7 +16,7 @@ namespace inhand {
 /// error; kIf [m/(s^2 N)]: per newton-second of integrated error.
 /// The defaults are the gains the closed-loop experiments run with
 /// (docs/results.md): kPp 0.1 on the pose error beside the velocity
-/// feed-forward (ControllerConfig::velocity_feedforward), and no force
+/// feed-forward (ControllerOptions::velocity_feedforward), and no force
 /// integral: on a position-controlled hand the IK integrates the force
 /// part's velocity into the servo target, so kPf alone already integrates
 /// the force error.

@@ -1,14 +1,79 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// The bits of ControllerOutput::flags (everything one control cycle noticed),
-/// their names, and the status that names the most severe of them.
+/// One control cycle's outcome: ControllerStatus (the most severe problem),
+/// the bits of ControllerOutput::flags (everything the cycle noticed), their
+/// names, and the rule that picks the status from the flags.
 #pragma once
 
 #include <cstdint>
 
-#include "inhand/core/status.hpp"
-
 namespace inhand {
+
+/// Outcome of one HierarchicalController::step(): the most severe problem of
+/// the cycle. As for the kernels' Status, 0 is success, positive values mean a
+/// usable command (degraded, or held with a reason), negative values mean the
+/// input was rejected and the hand holds its command. The values are stable
+/// (logs record them as integers); severity is not their numeric order but:
+///
+///  1. a rejected cycle, checked in this order, holds the command:
+///     kSizeMismatch, kInvalidTimeStep, kStaleInput, kNonFiniteInput (q),
+///     kNoGrasp (fewer than two contacts);
+///  2. a cycle that ran returns the first of kInvalidObjectPose,
+///     kInvalidContact, kContactLost, kJointOutOfLimits, kIkFailure,
+///     kVelocityLimited, kDamped that applies (mostSevereStatus()), else kOk.
+enum class ControllerStatus : int {
+  kOk = 0,                 ///< The cycle ran as asked.
+  kDamped = 3,             ///< Some finger's IK was damped near a singularity.
+  kVelocityLimited = 4,    ///< Some finger's IK was scaled down to its joint velocity limits.
+  kInvalidObjectPose = 5,  ///< Object pose NaN, not a rotation or absurd: no pose feedback, forces still controlled.
+  kContactLost = 6,        ///< A finger lost (or had rejected) its contact; it holds its command.
+  kNoGrasp = 7,            ///< Fewer than two contacts: no grasp to control; the hand holds its command.
+  kJointOutOfLimits = 8,   ///< Measured joint angles past their limits were clamped before use.
+  kInvalidContact = 9,     ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
+  kStaleInput = 10,        ///< The measurements are older than allowed: the hand holds its command.
+  kNonFiniteInput = -1,    ///< NaN or Inf in the joint angles: the hand holds its command.
+  kSizeMismatch = -2,      ///< The input or output is sized for another model: the hand holds its command.
+  kInvalidTimeStep = -6,   ///< dt <= 0, not finite or larger than allowed: the hand holds its command.
+  kIkFailure = -7,         ///< The hand IK rejected its input (ControllerOutput::ik_status says why); fingers held.
+};
+
+/// True for kOk and the positive values (a command that may be used).
+constexpr bool isUsable(ControllerStatus s) { return static_cast<int>(s) >= 0; }
+/// True for the negative values (input rejected, command held).
+constexpr bool isFailure(ControllerStatus s) { return static_cast<int>(s) < 0; }
+
+/// Human-readable name of a controller status (static string, never null).
+constexpr const char* toString(ControllerStatus s) {
+  switch (s) {
+    case ControllerStatus::kOk:
+      return "ok";
+    case ControllerStatus::kDamped:
+      return "damped";
+    case ControllerStatus::kVelocityLimited:
+      return "velocity limited";
+    case ControllerStatus::kInvalidObjectPose:
+      return "invalid object pose";
+    case ControllerStatus::kContactLost:
+      return "contact lost";
+    case ControllerStatus::kNoGrasp:
+      return "no grasp";
+    case ControllerStatus::kJointOutOfLimits:
+      return "joint out of limits";
+    case ControllerStatus::kInvalidContact:
+      return "invalid contact";
+    case ControllerStatus::kStaleInput:
+      return "stale input";
+    case ControllerStatus::kNonFiniteInput:
+      return "non-finite input";
+    case ControllerStatus::kSizeMismatch:
+      return "size mismatch";
+    case ControllerStatus::kInvalidTimeStep:
+      return "invalid time step";
+    case ControllerStatus::kIkFailure:
+      return "IK failure";
+  }
+  return "unknown status";
+}
 
 /// Bits of ControllerOutput::flags: everything step() noticed this cycle.
 enum ControllerFlag : std::uint32_t {
@@ -89,19 +154,18 @@ constexpr const char* toString(ControllerFlag f) {
 
 /// The most severe problem among @p flags (ControllerFlag bits) of a cycle that
 /// ran to the end, in this order of severity: kInvalidObjectPose,
-/// kInvalidContact, kContactLost, kJointOutOfLimits, @p ik_status
-/// (solveHandIk()'s failure, with kFlagIkFailure), kVelocityLimited
-/// (kFlagIkVelocityLimited: the motion was slowed), kDamped
-/// (kFlagIkDegraded alone); else kOk.
-[[nodiscard]] constexpr Status mostSevereStatus(std::uint32_t flags, Status ik_status) {
-  if (flags & kFlagInvalidObjectPose) return Status::kInvalidObjectPose;
-  if (flags & kFlagInvalidContact) return Status::kInvalidContact;
-  if (flags & kFlagContactLost) return Status::kContactLost;
-  if (flags & kFlagJointsOutOfLimits) return Status::kJointOutOfLimits;
-  if (flags & kFlagIkFailure) return ik_status;
-  if (flags & kFlagIkVelocityLimited) return Status::kVelocityLimited;
-  if (flags & kFlagIkDegraded) return Status::kDamped;
-  return Status::kOk;
+/// kInvalidContact, kContactLost, kJointOutOfLimits, kIkFailure
+/// (kFlagIkFailure), kVelocityLimited (kFlagIkVelocityLimited: the motion was
+/// slowed), kDamped (kFlagIkDegraded alone); else kOk.
+[[nodiscard]] constexpr ControllerStatus mostSevereStatus(std::uint32_t flags) {
+  if (flags & kFlagInvalidObjectPose) return ControllerStatus::kInvalidObjectPose;
+  if (flags & kFlagInvalidContact) return ControllerStatus::kInvalidContact;
+  if (flags & kFlagContactLost) return ControllerStatus::kContactLost;
+  if (flags & kFlagJointsOutOfLimits) return ControllerStatus::kJointOutOfLimits;
+  if (flags & kFlagIkFailure) return ControllerStatus::kIkFailure;
+  if (flags & kFlagIkVelocityLimited) return ControllerStatus::kVelocityLimited;
+  if (flags & kFlagIkDegraded) return ControllerStatus::kDamped;
+  return ControllerStatus::kOk;
 }
 
 }  // namespace inhand

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// What the hierarchical controller reads and writes: its settings
-/// (ControllerConfig), one cycle's measurements (ControllerInput, with a
+/// (ControllerOptions), one cycle's measurements (ControllerInput, with a
 /// ContactMeasurement per finger) and results (ControllerOutput, with a
 /// FingerOutput per finger).
 #pragma once
@@ -33,7 +33,7 @@ struct ContactMeasurement {
 
 /// Settings of the controller, sized for a model.
 template <typename Scalar, int Fingers, int MaxJoints>
-struct ControllerConfig {
+struct ControllerOptions {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
   Scalar period = Scalar(0.001);                        ///< Nominal control period [s]: dt of the first cycle.
   Scalar max_period = Scalar(0.05);                     ///< Larger dt is rejected (kInvalidTimeStep) [s].
@@ -51,7 +51,7 @@ struct ControllerConfig {
   /// fingers that are both enabled here and in contact this cycle, and in
   /// actuated coordinates with the couplings of its own model (ik.actuation is
   /// not read).
-  HandIkParameters<Scalar, Fingers, MaxJoints> ik;
+  HandIkOptions<Scalar, Fingers, MaxJoints> ik;
   StateMonitorOptions<Scalar> monitor;    ///< Monitor thresholds.
   GripAdaptationOptions<Scalar> grip;     ///< Grip adaptation (off by default).
   LoadCompensationOptions<Scalar> load;   ///< Load compensation (off by default).
@@ -91,7 +91,7 @@ struct ControllerConfig {
   /// with: 1 N per finger, the general force planner (the last finger opposes
   /// the others for ForcePlannerType::kOpposing), velocity feed-forward with
   /// CompositeGains' defaults, FingerMotionOptions' speed limits.
-  explicit ControllerConfig(const Model& model) : ik(model) {
+  explicit ControllerOptions(const Model& model) : ik(model) {
     if constexpr (Fingers == Dynamic) {
       gains.resize(model.fingers.size());
       desired_force.resize(model.fingers.size());
@@ -106,12 +106,12 @@ struct ControllerConfig {
   /// t + dt, without velocity feed-forward, the rotation clipped at 1 rad/s.
   /// The force loop and the planner are the defaults (the paper's opposing
   /// planner: planner.type = ForcePlannerType::kOpposing).
-  static ControllerConfig paper(const Model& model) {
-    ControllerConfig config(model);
-    for (auto& g : config.gains) g.kPp = Scalar(0.3);
-    config.velocity_feedforward = false;
-    config.motion.max_angular_speed = Scalar(1);
-    return config;
+  static ControllerOptions paper(const Model& model) {
+    ControllerOptions options(model);
+    for (auto& g : options.gains) g.kPp = Scalar(0.3);
+    options.velocity_feedforward = false;
+    options.motion.max_angular_speed = Scalar(1);
+    return options;
   }
 };
 
@@ -147,7 +147,7 @@ struct FingerOutput {
   Scalar slip_speed = Scalar(0);
   Vector3<Scalar> contact_target = Vector3<Scalar>::Zero();  ///< c* [m].
   ContactVelocity<Scalar> velocity;                          ///< u and its parts [m/s].
-  WdlsReport<Scalar, 3> ik;                                  ///< IK report.
+  WdlsResult<Scalar, 3> ik;                                  ///< IK report.
   FingerMonitor<Scalar> monitor;                             ///< State monitor.
 };
 
@@ -164,20 +164,23 @@ struct ControllerOutput {
   FixedOrDynamicArray<FingerOutput<Scalar>, Fingers> finger{};  ///< Per finger.
   TrajectorySample<Scalar> desired;                             ///< Desired object pose/twist used (at t + dt).
   /// Desired minus measured object pose (the desired pose at t + dt; at t
-  /// with ControllerConfig::velocity_feedforward).
+  /// with ControllerOptions::velocity_feedforward).
   PoseError<Scalar> object_error;
   ObjectStep<Scalar> object_step;  ///< The (clipped) correction requested this cycle.
   /// The plan's own motion over this cycle, from the trajectory at t to t + dt
   /// (clipped to the speed limits), carried to the contacts at gain 1
-  /// (ControllerConfig::velocity_feedforward; zero when off).
+  /// (ControllerOptions::velocity_feedforward; zero when off).
   ObjectStep<Scalar> planned_step;
   Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n minus load_force [N].
   /// The resultant asked of the planner (LoadCompensationOptions; 0 when off) [N].
   Vector3<Scalar> load_force = Vector3<Scalar>::Zero();
-  int active_contacts = 0;        ///< Fingers in contact and controlled.
-  Scalar grip_scale = Scalar(1);  ///< Factor on the desired forces (grip adaptation; 1 when off).
-  Status status = Status::kOk;    ///< Most severe problem (same as step()'s return).
-  std::uint32_t flags = 0;        ///< ControllerFlag bits: everything noticed.
+  int active_contacts = 0;                          ///< Fingers in contact and controlled.
+  Scalar grip_scale = Scalar(1);                    ///< Factor on the desired forces (grip adaptation; 1 when off).
+  ControllerStatus status = ControllerStatus::kOk;  ///< Most severe problem (same as step()'s return).
+  /// The hand IK's status this cycle (solveHandIk(); kInactive when the cycle
+  /// was held before the IK).
+  Status ik_status = Status::kInactive;
+  std::uint32_t flags = 0;  ///< ControllerFlag bits: everything noticed.
 
   /// Sized for @p model.
   explicit ControllerOutput(const Model& model) {

@@ -16,7 +16,7 @@ struct FingerMotionOptions {
   /// is clipped to max_linear_speed * dt. The composite controller moves the
   /// contacts kPp of the clipped step, so the speed asked for is at most
   /// kPp * max_linear_speed (plus the plan's own, with
-  /// ControllerConfig::velocity_feedforward). +inf disables.
+  /// ControllerOptions::velocity_feedforward). +inf disables.
   Scalar max_linear_speed = Scalar(0.05);
   /// Largest object rotation per cycle, as a speed [rad/s] (as above: at
   /// most kPp times it is asked for). +inf disables.

@@ -2,7 +2,7 @@
 /// @file
 /// Online force balancers: target normal-force magnitudes f_i^t along the
 /// contact normals n_i with a zero resultant sum_i f_i^t n_i = 0, or with a
-/// given resultant r (a load to carry, ForcePlan::resultant).
+/// given resultant r (a load to carry, ForcePlanInput::resultant).
 #pragma once
 
 #include "inhand/core/bounded_array.hpp"
@@ -51,55 +51,73 @@ struct ForcePlannerOptions {
   Scalar moment_length = Scalar(0.05);
 };
 
-/// Inputs and outputs of the planner for up to @p MaxContacts contacts.
+/// What the planner reads, for up to @p MaxContacts contacts.
 template <typename Scalar, int MaxContacts>
-struct ForcePlan {
+struct ForcePlanInput {
   FixedOrDynamicArray<bool, MaxContacts> active{};             ///< Contact present.
   FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> normal{};  ///< Unit normal (finger into object).
   FixedOrDynamicArray<Vector3<Scalar>, MaxContacts> point{};   ///< Contact point in R (moments only).
   FixedOrDynamicArray<Scalar, MaxContacts> desired{};          ///< Desired grip force [N].
-  FixedOrDynamicArray<Scalar, MaxContacts> target{};           ///< Output: target force [N] (0 if inactive).
   Vector3<Scalar> reference_point = Vector3<Scalar>::Zero();   ///< Moment reference (object origin).
   /// The resultant sum f_i^t n_i the targets should have [N]: zero (default)
   /// for a pure squeeze; a force r pushes the object along r (e.g. -m g to
   /// carry its weight on the normal forces instead of on friction alone).
   /// Non-finite: rejected (kInvalidParameter, the targets are the desired forces).
   Vector3<Scalar> resultant = Vector3<Scalar>::Zero();
-  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();   ///< Output: sum f_i^t n_i - resultant [N].
-  Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();  ///< Output: sum (c_i - p) x f_i^t n_i [N m].
 
-  /// Sized for @p n contacts (only needed for a run-time count).
-  explicit ForcePlan(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
+  /// Sized for @p n contacts, all inactive (only needed for a run-time count).
+  explicit ForcePlanInput(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
     if constexpr (MaxContacts == Dynamic) {
       active.assign(std::size_t(n), false);
       normal.assign(std::size_t(n), Vector3<Scalar>::Zero());
       point.assign(std::size_t(n), Vector3<Scalar>::Zero());
       desired.assign(std::size_t(n), Scalar(0));
-      target.assign(std::size_t(n), Scalar(0));
     } else {
       (void)n;
       for (auto& a : active) a = false;
       for (auto& v : normal) v.setZero();
       for (auto& v : point) v.setZero();
       for (auto& d : desired) d = Scalar(0);
-      for (auto& d : target) d = Scalar(0);
     }
   }
   /// Number of contact slots.
   int size() const { return static_cast<int>(active.size()); }
 };
 
-/// Plans target normal forces for the active contacts of @p plan (writes
-/// plan.target and the residuals). Never allocates for a compile-time
-/// MaxContacts, never throws.
+/// What the planner writes, for up to @p MaxContacts contacts.
+template <typename Scalar, int MaxContacts>
+struct ForcePlanResult {
+  FixedOrDynamicArray<Scalar, MaxContacts> target{};          ///< Target force per contact [N] (0 if inactive).
+  Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();   ///< sum f_i^t n_i - resultant [N].
+  Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();  ///< sum (c_i - p) x f_i^t n_i [N m].
+
+  /// Sized for @p n contacts (only needed for a run-time count).
+  explicit ForcePlanResult(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
+    if constexpr (MaxContacts == Dynamic) {
+      target.assign(std::size_t(n), Scalar(0));
+    } else {
+      (void)n;
+      for (auto& d : target) d = Scalar(0);
+    }
+  }
+};
+
+/// Plans target normal forces for the active contacts of @p plan into
+/// @p result (its targets and residuals). Never allocates for a compile-time
+/// MaxContacts (a run-time-sized result is resized to the plan's size when it
+/// differs), never throws.
 /// @return kOk; kInactive when fewer than two contacts are active (targets =
 ///         the desired forces, clamped); kInvalidParameter for options out of
 ///         domain, a non-finite resultant, or an opposing finger without contact (kOpposing), with the
 ///         targets then equal to the clamped desired forces.
 template <typename Scalar, int MaxContacts>
 [[nodiscard]] Status planContactForces(const ForcePlannerOptions<Scalar>& options,
-                                       ForcePlan<Scalar, MaxContacts>& plan) {
+                                       const ForcePlanInput<Scalar, MaxContacts>& plan,
+                                       ForcePlanResult<Scalar, MaxContacts>& result) {
   const int n = plan.size();
+  if constexpr (MaxContacts == Dynamic) {
+    if (result.target.size() != std::size_t(n)) result.target.assign(std::size_t(n), Scalar(0));
+  }
   int active = 0;
   const auto lower = [&](int i) {
     const Scalar a = options.min_force_ratio * plan.desired[std::size_t(i)];
@@ -107,20 +125,20 @@ template <typename Scalar, int MaxContacts>
   };
   for (int i = 0; i < n; ++i) {
     const auto iu = std::size_t(i);
-    plan.target[iu] = plan.active[iu] ? clamp(plan.desired[iu], lower(i), options.max_force) : Scalar(0);
+    result.target[iu] = plan.active[iu] ? clamp(plan.desired[iu], lower(i), options.max_force) : Scalar(0);
     active += plan.active[iu] ? 1 : 0;
   }
   const bool resultant_ok = allFinite(plan.resultant);
   const Vector3<Scalar> r = resultant_ok ? Vector3<Scalar>(plan.resultant) : Vector3<Scalar>::Zero();
   const auto finish = [&](Status s) {
-    plan.residual_force = -r;  // (zero for a rejected resultant)
-    plan.residual_moment.setZero();
+    result.residual_force = -r;  // (zero for a rejected resultant)
+    result.residual_moment.setZero();
     for (int i = 0; i < n; ++i) {
       const auto iu = std::size_t(i);
       if (!plan.active[iu]) continue;
-      const Vector3<Scalar> f = plan.target[iu] * plan.normal[iu];
-      plan.residual_force += f;
-      plan.residual_moment += (plan.point[iu] - plan.reference_point).cross(f);
+      const Vector3<Scalar> f = result.target[iu] * plan.normal[iu];
+      result.residual_force += f;
+      result.residual_moment += (plan.point[iu] - plan.reference_point).cross(f);
     }
     return s;
   };
@@ -139,8 +157,8 @@ template <typename Scalar, int MaxContacts>
     Scalar sum = r.dot(no);
     for (int i = 0; i < n; ++i)
       if (i != o && plan.active[std::size_t(i)])
-        sum -= plan.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
-    plan.target[std::size_t(o)] = clamp(sum, lower(o), options.max_force);
+        sum -= result.target[std::size_t(i)] * plan.normal[std::size_t(i)].dot(no);
+    result.target[std::size_t(o)] = clamp(sum, lower(o), options.max_force);
     return finish(Status::kOk);
   }
 
@@ -169,7 +187,7 @@ template <typename Scalar, int MaxContacts>
   boxQp<Scalar, kMax>(h, c, lo, hi, f);
   for (int j = 0; j < k; ++j) {
     const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];
-    plan.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
+    result.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
   }
   return finish(Status::kOk);
 }

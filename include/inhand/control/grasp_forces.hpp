@@ -13,29 +13,31 @@
 namespace inhand {
 
 /// Plans the force targets of the active fingers of @p out (contacts of
-/// @p data): desired forces ControllerConfig::desired_force times
+/// @p data): desired forces ControllerOptions::desired_force times
 /// out.grip_scale, resultant out.load_force, moments about @p reference [m]
 /// in R. Writes each active FingerOutput::force_target and
-/// ControllerOutput::residual_force; @p plan is the planner's workspace.
+/// ControllerOutput::residual_force; @p plan and @p result are the planner's
+/// workspace.
 /// @return kFlagForcePlanner when the planner rejected its input (the targets
 ///         are then the clamped desired forces), else 0.
 template <typename Scalar, int Fingers, int MaxJoints>
-[[nodiscard]] std::uint32_t planGraspForces(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+[[nodiscard]] std::uint32_t planGraspForces(const ControllerOptions<Scalar, Fingers, MaxJoints>& options,
                                             const HandData<Scalar, Fingers, MaxJoints>& data,
-                                            const Vector3<Scalar>& reference, ForcePlan<Scalar, Fingers>& plan,
+                                            const Vector3<Scalar>& reference, ForcePlanInput<Scalar, Fingers>& plan,
+                                            ForcePlanResult<Scalar, Fingers>& result,
                                             ControllerOutput<Scalar, Fingers, MaxJoints>& out) {
   for (std::size_t f = 0; f < out.finger.size(); ++f) {
     plan.active[f] = out.finger[f].active;
     plan.normal[f] = data.finger[f].contact_normal;
     plan.point[f] = data.finger[f].contact_point;
-    plan.desired[f] = config.desired_force[f] * out.grip_scale;
+    plan.desired[f] = options.desired_force[f] * out.grip_scale;
   }
   plan.reference_point = reference;
   plan.resultant = out.load_force;
-  const bool failed = isFailure(planContactForces(config.planner, plan));
-  out.residual_force = plan.residual_force;
+  const bool failed = isFailure(planContactForces(options.planner, plan, result));
+  out.residual_force = result.residual_force;
   for (std::size_t f = 0; f < out.finger.size(); ++f)
-    if (out.finger[f].active) out.finger[f].force_target = plan.target[f];
+    if (out.finger[f].active) out.finger[f].force_target = result.target[f];
   return failed ? std::uint32_t(kFlagForcePlanner) : 0u;
 }
 

@@ -42,21 +42,22 @@ namespace inhand {
 template <typename Scalar, int Fingers, int MaxJoints, int MaxSegments = 16>
 class HierarchicalController {
  public:
-  using Model = HandModel<Scalar, Fingers, MaxJoints>;          ///< Hand model type.
-  using Config = ControllerConfig<Scalar, Fingers, MaxJoints>;  ///< Settings type.
-  using Input = ControllerInput<Scalar, Fingers, MaxJoints>;    ///< step() input.
-  using Output = ControllerOutput<Scalar, Fingers, MaxJoints>;  ///< step() output.
-  using Trajectory = ObjectTrajectory<Scalar, MaxSegments>;     ///< Object trajectory type.
+  using Model = HandModel<Scalar, Fingers, MaxJoints>;            ///< Hand model type.
+  using Options = ControllerOptions<Scalar, Fingers, MaxJoints>;  ///< Settings type.
+  using Input = ControllerInput<Scalar, Fingers, MaxJoints>;      ///< step() input.
+  using Output = ControllerOutput<Scalar, Fingers, MaxJoints>;    ///< step() output.
+  using Trajectory = ObjectTrajectory<Scalar, MaxSegments>;       ///< Object trajectory type.
 
   /// Builds the controller; throws std::invalid_argument for an invalid model
-  /// (or coupling). With config.ik.use_couplings the IK runs in actuated
+  /// (or coupling). With options.ik.use_couplings the IK runs in actuated
   /// coordinates of @p model's couplings.
-  HierarchicalController(const Model& model, const Config& config)
+  HierarchicalController(const Model& model, const Options& options)
       : model_(model),
-        config_(config),
+        options_(options),
         data_(model),
         ik_(model),
         plan_(model.numFingers()),
+        plan_result_(model.numFingers()),
         actuation_(model),
         slip_(model.numFingers()),
         q_cmd_(model.neutralConfiguration()),
@@ -70,16 +71,16 @@ class HierarchicalController {
     reset();
   }
   /// The controller keeps a reference to its model: a temporary is refused.
-  HierarchicalController(Model&& model, const Config& config) = delete;
+  HierarchicalController(Model&& model, const Options& options) = delete;
   /// The controller keeps a reference to its model: a temporary is refused.
-  HierarchicalController(const Model&& model, const Config& config) = delete;
+  HierarchicalController(const Model&& model, const Options& options) = delete;
 
   /// Forgets all state: integrals, contacts, the command, the time and the
   /// trajectory (the next valid object pose is then held).
   void reset() {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
-    resetGripAdaptation(config_.grip, grip_);
+    resetGripAdaptation(options_.grip, grip_);
     load_.reset();
     slip_.reset();
     clock_.initialized = false;
@@ -116,9 +117,9 @@ class HierarchicalController {
   /// The current trajectory (valid after setTrajectory(), holdPose() or the first valid step()).
   const Trajectory& trajectory() const { return trajectory_; }
   /// Settings (may be changed between steps, e.g. gains; step() only reads them).
-  Config& config() { return config_; }
+  Options& options() { return options_; }
   /// Settings.
-  const Config& config() const { return config_; }
+  const Options& options() const { return options_; }
   /// The kinematics workspace of the last step (contact frames, Jacobians).
   const HandData<Scalar, Fingers, MaxJoints>& data() const { return data_; }
 
@@ -127,74 +128,77 @@ class HierarchicalController {
   /// the most severe problem; out.flags lists all of them.
   /// @return kOk or kDamped/kVelocityLimited (IK), kJointOutOfLimits, kContactLost,
   ///         kInvalidContact, kInvalidObjectPose, kNoGrasp or kStaleInput (hold), or the
-  ///         failures kNonFiniteInput (q), kSizeMismatch, kInvalidTimeStep (hold).
-  [[nodiscard]] Status step(const Input& in, Output& out) {
+  ///         failures kIkFailure, kNonFiniteInput (q), kSizeMismatch, kInvalidTimeStep
+  ///         (hold); ControllerStatus gives their order of severity.
+  [[nodiscard]] ControllerStatus step(const Input& in, Output& out) {
     out.flags = 0;
     out.active_contacts = 0;
     if (in.q.size() != model_.nq() || out.q_target.size() != model_.nq())
-      return hold(in, out, Status::kSizeMismatch, true);
+      return hold(in, out, ControllerStatus::kSizeMismatch, true);
 
     // Measurements: the time step and the data's age, the joint angles.
     Scalar dt = Scalar(0);
-    if (const std::uint32_t timing = validateTiming(config_, in.time, in.sensor_time, clock_, dt)) {
+    if (const std::uint32_t timing = validateTiming(options_, in.time, in.sensor_time, clock_, dt)) {
       out.flags |= timing;
-      return hold(in, out, (timing & kFlagInvalidTimeStep) ? Status::kInvalidTimeStep : Status::kStaleInput, false);
+      return hold(in, out,
+                  (timing & kFlagInvalidTimeStep) ? ControllerStatus::kInvalidTimeStep : ControllerStatus::kStaleInput,
+                  false);
     }
-    out.flags |= validateJoints(in.q, lower_, upper_, config_.joint_limit_tolerance, q_);
-    if (out.flags & kFlagNonFiniteJoints) return hold(in, out, Status::kNonFiniteInput, false);
+    out.flags |= validateJoints(in.q, lower_, upper_, options_.joint_limit_tolerance, q_);
+    if (out.flags & kFlagNonFiniteJoints) return hold(in, out, ControllerStatus::kNonFiniteInput, false);
     if (!clock_.initialized && !has_start_command_) q_cmd_ = q_;
     clock_.initialized = true;
     clock_.last_time = in.time;
 
     // Kinematics, contacts, the object pose and slip.
     (void)forwardKinematics(model_, data_, q_);  // q_ is finite and sized: always kOk
-    out.flags |= updateContacts(model_, data_, in.contact, config_, out.finger);
+    out.flags |= updateContacts(model_, data_, in.contact, options_, out.finger);
     out.active_contacts = trackContacts(out);
     const Pose<Scalar>& pose = in.object_pose;
     Vector3<Scalar> centroid;
-    out.flags |= validateObjectPose(pose, data_, config_.max_object_distance, centroid);
+    out.flags |= validateObjectPose(pose, data_, options_.max_object_distance, centroid);
     const bool pose_ok = !(out.flags & kFlagInvalidObjectPose);
-    const bool slipping = updateSlip(config_.grip, data_, in.time, pose, pose_ok, slip_);
+    const bool slipping = updateSlip(options_.grip, data_, in.time, pose, pose_ok, slip_);
     for (std::size_t f = 0; f < out.finger.size(); ++f) out.finger[f].slip_speed = slip_.finger[f].speed;
     if (slipping) out.flags |= kFlagSlip;
     if (out.active_contacts < 2) {
       out.flags |= kFlagNoGrasp;
       for (auto& s : state_) s.reset();
       load_.reset();
-      return hold(in, out, Status::kNoGrasp, false);
+      return hold(in, out, ControllerStatus::kNoGrasp, false);
     }
 
     // Desired object motion, then the grip and the load it calls for.
     objectMotion(in.time, dt, pose, pose_ok, out);
     const bool feedback = pose_ok && has_trajectory_;
-    if (updateGripAdaptation(config_.grip, slipping, feedback, out.object_error.translation, dt, grip_))
+    if (updateGripAdaptation(options_.grip, slipping, feedback, out.object_error.translation, dt, grip_))
       out.flags |= kFlagGripRaised;
-    out.grip_scale = gripScale(config_.grip, grip_);
-    out.load_force = updateLoadCompensation(config_.load, feedback, out.object_error.translation, dt, load_);
+    out.grip_scale = gripScale(options_.grip, grip_);
+    out.load_force = updateLoadCompensation(options_.load, feedback, out.object_error.translation, dt, load_);
 
     // Force planner, composite law, rigid-motion rejection -> contact velocities.
     const Vector3<Scalar> reference = pose_ok ? Vector3<Scalar>(pose.translation) : centroid;
-    out.flags |= planGraspForces(config_, data_, reference, plan_, out);
-    contactVelocities(config_, data_, pose, pose_ok, dt, state_, out);
-    rejectRigidForceMotion(config_.force_rigid_rejection, data_, reference, out.finger);
+    out.flags |= planGraspForces(options_, data_, reference, plan_, plan_result_, out);
+    contactVelocities(options_, data_, pose, pose_ok, dt, state_, out);
+    rejectRigidForceMotion(options_.force_rigid_rejection, data_, reference, out.finger);
     u_.setZero(3 * model_.numFingers());
     for (std::size_t f = 0; f < out.finger.size(); ++f) {
       if (out.finger[f].active) u_.template segment<3>(3 * Eigen::Index(f)) = out.finger[f].velocity.total;
-      ik_enabled_[f] = config_.ik.enabled[f] && out.finger[f].active;
+      ik_enabled_[f] = options_.ik.enabled[f] && out.finger[f].active;
     }
 
     // Inverse kinematics from the previous command (the servo target carries the
     // contact preload), then bounds: lead over the measurement, joint limits.
     (void)computeContactJacobians(model_, data_);  // kInactive for a finger without contact: no matter
-    const Status ik_status = solveHandIk(model_, data_, u_, q_cmd_, dt, config_.ik, ik_enabled_, actuation_, ik_);
-    if (isFailure(ik_status)) out.flags |= kFlagIkFailure;
-    out.flags |= limitCommand(ik_.q_target, ik_.qdot, q_, q_cmd_, lower_, upper_, config_.max_command_lead,
+    out.ik_status = solveHandIk(model_, data_, u_, q_cmd_, dt, options_.ik, ik_enabled_, actuation_, ik_);
+    if (isFailure(out.ik_status)) out.flags |= kFlagIkFailure;
+    out.flags |= limitCommand(ik_.q_target, ik_.qdot, q_, q_cmd_, lower_, upper_, options_.max_command_lead,
                               out.q_target, out.qdot);
     q_cmd_ = out.q_target;
     (void)actuation_.toActuators(out.q_target, out.actuator_target);  // sizes checked above
 
-    out.flags |= monitorHand(model_, q_, ik_, config_.monitor, state_, out.finger);
-    out.status = mostSevereStatus(out.flags, ik_status);
+    out.flags |= monitorHand(model_, q_, ik_, options_.monitor, state_, out.finger);
+    out.status = mostSevereStatus(out.flags);
     return out.status;
   }
 
@@ -227,17 +231,17 @@ class HierarchicalController {
     out.object_step = ObjectStep<Scalar>();
     if (!pose_ok || !has_trajectory_) return;
     Pose<Scalar> goal = out.desired.pose;
-    if (config_.velocity_feedforward) {
+    if (options_.velocity_feedforward) {
       goal = trajectory_.evaluate(time).pose;
-      out.planned_step = objectStep(out.desired.pose, goal, dt, config_.motion);
+      out.planned_step = objectStep(out.desired.pose, goal, dt, options_.motion);
     }
     out.object_error = poseError(goal, pose);
-    out.object_step = objectStep(goal, pose, dt, config_.motion);
+    out.object_step = objectStep(goal, pose, dt, options_.motion);
     if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
   }
 
   /// Safe output: keep the previous command (clamped into the limits); zero velocities.
-  [[nodiscard]] Status hold(const Input& in, Output& out, Status s, bool size_error) {
+  [[nodiscard]] ControllerStatus hold(const Input& in, Output& out, ControllerStatus s, bool size_error) {
     const int nq = model_.nq();
     if (out.q_target.size() != nq) out.q_target.resize(nq);  // only a run-time-sized output can differ
     if (out.qdot.size() != nq) out.qdot.resize(nq);
@@ -252,24 +256,26 @@ class HierarchicalController {
     for (auto& fo : out.finger) {
       const bool active = fo.active;
       fo = FingerOutput<Scalar>();
-      fo.active = s == Status::kNoGrasp ? active : false;
+      fo.active = s == ControllerStatus::kNoGrasp ? active : false;
     }
     out.residual_force.setZero();
     out.load_force.setZero();
-    out.grip_scale = gripScale(config_.grip, grip_);
+    out.grip_scale = gripScale(options_.grip, grip_);
+    out.ik_status = Status::kInactive;
     out.status = s;
     return s;
   }
 
   const Model& model_;
-  Config config_;
+  Options options_;
   HandData<Scalar, Fingers, MaxJoints> data_;
   HandIkResult<Scalar, Fingers, MaxJoints> ik_;
-  ForcePlan<Scalar, Fingers> plan_;
+  ForcePlanInput<Scalar, Fingers> plan_;
+  ForcePlanResult<Scalar, Fingers> plan_result_;
   Actuation<Scalar, Fingers, MaxJoints> actuation_;
   FixedOrDynamicArray<CompositeState<Scalar>, Fingers> state_{};
   FixedOrDynamicArray<bool, Fingers> was_active_{};
-  FixedOrDynamicArray<bool, Fingers> ik_enabled_{};  // per cycle: enabled in config_.ik and in contact
+  FixedOrDynamicArray<bool, Fingers> ik_enabled_{};  // per cycle: enabled in options_.ik and in contact
   SlipState<Scalar, Fingers> slip_;
   GripAdaptationState<Scalar> grip_;
   LoadCompensationState<Scalar> load_;

@@ -23,25 +23,25 @@ struct MeasurementClock {
 
 /// The time step of a cycle at @p time and the age of its measurements
 /// (stamped at @p sensor_time; NaN: not stamped, no check), against
-/// ControllerConfig::min_period, max_period and max_sensor_age. @p dt is
-/// time - clock.last_time, or ControllerConfig::period before the first
+/// ControllerOptions::min_period, max_period and max_sensor_age. @p dt is
+/// time - clock.last_time, or ControllerOptions::period before the first
 /// accepted cycle. A rejected cycle re-anchors the clock at @p time after a
 /// pause (dt > max_period) or for stale data, so that the next cycle's dt is
 /// measured from now; an accepted one leaves the clock to the caller.
 /// @return 0, kFlagInvalidTimeStep (time not finite, dt out of range) or
 ///         kFlagStaleInput (time - sensor_time > max_sensor_age, or NaN).
 template <typename Scalar, int Fingers, int MaxJoints>
-[[nodiscard]] std::uint32_t validateTiming(const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+[[nodiscard]] std::uint32_t validateTiming(const ControllerOptions<Scalar, Fingers, MaxJoints>& options,
                                            const Scalar& time, const Scalar& sensor_time,
                                            MeasurementClock<Scalar>& clock, Scalar& dt) {
   const bool time_ok = isFinite(time);
-  dt = clock.initialized ? Scalar(time - clock.last_time) : config.period;
-  if (!time_ok || !(dt >= config.min_period) || dt > config.max_period) {
-    if (time_ok && clock.initialized && dt > config.max_period) clock.last_time = time;  // re-anchor after a pause
+  dt = clock.initialized ? Scalar(time - clock.last_time) : options.period;
+  if (!time_ok || !(dt >= options.min_period) || dt > options.max_period) {
+    if (time_ok && clock.initialized && dt > options.max_period) clock.last_time = time;  // re-anchor after a pause
     return kFlagInvalidTimeStep;
   }
   // Staleness (only for stamped measurements): the clock is fine, the data old.
-  if (isFinite(sensor_time) && !(time - sensor_time <= config.max_sensor_age)) {
+  if (isFinite(sensor_time) && !(time - sensor_time <= options.max_sensor_age)) {
     if (clock.initialized) clock.last_time = time;
     return kFlagStaleInput;
   }
@@ -69,7 +69,7 @@ template <typename Scalar, typename DerivedQ, typename Vector>
 
 /// Checks one contact measurement @p m of a finger whose tip frame is at
 /// @p tip_position [m] in R. Rejected (kFlagInvalidContact): a NaN/Inf, a
-/// (near) zero normal, a force above ControllerConfig::max_contact_force or a
+/// (near) zero normal, a force above ControllerOptions::max_contact_force or a
 /// point farther than max_contact_offset from the tip. Otherwise @p normal is
 /// the unit normal (kFlagNonUnitNormal when |n| was off 1 by more than 0.1) and
 /// @p force the force, negative ones as 0 (kFlagNegativeForce).
@@ -77,16 +77,16 @@ template <typename Scalar, typename DerivedQ, typename Vector>
 /// @return the flags found (0 for no contact, m.valid false).
 template <typename Scalar, int Fingers, int MaxJoints>
 [[nodiscard]] std::uint32_t validateContact(const ContactMeasurement<Scalar>& m, const Vector3<Scalar>& tip_position,
-                                            const ControllerConfig<Scalar, Fingers, MaxJoints>& config, bool& accepted,
-                                            Vector3<Scalar>& normal, Scalar& force) {
+                                            const ControllerOptions<Scalar, Fingers, MaxJoints>& options,
+                                            bool& accepted, Vector3<Scalar>& normal, Scalar& force) {
   accepted = m.valid;
   force = m.force;
   normal = m.normal;
   if (!accepted) return 0;
   const Scalar nn = normal.norm();
   if (!allFinite(m.point) || !allFinite(normal) || !isFinite(nn) || !(nn > minNormalNorm<Scalar>()) ||
-      !isFinite(force) || force > config.max_contact_force ||
-      !((m.point - tip_position).norm() <= config.max_contact_offset)) {
+      !isFinite(force) || force > options.max_contact_force ||
+      !((m.point - tip_position).norm() <= options.max_contact_offset)) {
     accepted = false;
     return kFlagInvalidContact;
   }
@@ -110,7 +110,7 @@ template <typename Scalar, int Fingers, int MaxJoints>
 [[nodiscard]] std::uint32_t updateContacts(const HandModel<Scalar, Fingers, MaxJoints>& model,
                                            HandData<Scalar, Fingers, MaxJoints>& data,
                                            const FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers>& contacts,
-                                           const ControllerConfig<Scalar, Fingers, MaxJoints>& config,
+                                           const ControllerOptions<Scalar, Fingers, MaxJoints>& options,
                                            FixedOrDynamicArray<FingerOutput<Scalar>, Fingers>& finger) {
   std::uint32_t flags = 0;
   for (int f = 0; f < model.numFingers(); ++f) {
@@ -119,7 +119,7 @@ template <typename Scalar, int Fingers, int MaxJoints>
     bool ok = false;
     Scalar force;
     Vector3<Scalar> normal;
-    flags |= validateContact(m, Vector3<Scalar>(data.finger[fu].tip.translation), config, ok, normal, force);
+    flags |= validateContact(m, Vector3<Scalar>(data.finger[fu].tip.translation), options, ok, normal, force);
     if (ok && setContact(model, data, f, m.point, normal) != Status::kOk) ok = false;
     if (!ok) clearContact(data, f);
     FingerOutput<Scalar>& fo = finger[fu];
@@ -131,7 +131,7 @@ template <typename Scalar, int Fingers, int MaxJoints>
 }
 
 /// Checks the measured object pose @p pose (in R): finite, a rotation, and
-/// within ControllerConfig::max_object_distance of @p centroid, the centroid
+/// within ControllerOptions::max_object_distance of @p centroid, the centroid
 /// of the contact points of @p data (written here; zero without contacts).
 /// @return kFlagInvalidObjectPose or 0.
 template <typename Scalar, int Fingers, int MaxJoints>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// Rigid-motion rejection: removes from the force loop's contact velocities
-/// the share that moves the object as a rigid body (ControllerConfig::force_rigid_rejection).
+/// the share that moves the object as a rigid body (ControllerOptions::force_rigid_rejection).
 #pragma once
 
 #include <cmath>

@@ -32,7 +32,7 @@ struct FingerMonitor {
 /// and its IK report (singular values; ignored when not in contact).
 template <typename Scalar, int MaxJoints, typename DerivedQ>
 void monitorFinger(const Chain<Scalar, MaxJoints>& chain, const Eigen::MatrixBase<DerivedQ>& q, bool in_contact,
-                   const WdlsReport<Scalar, 3>& ik, const StateMonitorOptions<Scalar>& options,
+                   const WdlsResult<Scalar, 3>& ik, const StateMonitorOptions<Scalar>& options,
                    FingerMonitor<Scalar>& out) {
   out.in_contact = in_contact;
   out.closest_joint = -1;

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// The status values every inhand hot-path function returns.
+/// The status values inhand's kernels (kinematics, IK, force planning) return.
+/// One control cycle's outcome is a ControllerStatus
+/// (inhand/control/controller_flags.hpp).
 #pragma once
 
 namespace inhand {
@@ -15,18 +17,11 @@ enum class Status : int {
   kInvalidNormal = 2,      ///< Contact point accepted, its normal rejected (zero, NaN).
   kDamped = 3,             ///< Solved with singularity damping active (near a singular configuration).
   kVelocityLimited = 4,    ///< Solved, then scaled down uniformly to respect joint velocity limits.
-  kInvalidObjectPose = 5,  ///< Object pose NaN or not a rotation: pose feedback skipped, forces still controlled.
-  kContactLost = 6,        ///< A finger lost (or had rejected) its contact; it holds its command.
-  kNoGrasp = 7,            ///< Fewer than two contacts: no grasp to control; the hand holds its command.
-  kJointOutOfLimits = 8,   ///< Measured joint angles past their limits were clamped before use.
-  kInvalidContact = 9,     ///< A contact measurement was rejected (NaN, zero normal, absurd force or point).
-  kStaleInput = 10,        ///< The measurements are older than allowed: the hand holds its command.
   kNonFiniteInput = -1,    ///< NaN or Inf in an input; output left safe (see function).
   kSizeMismatch = -2,      ///< A vector or matrix argument has the wrong size.
   kInvalidIndex = -3,      ///< A finger or joint index is out of range.
   kInvalidParameter = -4,  ///< A parameter is out of its domain (zero weight, negative damping, dt <= 0).
   kNumericalFailure = -5,  ///< The computation itself produced NaN/Inf; a safe fallback was output.
-  kInvalidTimeStep = -6,   ///< dt <= 0, not finite or larger than allowed: the hand holds its command.
 };
 
 /// True for kOk and the degraded (positive) values.
@@ -57,20 +52,6 @@ constexpr const char* toString(Status s) {
       return "invalid parameter";
     case Status::kNumericalFailure:
       return "numerical failure";
-    case Status::kInvalidObjectPose:
-      return "invalid object pose";
-    case Status::kContactLost:
-      return "contact lost";
-    case Status::kNoGrasp:
-      return "no grasp";
-    case Status::kJointOutOfLimits:
-      return "joint out of limits";
-    case Status::kInvalidContact:
-      return "invalid contact";
-    case Status::kStaleInput:
-      return "stale input";
-    case Status::kInvalidTimeStep:
-      return "invalid time step";
   }
   return "unknown status";
 }

@@ -12,7 +12,7 @@ namespace inhand {
 
 /// Weights and options of the hand solve, sized for one model.
 template <typename Scalar, int Fingers, int MaxJoints>
-struct HandIkParameters {
+struct HandIkOptions {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;         ///< The matching model type.
   WdlsOptions<Scalar> options;                                 ///< Shared by every finger.
   typename Model::JointVector joint_weights;                   ///< Base W_q per joint (q order), > 0; default 1.
@@ -27,7 +27,7 @@ struct HandIkParameters {
   Actuation<Scalar, Fingers, MaxJoints> actuation;
 
   /// Defaults for @p model: unit weights, every finger enabled, joints independent.
-  explicit HandIkParameters(const Model& model) {
+  explicit HandIkOptions(const Model& model) {
     if (model.validate().empty()) actuation = Actuation<Scalar, Fingers, MaxJoints>(model);
     joint_weights.setOnes(model.nq());
     if constexpr (Fingers == Dynamic) {
@@ -45,7 +45,7 @@ struct HandIkResult {
   using Model = HandModel<Scalar, Fingers, MaxJoints>;  ///< The matching model type.
   typename Model::JointVector qdot;      ///< Joint velocities [rad/s], q order; 0 for inactive fingers and mount.
   typename Model::JointVector q_target;  ///< q + qdot dt clamped into the joint limits [rad].
-  FixedOrDynamicArray<WdlsReport<Scalar, 3>, Fingers> finger;  ///< Per-finger report.
+  FixedOrDynamicArray<WdlsResult<Scalar, 3>, Fingers> finger;  ///< Per-finger report.
 
   /// Sized for @p model (zero velocities, zero targets).
   explicit HandIkResult(const Model& model) {
@@ -86,7 +86,7 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
 [[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
                                  const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
                                  const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
-                                 const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 const HandIkOptions<Scalar, Fingers, MaxJoints>& params,
                                  const FixedOrDynamicArray<bool, Fingers>& enabled,
                                  const Actuation<Scalar, Fingers, MaxJoints>& actuation,
                                  HandIkResult<Scalar, Fingers, MaxJoints>& result) {
@@ -94,7 +94,7 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
   const int nf = model.numFingers();
   result.qdot.setZero(nq);
   result.q_target.resize(nq);
-  for (auto& r : result.finger) r = WdlsReport<Scalar, 3>();
+  for (auto& r : result.finger) r = WdlsResult<Scalar, 3>();
 
   // Safe targets first: q clamped into the limits (non-finite q_j -> 0 clamped).
   const bool sizes_ok =
@@ -199,12 +199,12 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
 }
 
 /// solveHandIk() with the enabled fingers and the actuation of @p params
-/// (HandIkParameters::enabled, HandIkParameters::actuation).
+/// (HandIkOptions::enabled, HandIkOptions::actuation).
 template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
 [[nodiscard]] Status solveHandIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
                                  const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
                                  const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
-                                 const HandIkParameters<Scalar, Fingers, MaxJoints>& params,
+                                 const HandIkOptions<Scalar, Fingers, MaxJoints>& params,
                                  HandIkResult<Scalar, Fingers, MaxJoints>& result) {
   return solveHandIk(model, data, u, q, dt, params, params.enabled, params.actuation, result);
 }

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "inhand/core/scalar.hpp"
 #include "inhand/core/status.hpp"
@@ -61,7 +62,7 @@ struct WdlsOptions {
 
 /// What one block's solve did.
 template <typename Scalar, int Rows>
-struct WdlsReport {
+struct WdlsResult {
   Status status = Status::kInactive;  ///< ok, damped, velocity limited, inactive or a failure.
   bool damped = false;                ///< Adaptive damping was active (sigma_min < epsilon).
   bool velocity_limited = false;      ///< q_dot was scaled down to the velocity limits.
@@ -143,11 +144,11 @@ Eigen::Matrix<Scalar, Rows, 1> svdSolve(const BoundedColsMatrix<Scalar, Rows, Ma
 /// With @p reuse_damping false it computes the singular values of B and the
 /// damping into @p report; with true (the joint-limit pass) it keeps those of
 /// the report, i.e. of the block with the base weights.
-template <typename Scalar, int Rows, int MaxCols>
-void wdlsCore(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
+template <typename Scalar, int Rows, int MaxCols, typename DerivedJ>
+void wdlsCore(const Eigen::MatrixBase<DerivedJ>& jacobian, const Eigen::Matrix<Scalar, Rows, 1>& u,
               const BoundedVector<Scalar, MaxCols>& weight, const Eigen::Matrix<Scalar, Rows, 1>& task_weights,
               const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
-              WdlsReport<Scalar, Rows>& report, bool reuse_damping) {
+              WdlsResult<Scalar, Rows>& report, bool reuse_damping) {
   using std::sqrt;
   const Eigen::Index n = jacobian.cols();
   // B = W_x^1/2 J W_q^-1/2, b = W_x^1/2 u (unit weights, the common case, skip the roots).
@@ -269,25 +270,37 @@ bool validWdlsOptions(const WdlsOptions<Scalar>& o) {
 /// least squares. Never allocates for compile-time MaxCols, never throws, never
 /// returns NaN: on bad input q_dot is zero and the status names the problem.
 ///
-/// @param jacobian      J [m/rad] (e.g. a finger's contact Jacobian).
-/// @param u             desired velocity [m/s].
+/// @param jacobian      J [m/rad] (e.g. a finger's contact Jacobian): Rows x n,
+///                      n <= MaxCols; any Eigen expression of the scalar type.
+/// @param u             desired velocity [m/s], Rows entries.
 /// @param joints        per-joint q, limits, velocity limits and base weights W_q.
-/// @param task_weights  diagonal of W_x, > 0.
+/// @param task_weights  diagonal of W_x, > 0, Rows entries.
 /// @param options       method, damping, joint-limit weighting, velocity limits.
 /// @param qdot          output q_dot [rad/s], resized to n.
 /// @param report        output: status, damping, singular values, residual.
 /// @return report.status: kOk, kDamped, kVelocityLimited, kInactive (n = 0),
 ///         kNonFiniteInput (NaN/Inf in J, u or q), kInvalidParameter (weights not
 ///         > 0, options out of domain, sizes), kNumericalFailure.
-template <typename Scalar, int Rows, int MaxCols>
-[[nodiscard]] Status solveWdls(const BoundedColsMatrix<Scalar, Rows, MaxCols>& jacobian,
-                               const Eigen::Matrix<Scalar, Rows, 1>& u, const WdlsJoints<Scalar, MaxCols>& joints,
-                               const Eigen::Matrix<Scalar, Rows, 1>& task_weights, const WdlsOptions<Scalar>& options,
-                               BoundedVector<Scalar, MaxCols>& qdot, WdlsReport<Scalar, Rows>& report) {
+template <typename DerivedJ, typename DerivedU, typename DerivedW, typename Scalar, int Rows, int MaxCols>
+[[nodiscard]] Status solveWdls(const Eigen::MatrixBase<DerivedJ>& jacobian, const Eigen::MatrixBase<DerivedU>& u,
+                               const WdlsJoints<Scalar, MaxCols>& joints,
+                               const Eigen::MatrixBase<DerivedW>& task_weights, const WdlsOptions<Scalar>& options,
+                               BoundedVector<Scalar, MaxCols>& qdot, WdlsResult<Scalar, Rows>& report) {
+  static_assert(std::is_same<typename DerivedJ::Scalar, Scalar>::value &&
+                    std::is_same<typename DerivedU::Scalar, Scalar>::value &&
+                    std::is_same<typename DerivedW::Scalar, Scalar>::value,
+                "solveWdls: J, u and the task weights must have the result's scalar type");
+  static_assert(Rows > 0, "solveWdls: the task dimension Rows is fixed at compile time");
   using std::abs;
   const Eigen::Index n = jacobian.cols();
-  report = WdlsReport<Scalar, Rows>();
-  qdot.setZero(n);
+  report = WdlsResult<Scalar, Rows>();
+  const bool fits = jacobian.rows() == Rows && u.size() == Rows && task_weights.size() == Rows &&
+                    (MaxCols == Eigen::Dynamic || n <= MaxCols);
+  qdot.setZero(fits ? n : Eigen::Index(0));
+  if (!fits) {
+    report.status = Status::kInvalidParameter;
+    return report.status;
+  }
   const auto fail = [&](Status s) {
     qdot.setZero(n);
     report.status = s;
@@ -305,7 +318,8 @@ template <typename Scalar, int Rows, int MaxCols>
     if (!isFinite(task_weights[i]) || !(task_weights[i] > Scalar(0))) return fail(Status::kInvalidParameter);
   if (options.joint_limit_weighting && !allFinite(joints.q)) return fail(Status::kNonFiniteInput);
 
-  detail::wdlsCore(jacobian, u, joints.weight, task_weights, options, qdot, report, false);
+  const Eigen::Matrix<Scalar, Rows, 1> u_fixed = u, wx = task_weights;
+  detail::wdlsCore(jacobian, u_fixed, joints.weight, wx, options, qdot, report, false);
 
   if (options.joint_limit_weighting) {
     // Second pass: penalise the joints that the first solution drives toward
@@ -321,7 +335,7 @@ template <typename Scalar, int Rows, int MaxCols>
         changed = true;
       }
     }
-    if (changed) detail::wdlsCore(jacobian, u, w, task_weights, options, qdot, report, true);
+    if (changed) detail::wdlsCore(jacobian, u_fixed, w, wx, options, qdot, report, true);
   }
 
   if (options.velocity_limits) {
@@ -340,7 +354,7 @@ template <typename Scalar, int Rows, int MaxCols>
 
   if (!allFinite(qdot)) return fail(Status::kNumericalFailure);
   // The residual saturates instead of overflowing (huge but finite u).
-  const auto diff = (jacobian * qdot - u).eval();
+  const Eigen::Matrix<Scalar, Rows, 1> diff = jacobian.lazyProduct(qdot) - u_fixed;
   report.residual = diff.norm();
   if (!isFinite(report.residual)) report.residual = diff.stableNorm();
   if (!isFinite(report.residual)) report.residual = Eigen::NumTraits<Scalar>::highest();

@@ -68,7 +68,7 @@ struct ContactSphere {
 /// A linear coupling of joints driven by one actuator: the actuated coordinate
 /// is a = sum_k coefficients[k] * q[joints[k]] (the Shadow hand's J0 = J1 + J2).
 /// The kinematics ignore it; the actuated inverse kinematics (Actuation,
-/// HandIkParameters::use_couplings) move the joints by the rigid split model
+/// HandIkOptions::use_couplings) move the joints by the rigid split model
 /// q_dot[joints[k]] = split[k] * a_dot, with sum_k coefficients[k] * split[k] = 1.
 /// All joints of one coupling belong to one finger chain.
 template <typename Scalar>

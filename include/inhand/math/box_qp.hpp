@@ -14,9 +14,12 @@ namespace inhand {
 
 /// min 1/2 x^T H x + c^T x  s.t.  lo <= x <= hi  (H positive definite, n <= Max)
 /// by a primal active-set method; exact, allocation-free, at most 4n iterations.
-template <typename Scalar, int Max>
-void boxQp(const BoundedMatrix<Scalar, Max, Max>& h, const BoundedVector<Scalar, Max>& c,
-           const BoundedVector<Scalar, Max>& lo, const BoundedVector<Scalar, Max>& hi, BoundedVector<Scalar, Max>& x) {
+/// @p h (n x n), @p c, @p lo and @p hi (n each) may be any Eigen expressions of
+/// the scalar type; @p x is resized to n.
+template <typename Scalar, int Max, typename DerivedH, typename DerivedC, typename DerivedLo, typename DerivedHi>
+void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<DerivedC>& c,
+           const Eigen::MatrixBase<DerivedLo>& lo, const Eigen::MatrixBase<DerivedHi>& hi,
+           BoundedVector<Scalar, Max>& x) {
   const Eigen::Index n = c.size();
   // state: 0 free, -1 at lower, +1 at upper
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);

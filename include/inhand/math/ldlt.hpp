@@ -12,8 +12,8 @@ namespace inhand {
 /// Only the lower triangle of @p m is read. Returns false, leaving @p x alone,
 /// when a pivot is not positive; @p det is the product of the pivots, det(m)
 /// (on failure: of the pivots before the first non-positive one).
-template <typename Scalar, int N>
-bool ldltSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& b,
+template <typename Scalar, int N, typename DerivedM, typename DerivedB>
+bool ldltSolve(const Eigen::MatrixBase<DerivedM>& m, const Eigen::MatrixBase<DerivedB>& b,
                Eigen::Matrix<Scalar, N, 1>& x, Scalar& det) {
   Eigen::Matrix<Scalar, N, N> l;  // strictly lower part used
   Eigen::Matrix<Scalar, N, 1> d, inv_d;

@@ -23,7 +23,7 @@ struct ParsedArgs {
 
 /// Applies the options in @p args (without the program name) to @p config.
 /// Stops at the first bad one (ParsedArgs::error names it).
-ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentConfig& config);
+ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentOptions& config);
 
 /// paper_experiment's --help text.
 void printExperimentUsage(std::FILE* out);

@@ -40,7 +40,7 @@ struct Waypoint {
 
 /// Faults injected in phase 2 (the reliability campaign, docs/reliability.md).
 /// Times are from the start of phase 2 [s]; a negative time: that fault is off.
-struct FaultParams {
+struct FaultOptions {
   /// Stale data: from stale_start on, for stale_cycles cycles, the controller
   /// gets the measurement of the cycle before, stamped with its time
   /// (ControllerInput::sensor_time); older than max_sensor_age it says kStaleInput.
@@ -65,17 +65,17 @@ struct FaultParams {
   }
 };
 
-/// ExperimentConfig::grasp.on_pose.
+/// ExperimentOptions::grasp.on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
-/// A joint's limits changed for a run (ExperimentConfig::hand.joint_limits).
+/// A joint's limits changed for a run (ExperimentOptions::hand.joint_limits).
 struct JointLimitOverride {
   std::string joint;  ///< Joint name, e.g. "THJ5".
   double lower = 0;   ///< [rad].
   double upper = 0;   ///< [rad], > lower.
 };
 
-/// The phase-2 task and the timing of phases 1 and 2 (ExperimentConfig::task).
+/// The phase-2 task and the timing of phases 1 and 2 (ExperimentOptions::task).
 struct TaskOptions {
   Task kind = Task::kTranslateAndRotate;  ///< What phase 2 does.
   double translation = 0.005;             ///< Translation amplitude along y_r [m].
@@ -87,11 +87,11 @@ struct TaskOptions {
   std::vector<Waypoint> waypoints;        ///< For Task::kWaypoints (the first kMaxWaypoints of them).
 };
 
-/// The hand as simulated, planned for and controlled (ExperimentConfig::hand).
+/// The hand as simulated, planned for and controlled (ExperimentOptions::hand).
 struct HandOptions {
-  /// The coupled hand: one actuator per J1 + J2 (SimConfig::coupled_joints,
+  /// The coupled hand: one actuator per J1 + J2 (SimOptions::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
-  /// coordinates (HandIkParameters::use_couplings), actuator targets commanded.
+  /// coordinates (HandIkOptions::use_couplings), actuator targets commanded.
   bool coupled = false;
   /// Joint limits to change in the hand model for this run (planner,
   /// simulation and controller alike), e.g. the Shadow thumb's THJ5 with more
@@ -99,13 +99,13 @@ struct HandOptions {
   std::vector<JointLimitOverride> joint_limits;
 };
 
-/// What the controller is told of the hand and the object (ExperimentConfig::sensing).
+/// What the controller is told of the hand and the object (ExperimentOptions::sensing).
 struct SensingOptions {
-  NoiseParams noise;  ///< Contact sensing: noise, dropouts, tactile array (default exact).
+  NoiseOptions noise;  ///< Contact sensing: noise, dropouts, tactile array (default exact).
 };
 
 /// Phase 0: the grasp routine and where the object is when it closes
-/// (ExperimentConfig::grasp).
+/// (ExperimentOptions::grasp).
 struct ExperimentGraspOptions {
   GraspOptions options;  ///< Closing and squeeze (runGrasp()).
   /// A grasp for the object's measured pose, made before the fingers close:
@@ -123,13 +123,13 @@ struct ExperimentGraspOptions {
 };
 
 /// The library's controller defaults for the simulated hand
-/// (inhand::ControllerConfig(shadowHand()), built once): the defaults of
+/// (inhand::ControllerOptions(shadowHand()), built once): the defaults of
 /// ExperimentControllerOptions are read from it, so that a run uses the
 /// library's values unless an option changes one.
-const inhand::ControllerConfig<double, 5, 5>& libraryControllerDefaults();
+const inhand::ControllerOptions<double, 5, 5>& libraryControllerDefaults();
 
-/// The controller's settings for the run (ExperimentConfig::controller):
-/// what the command line can change of inhand::ControllerConfig. Each
+/// The controller's settings for the run (ExperimentOptions::controller):
+/// what the command line can change of inhand::ControllerOptions. Each
 /// default is the library's.
 struct ExperimentControllerOptions {
   /// Composite controller gains, the same on every finger (inhand::CompositeGains).
@@ -143,10 +143,10 @@ struct ExperimentControllerOptions {
   /// General planner: also balance the moment of the normal forces about the
   /// object's origin (inhand::ForcePlannerOptions::balance_moment).
   bool balance_moment = libraryControllerDefaults().planner.balance_moment;
-  /// inhand::ControllerConfig::force_rigid_rejection: share of the force
+  /// inhand::ControllerOptions::force_rigid_rejection: share of the force
   /// loop's rigid object motion removed.
   double force_rigid_rejection = libraryControllerDefaults().force_rigid_rejection;
-  /// inhand::ControllerConfig::velocity_feedforward.
+  /// inhand::ControllerOptions::velocity_feedforward.
   bool velocity_feedforward = libraryControllerDefaults().velocity_feedforward;
   /// Speed limits of the object correction (inhand::FingerMotionOptions).
   inhand::FingerMotionOptions<double> motion = libraryControllerDefaults().motion;
@@ -179,20 +179,20 @@ struct ExperimentControllerOptions {
 
 /// Everything one run needs, by group. Defaults: the paper's cylinder,
 /// translate then rotate.
-struct ExperimentConfig {
-  SimConfig sim;                           ///< The rig: object, contact, servos (gravity is set along -z_r).
+struct ExperimentOptions {
+  SimOptions sim;                          ///< The rig: object, contact, servos (gravity is set along -z_r).
   HandOptions hand;                        ///< Couplings and joint limits of the hand.
   SensingOptions sensing;                  ///< Sensor imperfections.
   ExperimentGraspOptions grasp;            ///< Phase 0.
   TaskOptions task;                        ///< Phases 1 and 2.
   ExperimentControllerOptions controller;  ///< The inhand controller.
-  FaultParams faults;                      ///< Faults injected in phase 2.
+  FaultOptions faults;                     ///< Faults injected in phase 2.
   std::string csv_path;                    ///< Per-cycle CSV log (empty: none).
 };
 
-/// The paper's position law (inhand::ControllerConfig::paper()): its kPp,
+/// The paper's position law (inhand::ControllerOptions::paper()): its kPp,
 /// feed-forward and speed limits in @p config.
-void usePaperLaw(ExperimentConfig& config);
+void usePaperLaw(ExperimentOptions& config);
 
 /// Tracking during one phase (or task segment).
 struct PhaseMetrics {
@@ -214,7 +214,7 @@ struct ExperimentResult {
   bool ok = false;      ///< Grasped and never dropped.
   std::string message;  ///< What went wrong.
   GraspPlan plan;
-  /// ExperimentConfig::grasp.on_pose: the plan made for the object's pose and
+  /// ExperimentOptions::grasp.on_pose: the plan made for the object's pose and
   /// used for the grasp (ok = false: off, or not possible, `message` says why;
   /// `carried` for kCarry).
   GraspPlan pose_plan;
@@ -232,14 +232,14 @@ struct ExperimentResult {
   long cycles = 0;                   ///< Control cycles run.
   int worst_status = 0;              ///< Most severe controller status seen after phase 0 (inhand::Status as int).
   std::uint32_t flags_seen = 0;      ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
-  int stale_cycles_injected = 0;     ///< Cycles that got stale data (FaultParams::stale_cycles, unless dropped first).
+  int stale_cycles_injected = 0;     ///< Cycles that got stale data (FaultOptions::stale_cycles, unless dropped first).
   int stale_cycles_reported = 0;     ///< Cycles in which step() returned kStaleInput.
   /// Finger-cycles after phase 0 in which a true contact was not reported (dropouts).
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
   double phase2_start = -1;  ///< When phase 2 began [s].
-  /// SimConfig::visualize: HandSimulation::visualizerStatus() at the end
+  /// SimOptions::visualize: HandSimulation::visualizerStatus() at the end
   /// (empty when not asked for) and the frames shown.
   std::string visualizer;
   long visualizer_frames = 0;
@@ -248,12 +248,12 @@ struct ExperimentResult {
 /// The object displacements @p config's task asks for, from the pose it starts
 /// from, in the plan's reference frame (GraspPlanOptions::task): the
 /// translation's and the rotation's far ends, or each waypoint; none for a hold.
-std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentConfig& config);
+std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& config);
 
 /// Runs the experiment (deterministic for a given config and seed).
-ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentConfig& config);
+ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentOptions& config);
 
 /// The result (and the config's main settings) as a JSON document.
-std::string toJson(const ExperimentConfig& config, const ExperimentResult& result);
+std::string toJson(const ExperimentOptions& config, const ExperimentResult& result);
 
 }  // namespace inhand_sim

@@ -16,7 +16,7 @@ namespace inhand_sim {
 /// (negative inside) and, in @p normal, the outward unit normal of the nearest
 /// surface (for a box and a cylinder: of the nearest face). Exact for the
 /// sphere, cylinder and box; a first-order estimate for the ellipsoid.
-double objectSignedDistance(const ObjectParams& object, const Eigen::Vector3d& point,
+double objectSignedDistance(const ObjectOptions& object, const Eigen::Vector3d& point,
                             Eigen::Vector3d* normal = nullptr);
 
 /// The paper's reference frame in the palm frame for a grasp angle @p theta:
@@ -105,7 +105,7 @@ struct GraspPlanOptions {
 /// spread keeps the posture whose inverse kinematics (inhand's WDLS) converges,
 /// whose links clear the object and the palm, and whose joints are farthest
 /// from their limits. Deterministic.
-GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectParams& object,
+GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectOptions& object,
                     const GraspPlanOptions& options = GraspPlanOptions());
 
 /// How much of the joints' range a plan keeps through a task (GraspPlan::task_margin, task_shortfall).
@@ -122,7 +122,7 @@ GraspTaskReach taskReach(const inhand::ShadowHandModel<double>& model, const Gra
 
 /// How far @p object (at its pose, palm frame) reaches past the palm's front
 /// face y = @p palm_face_y toward the palm [m]: > 0 overlaps it, <= 0 clear.
-double palmOverlap(const ObjectParams& object, double palm_face_y);
+double palmOverlap(const ObjectOptions& object, double palm_face_y);
 
 /// Nearest the frozen object comes to the palm's face (placeForGrasp) [m].
 constexpr double kPalmGap = 0.001;
@@ -130,10 +130,10 @@ constexpr double kPalmGap = 0.001;
 /// Prepares @p config for @p plan: the object at the plan's pose, or @p offset
 /// (in the plan's reference frame) off it, gravity (its magnitude kept) along
 /// the reference frame's -z. An offset that would put the object closer than
-/// kPalmGap to the palm's face (SimConfig::palm_face_y), or into it, moves it
+/// kPalmGap to the palm's face (SimOptions::palm_face_y), or into it, moves it
 /// back along palm -y to that gap (a plan keeps GraspPlanOptions::min_clearance).
 /// @return how far it was moved [m] (0: the offset as given).
-double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
+double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
 
 /// A grasp planned for @p object where it is (its pose, e.g. the measured
 /// pose of an object that is not where @p plan was planned), in @p plan's
@@ -143,7 +143,7 @@ double placeForGrasp(SimConfig& config, const GraspPlan& plan, const inhand::Pos
 /// the thumb's rays start along z_r — with
 /// the IK starting from @p plan's postures. ok = false, with the reason, when
 /// no candidate reaches the object with its links clear.
-GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectParams& object,
+GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectOptions& object,
                       const GraspPlanOptions& options = GraspPlanOptions());
 
 /// @p plan carried with the object to where it is (@p object's pose, e.g. the
@@ -157,8 +157,8 @@ GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspP
 /// carried (GraspPlan::carried says which). ok = false, with the reason, when
 /// not even 1/4 is: a fingertip cannot reach its point or a link would hit
 /// the object.
-GraspPlan moveGraspPlan(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectParams& object,
-                        const GraspPlanOptions& options = GraspPlanOptions());
+GraspPlan moveGraspPlan(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan,
+                        const ObjectOptions& object, const GraspPlanOptions& options = GraspPlanOptions());
 
 /// Options of runGrasp().
 struct GraspOptions {

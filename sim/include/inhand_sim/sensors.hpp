@@ -14,7 +14,7 @@
 namespace inhand_sim {
 
 /// Sensor imperfections. All off by default (exact sensing).
-struct NoiseParams {
+struct NoiseOptions {
   double position_sigma = 0;       ///< Gaussian sigma on each coordinate of the contact point [m].
   double force_sigma = 0;          ///< Gaussian sigma on the normal force magnitude [N].
   double dropout_probability = 0;  ///< Per cycle and finger: probability that a contact starts a dropout.
@@ -28,8 +28,8 @@ struct NoiseParams {
   std::uint64_t seed = 1;   ///< Random seed.
 
   /// The paper's noise: 0.5 cm on contact positions, 0.3 N on force magnitudes.
-  static NoiseParams paper() {
-    NoiseParams p;
+  static NoiseOptions paper() {
+    NoiseOptions p;
     p.position_sigma = 0.005;
     p.force_sigma = 0.3;
     return p;
@@ -48,7 +48,7 @@ struct Measurement {
 class SensorModel {
  public:
   /// @p model gives the fingertip spheres (taxel layout) of each finger.
-  SensorModel(const inhand::ShadowHandModel<double>& model, const NoiseParams& params);
+  SensorModel(const inhand::ShadowHandModel<double>& model, const NoiseOptions& params);
 
   /// Measurements of this cycle from the true readings, using the distal link
   /// poses @p distal (palm frame, one per finger) for the tactile array.
@@ -62,7 +62,7 @@ class SensorModel {
 
  private:
   const inhand::ShadowHandModel<double>& model_;
-  NoiseParams params_;
+  NoiseOptions params_;
   std::mt19937_64 rng_;
   std::vector<int> dropout_left_;
   std::vector<std::vector<Eigen::Vector3d>> taxels_;

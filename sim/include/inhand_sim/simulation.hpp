@@ -24,7 +24,7 @@ const char* toString(ObjectShape s);
 
 /// The object. Defaults are the paper's: sphere r = 2.5 cm; cylinder r = 1.4 cm,
 /// h = 9 cm; box 6 x 4 x 21 cm; ellipsoid semi-axes 2.0 x 2.5 x 3.5 cm (ours).
-struct ObjectParams {
+struct ObjectOptions {
   ObjectShape shape = ObjectShape::kCylinder;
   double radius = -1;                              ///< Sphere/cylinder radius [m]; < 0: the shape's default.
   double height = 0.09;                            ///< Cylinder height [m] (axis along z of the object).
@@ -39,7 +39,7 @@ struct ObjectParams {
 
 /// Compliant contact (Hunt-Crossley / elastic foundation) with Stribeck-like
 /// smoothed friction.
-struct ContactParams {
+struct ContactOptions {
   double stiffness = 1e6;             ///< Contact material stiffness [Pa] (Hertz / elastic foundation).
   double dissipation = 0.5;           ///< Hunt-Crossley dissipation [s/m].
   double static_friction = 1.0;       ///< mu_s.
@@ -61,7 +61,7 @@ struct ContactParams {
 };
 
 /// Joint position servos: a spring-damper per joint toward its target.
-struct ServoParams {
+struct ServoOptions {
   double kp = 2.0;   ///< [N m / rad].
   double kd = 0.03;  ///< [N m s / rad].
   /// Joint limit stops (Force::MobilityLinearStop at the model's limits): a
@@ -79,10 +79,10 @@ enum class IntegratorKind {
 };
 
 /// Everything the harness needs.
-struct SimConfig {
-  ObjectParams object;
-  ContactParams contact;
-  ServoParams servo;
+struct SimOptions {
+  ObjectOptions object;
+  ContactOptions contact;
+  ServoOptions servo;
   bool gravity = true;                          ///< Gravity on/off.
   Eigen::Vector3d gravity_vector{0, 0, -9.81};  ///< In the palm frame [m/s^2] (fingers point +z).
   /// Integrator. The default, CPodes BDF with Newton iterations, is the one
@@ -116,7 +116,7 @@ struct SimConfig {
 
 /// Mean face edge of the mesh the harness builds for @p object [m] (0 for
 /// the sphere and ellipsoid, which are exact surfaces).
-double meshMeanEdge(const ObjectParams& object);
+double meshMeanEdge(const ObjectOptions& object);
 
 /// What the simulation knows about one fingertip's contact with the object.
 struct ContactReading {
@@ -135,7 +135,7 @@ class HandSimulation {
   using Model = inhand::ShadowHandModel<double>;
 
   /// Builds the system; @p model must outlive the simulation.
-  HandSimulation(const Model& model, const SimConfig& config);
+  HandSimulation(const Model& model, const SimOptions& config);
   ~HandSimulation();
   HandSimulation(const HandSimulation&) = delete;
   HandSimulation& operator=(const HandSimulation&) = delete;
@@ -143,7 +143,7 @@ class HandSimulation {
   /// Sets the joint angles (and zero velocities) directly, and the servo
   /// targets to them (coupled joints: put into the split ratio first).
   void setJointAngles(const Eigen::VectorXd& q);
-  /// Sets the servo targets (q order) [rad]. With SimConfig::coupled_joints
+  /// Sets the servo targets (q order) [rad]. With SimOptions::coupled_joints
   /// the targets of coupled joints are first put into the split ratio (their
   /// actuator's target is A q_target).
   void setJointTargets(const Eigen::VectorXd& q_target);
@@ -153,7 +153,7 @@ class HandSimulation {
   /// A constant external force [N] and torque [N m] on the object (palm frame,
   /// at its origin) until changed; zero to remove it.
   void setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque = Eigen::Vector3d::Zero());
-  /// Whether the couplings are driven as actuators (SimConfig::coupled_joints).
+  /// Whether the couplings are driven as actuators (SimOptions::coupled_joints).
   bool coupled() const;
   /// The model's joint-to-actuator map.
   const inhand::Actuation<double, 5, 5>& actuation() const;

@@ -65,7 +65,7 @@ struct FakeHand {
 
 /// One record per cycle, written into memory reserved at start-up.
 struct CycleRecord {
-  inhand::Status status;
+  inhand::ControllerStatus status;
   std::uint32_t flags;
 };
 
@@ -74,9 +74,9 @@ struct CycleRecord {
 int main() {
   // ---- start-up: may allocate and throw ------------------------------------
   const Model model = inhand::shadowHand<Scalar>();  // constant; may be shared by threads
-  Controller::Config config(model);                  // defaults: 1 N per finger, thumb opposes
-  config.period = Scalar(0.001);                     // 1 kHz
-  Controller controller(model, config);              // copies config, owns every workspace; throws on a bad model
+  Controller::Options options(model);                // defaults: 1 N per finger, thumb opposes
+  options.period = Scalar(0.001);                    // 1 kHz
+  Controller controller(model, options);             // copies options, owns every workspace; throws on a bad model
   Controller::Input in(model);                       // sized for the model
   Controller::Output out(model);
   FakeHand hand(model);
@@ -89,10 +89,10 @@ int main() {
   bool in_limits = true;
   for (int k = 0; k < cycles; ++k) {
     hand.read(in, Scalar(0.001) * Scalar(k));
-    const inhand::Status status = controller.step(in, out);
+    const inhand::ControllerStatus status = controller.step(in, out);
     if (inhand::isFailure(status))
       ++failures;  // out.q_target still holds a safe command
-    else if (status != inhand::Status::kOk)
+    else if (status != inhand::ControllerStatus::kOk)
       ++degraded;
     hand.write(out.q_target);  // always finite and inside the joint limits
     log[std::size_t(k)] = {status, out.flags};
