@@ -948,6 +948,23 @@ TEST_F(ControllerBadInput, InvalidTrajectoriesAreRefused) {
       loop.in.object_pose, loop.t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5)));
 }
 
+// IK options out of their domain (changed between cycles): every finger's
+// solve rejects them, the cycle says kIkFailure and the IK's reason, and the
+// fingers hold their command.
+TEST_F(ControllerBadInput, AnIkFailureIsNamedAndTheFingersHold) {
+  const Eigen::VectorXd before = loop.out.q_target;
+  loop.controller->options().ik.options.lambda_max = -1.0;
+  EXPECT_EQ(stepWith([](auto&) {}), ControllerStatus::kIkFailure);
+  EXPECT_EQ(loop.out.status, ControllerStatus::kIkFailure);
+  EXPECT_EQ(loop.out.ik_status, Status::kInvalidParameter);
+  EXPECT_TRUE(loop.out.flags & inhand::kFlagIkFailure);
+  EXPECT_EQ(loop.out.qdot.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT((loop.out.q_target - before).cwiseAbs().maxCoeff(), 1e-12);
+  loop.controller->options().ik.options.lambda_max = 0.005;
+  EXPECT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  EXPECT_TRUE(inhand::isUsable(loop.out.ik_status));
+}
+
 TEST_F(ControllerBadInput, ContactLossAndReappearance) {
   EXPECT_EQ(stepWith([](auto& in) { in.contact[1].valid = false; }), ControllerStatus::kContactLost);
   EXPECT_TRUE(loop.out.flags & inhand::kFlagContactLost);

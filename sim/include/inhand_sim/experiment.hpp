@@ -230,7 +230,7 @@ struct ExperimentResult {
   double drop_time = -1;             ///< When [s].
   double real_time_factor = 0;       ///< Simulated seconds per wall second, whole run.
   long cycles = 0;                   ///< Control cycles run.
-  int worst_status = 0;              ///< Most severe controller status seen after phase 0 (inhand::Status as int).
+  int worst_status = 0;              ///< Worst controller status after phase 0 (inhand::ControllerStatus as int).
   std::uint32_t flags_seen = 0;      ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
   int stale_cycles_injected = 0;     ///< Cycles that got stale data (FaultOptions::stale_cycles, unless dropped first).
   int stale_cycles_reported = 0;     ///< Cycles in which step() returned kStaleInput.
