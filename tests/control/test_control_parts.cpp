@@ -83,6 +83,16 @@ TYPED_TEST(ControlParts, PoseErrorIdentities) {
   bad(0, 0) = S(1.1);
   EXPECT_FALSE(inhand::isRotation<S>(bad));
   EXPECT_FALSE(inhand::isRotation<S>(inhand::Matrix3<S>(-inhand::Matrix3<S>::Identity())));
+  // The default tolerance rejects a rotation scaled by 1 + 1e-4 (R^T R - I is
+  // 2e-4 off) in double and by 1 + 1e-3 in float, and passes a rotation
+  // rounded to float.
+  const inhand::Matrix3<S> r = inhand::expSO3<S>(inhand::Vector3<S>(S(0.3), S(-1.2), S(2.0)));
+  EXPECT_TRUE(inhand::isRotation<S>(r));
+  EXPECT_FALSE(inhand::isRotation<S>(inhand::Matrix3<S>(r * S(pick<S>(1.001, 1.0001)))));
+  EXPECT_FALSE(inhand::isRotation<S>(inhand::Matrix3<S>(r * S(pick<S>(0.999, 0.9999)))));
+  EXPECT_TRUE(inhand::isRotation<S>(inhand::Matrix3<S>(r.template cast<float>().template cast<S>())));
+  EXPECT_EQ(double(inhand::rotationTolerance<S>()),
+            pick<S>(1000 * double(std::numeric_limits<float>::epsilon()), 1e-5));
 }
 
 TYPED_TEST(ControlParts, TrajectoriesAreSmoothAndReachTheirWaypoints) {

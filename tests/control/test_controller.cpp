@@ -469,6 +469,9 @@ TEST_F(ControllerBadInput, BadTimeStepsHold) {
 TEST_F(ControllerBadInput, BadObjectPoseSkipsPoseFeedbackOnly) {
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.x() = kNaN; }), ControllerStatus::kInvalidObjectPose);
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation(0, 0) = 3.0; }), ControllerStatus::kInvalidObjectPose);
+  // A rotation scaled by 1 + 1e-4 (R^T R - I is 2e-4 off) is not a rotation.
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation *= 1.0001; }), ControllerStatus::kInvalidObjectPose);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation *= 1.0004; }), ControllerStatus::kInvalidObjectPose);
   EXPECT_EQ(stepWith([](auto& in) { in.object_pose.rotation = -in.object_pose.rotation; }),
             ControllerStatus::kInvalidObjectPose);  // det = -1
   // Finite but absurd: metres away from the contacts (found by the fuzzer).
@@ -986,7 +989,9 @@ TEST_F(ControllerBadInput, BadContactMeasurementsAreRejected) {
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() += 0.5; }), ControllerStatus::kInvalidContact);
   EXPECT_FALSE(loop.out.finger[0].active);
   EXPECT_EQ(stepWith([](auto& in) { in.contact[0].point.x() = 1e300; }), ControllerStatus::kInvalidContact);
-  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), ControllerStatus::kInvalidContact);  // absurd
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = 1e6; }), ControllerStatus::kInvalidContact);    // absurd
+  EXPECT_EQ(stepWith([](auto& in) { in.contact[0].force = -1e30; }), ControllerStatus::kInvalidContact);  // both signs
+  EXPECT_FALSE(loop.out.finger[0].active);
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].force = -0.2; })));  // noise: used as 0
   EXPECT_TRUE(loop.out.flags & inhand::kFlagNegativeForce);
   EXPECT_TRUE(inhand::isUsable(stepWith([](auto& in) { in.contact[0].normal *= 3.0; })));

@@ -105,6 +105,15 @@ TYPED_TEST(MeasurementValidation, ContactsAreCheckedAndNormalised) {
   bad = m;
   bad.force = this->config.max_contact_force * S(2);
   EXPECT_TRUE(rejected(bad));
+  // The limit is symmetric: an absurd negative force is rejected, not used as 0.
+  bad.force = -this->config.max_contact_force * S(2);
+  EXPECT_TRUE(rejected(bad));
+  bad.force = S(-1e30);
+  EXPECT_TRUE(rejected(bad));
+  bad.force = -this->config.max_contact_force;  // at the limit: noise, used as 0
+  EXPECT_EQ(inhand::validateContact(bad, tip, this->config, ok, n, force), std::uint32_t(inhand::kFlagNegativeForce));
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(force, S(0));
   bad = m;
   bad.point += inhand::Vector3<S>(this->config.max_contact_offset * S(2), S(0), S(0));
   EXPECT_TRUE(rejected(bad));

@@ -165,7 +165,8 @@ void run(ByteReader& in, bool general_planner) {
         const Scalar nn = c.normal.norm();
         contact_bad = contact_bad || !inhand::allFinite(c.point) || !inhand::allFinite(c.normal) ||
                       !inhand::isFinite(nn) || !(nn > inhand::minNormalNorm<Scalar>()) || !inhand::isFinite(c.force) ||
-                      c.force > config.max_contact_force || !((c.point - tip).norm() <= config.max_contact_offset);
+                      c.force > config.max_contact_force || c.force < -config.max_contact_force ||
+                      !((c.point - tip).norm() <= config.max_contact_offset);
       }
     }
     // Object pose: a rotation from a quaternion, or (rarely) any matrix.

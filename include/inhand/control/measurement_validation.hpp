@@ -69,10 +69,11 @@ template <typename Scalar, typename DerivedQ, typename Vector>
 
 /// Checks one contact measurement @p m of a finger whose tip frame is at
 /// @p tip_position [m] in R. Rejected (kFlagInvalidContact): a NaN/Inf, a
-/// (near) zero normal, a force above ControllerOptions::max_contact_force or a
-/// point farther than max_contact_offset from the tip. Otherwise @p normal is
-/// the unit normal (kFlagNonUnitNormal when |n| was off 1 by more than 0.1) and
-/// @p force the force, negative ones as 0 (kFlagNegativeForce).
+/// (near) zero normal, a force whose magnitude is above
+/// ControllerOptions::max_contact_force (either sign) or a point farther than
+/// max_contact_offset from the tip. Otherwise @p normal is the unit normal
+/// (kFlagNonUnitNormal when |n| was off 1 by more than 0.1) and @p force the
+/// force, negative ones (sensor noise about zero) as 0 (kFlagNegativeForce).
 /// @p accepted is set to whether the measurement is valid and usable.
 /// @return the flags found (0 for no contact, m.valid false).
 template <typename Scalar, int Fingers, int MaxJoints>
@@ -85,7 +86,7 @@ template <typename Scalar, int Fingers, int MaxJoints>
   if (!accepted) return 0;
   const Scalar nn = normal.norm();
   if (!allFinite(m.point) || !allFinite(normal) || !isFinite(nn) || !(nn > minNormalNorm<Scalar>()) ||
-      !isFinite(force) || force > options.max_contact_force ||
+      !isFinite(force) || force > options.max_contact_force || force < -options.max_contact_force ||
       !((m.point - tip_position).norm() <= options.max_contact_offset)) {
     accepted = false;
     return kFlagInvalidContact;

@@ -60,10 +60,22 @@ Vector3<Scalar> logSO3(const Matrix3<Scalar>& r) {
   return t * a.normalized();
 }
 
+/// The default tolerance of isRotation() on |R^T R - I| (max coefficient):
+/// max(1e-5, 1000 eps) of the scalar type. In double that is 1e-5: a matrix
+/// scaled by 1 + 1e-4 (2e-4 off) is rejected, a rotation rounded through float
+/// (~1e-7 off) passes. In float it is ~1.2e-4, well above the rounding of a
+/// chain of float rotation products.
+template <typename Scalar>
+Scalar rotationTolerance() {
+  const Scalar floor = Scalar(1e-5);
+  const Scalar rounding = Scalar(1000) * Scalar(Eigen::NumTraits<Scalar>::epsilon());
+  return rounding > floor ? rounding : floor;
+}
+
 /// True when @p r is a finite rotation: |R^T R - I| <= tol (max coefficient)
 /// and det(R) > 0.
 template <typename Scalar>
-bool isRotation(const Matrix3<Scalar>& r, const Scalar& tol = Scalar(1e-3)) {
+bool isRotation(const Matrix3<Scalar>& r, const Scalar& tol = rotationTolerance<Scalar>()) {
   if (!allFinite(r)) return false;
   const Matrix3<Scalar> e = r.transpose() * r - Matrix3<Scalar>::Identity();
   return e.cwiseAbs().maxCoeff() <= tol && r.determinant() > Scalar(0);
