@@ -51,6 +51,23 @@ add_test(NAME app.campaign_bad_setup COMMAND campaign --setup paper)
 set_tests_properties(app.campaign_bad_setup PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "--setup needs rated or demo")
 
+# Physics the simulator cannot resolve: the run ends within a bounded time with
+# exit 3, its summary written, and one message that says why (a 1e7 N m/rad
+# servo trips the integrator-work watchdog; a 1 µg box makes the integrator
+# fail), not a hang, an abort or a flood of integrator messages.
+foreach(_case
+    "extreme_servo|--servo 1e7,0 --object sphere|watchdog: [0-9]+ integrator steps"
+    "extreme_light_object|--mass 1e-9 --object box|simulator error at t = ")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _args)
+  list(GET _parts 2 _pattern)
+  set(_dir "${CMAKE_CURRENT_BINARY_DIR}/demo_${_name}")
+  add_test(NAME app.paper_experiment_${_name}
+           COMMAND bash -c "$<TARGET_FILE:paper_experiment> ${_args} --task hold --duration 0.5 --out '${_dir}' >/dev/null 2>'${_dir}.err'; rc=$?; cat '${_dir}.err'; test $rc -eq 3 && grep -qE '${_pattern}' '${_dir}.err' && test $(wc -l < '${_dir}.err') -lt 60 && grep -q '\"ok\": false' '${_dir}/summary.json'")
+  set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
+endforeach()
+
 # A short hold of the sphere, then the plots of scripts/plot_results.py from its log.
 add_test(NAME app.paper_experiment_hold_and_plots
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")

@@ -120,5 +120,6 @@ int main(int argc, char** argv) {
   }
   std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
   if (!r.ok) std::fprintf(stderr, "paper_experiment: %s\n", r.message.c_str());
+  if (!r.simulator_error.empty()) return 3;  // the simulator stopped the run
   return r.ok ? 0 : 1;
 }

@@ -68,6 +68,8 @@ std::string runTrial(const Trial& t) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (char& c : reason)  // one CSV field (a simulator's message may have commas, quotes, line breaks)
+    if (c == ',' || c == '"' || c == '\n' || c == '\r') c = c == ',' ? ';' : ' ';
   std::ostringstream row;
   std::string args = quoted(t.args);
   for (char& c : args)

@@ -81,10 +81,10 @@ int ControlLoop::runUntil(double t_end, const Controller& controller, int phase,
     }
     if (log) log->write(cycle_);
     const double next = (std::floor(sim_.time() / period_ + 1e-6) + 1) * period_;
-    sim_.advanceTo(next);
+    const bool advanced = sim_.advanceTo(next);
     simulated_ += period_;
     ++cycles;
-    if (done && done(cycle_)) break;
+    if (!advanced || (done && done(cycle_))) break;
   }
   wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return cycles;

@@ -152,7 +152,9 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& con
   return moves;
 }
 
-ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions& config) {
+namespace {
+
+ExperimentResult runExperimentUnguarded(const Model& given_model, const ExperimentOptions& config) {
   ExperimentResult result;
   // ExperimentOptions::hand.joint_limits: a copy of the model with those limits.
   std::unique_ptr<Model> changed;
@@ -214,6 +216,11 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
   GraspOptions squeeze = config.grasp.options;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
   result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
+  if (!sim.error().empty()) {
+    result.simulator_error = sim.error();
+    result.message = "simulator: " + sim.error();
+    return result;
+  }
   if (result.grasp.contact_time == 0) {
     result.message = "grasp failed: " + result.grasp.message;
     return result;
@@ -375,6 +382,7 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
 
   std::string refused;  // a phase whose trajectory the controller refused (NaN, negative times)
   const auto run_phase = [&](const std::string& name, const Trajectory& t, Measure measure, int phase) {
+    if (!sim.error().empty()) return;  // the simulation stopped
     trajectory = t;
     if (!controller.setTrajectory(t)) {
       if (refused.empty()) refused = name;
@@ -447,10 +455,47 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
   result.visualizer = sim.visualizerStatus();
   result.visualizer_frames = sim.visualizerFrames();
   result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.controller.period));
-  result.ok = !result.dropped && refused.empty();
+  result.simulator_error = sim.error();
+  result.integrator_steps = sim.integratorSteps();
+  result.ok = !result.dropped && refused.empty() && result.simulator_error.empty();
   if (result.dropped) result.message = "object dropped";
   if (!refused.empty()) result.message = "the controller refused the " + refused + " trajectory";
+  if (!result.simulator_error.empty()) result.message = "simulator: " + result.simulator_error;
   return result;
+}
+
+/// @p s as a JSON string literal (quotes, backslashes and control characters escaped).
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(c));
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+ExperimentResult runExperiment(const Model& model, const ExperimentOptions& config) {
+  try {
+    return runExperimentUnguarded(model, config);
+  } catch (const std::exception& e) {  // building the simulated system (the integrator's are caught in advanceTo())
+    ExperimentResult result;
+    result.simulator_error = e.what();
+    result.message = std::string("simulator: ") + e.what();
+    return result;
+  }
 }
 
 std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
@@ -499,7 +544,9 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
     << ", \"bad_outputs\": " << r.bad_outputs << ", \"flags_seen\": " << r.flags_seen << ",\n";
   o << "  \"palm_shift\": " << r.palm_shift << ", \"release_speed\": " << r.release_speed << ",\n";
   o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
-  o << "  \"message\": \"" << r.message << "\",\n";
+  o << "  \"message\": " << jsonString(r.message) << ",\n";
+  o << "  \"simulator_error\": " << jsonString(r.simulator_error) << ",\n";
+  o << "  \"integrator_steps\": " << r.integrator_steps << ",\n";
   o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";
   o << "  \"drop_time\": " << r.drop_time << ",\n";
   o << "  \"real_time_factor\": " << r.real_time_factor << ",\n";

@@ -601,6 +601,11 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
         if (all && result.contact_time == 0) result.contact_time = c.time;
       },
       0, log, [&](const Cycle&) { return all; });
+  if (!sim.error().empty()) {
+    result.message = "simulation stopped while closing: " + sim.error();
+    result.q_target = q_target;
+    return result;
+  }
   for (int f : plan.fingers) {
     if (!touching[std::size_t(f)]) {
       result.message = std::string("finger ") + model.fingers[std::size_t(f)].name + " did not reach the object";
@@ -717,6 +722,11 @@ GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model,
         c.q_target = q_target;
       },
       0, log);
+  if (!sim.error().empty()) {
+    result.message = "simulation stopped while squeezing: " + sim.error();
+    result.q_target = q_target;
+    return result;
+  }
   const auto contacts = sim.contacts();
   bool all_ok = true;
   Eigen::Vector3d finger_sum = Eigen::Vector3d::Zero(), net = Eigen::Vector3d::Zero();

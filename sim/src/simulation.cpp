@@ -1,8 +1,11 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/simulation.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
@@ -126,6 +129,7 @@ struct HandSimulation::Impl {
   // SimOptions::visualize.
   std::unique_ptr<Visualizer> viz;
   std::string viz_status;
+  std::string error;  // why the simulation stopped (advanceTo())
   double next_frame = 0;
   long frames = 0;
 
@@ -494,16 +498,55 @@ void HandSimulation::unfreezeObject() {
 
 bool HandSimulation::objectFrozen() const { return impl_->frozen; }
 
-void HandSimulation::advanceTo(double t) {
-  // stepTo() also returns at the start of a continuous interval (right after
-  // initialize) and at events: step until the time is reached.
-  for (int guard = 0; guard < 1000000 && impl_->integrator->getTime() < t; ++guard) {
-    const Integrator::SuccessfulStepStatus s = impl_->integrator->stepTo(t);
-    if (s == Integrator::EndOfSimulation) break;
+bool HandSimulation::advanceTo(double t) {
+  if (!impl_->error.empty()) return false;
+  Integrator& integ = *impl_->integrator;
+  const double t0 = integ.getTime();
+  const long steps0 = integ.getNumStepsTaken();
+  const SimOptions& o = impl_->config;
+  const double budget = o.max_steps_per_second > 0 ? 2000 + o.max_steps_per_second * std::max(0.0, t - t0) : 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  char why[256];
+  try {
+    // stepTo() also returns at the start of a continuous interval (right after
+    // initialize), at events and after a bounded amount of work: step until the
+    // time is reached.
+    while (integ.getTime() < t) {
+      const Integrator::SuccessfulStepStatus s = integ.stepTo(t);
+      if (s == Integrator::EndOfSimulation) {
+        std::snprintf(why, sizeof why, "the integrator ended the simulation at t = %.6f s (%s)", integ.getTime(),
+                      Integrator::getTerminationReasonString(integ.getTerminationReason()).c_str());
+        impl_->error = why;
+        break;
+      }
+      const long steps = integ.getNumStepsTaken() - steps0;
+      if (budget > 0 && double(steps) > budget) {
+        std::snprintf(why, sizeof why,
+                      "watchdog: %ld integrator steps for %.3g s of simulated time at t = %.6f s (limit %.3g steps/s): "
+                      "the integrator cannot resolve this system",
+                      steps, t - t0, integ.getTime(), o.max_steps_per_second);
+        impl_->error = why;
+        break;
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (o.max_wall_per_call > 0 && wall > o.max_wall_per_call) {
+        std::snprintf(why, sizeof why,
+                      "watchdog: %.1f s of wall time for %.3g s of simulated time at t = %.6f s (limit %.3g s)", wall,
+                      t - t0, integ.getTime(), o.max_wall_per_call);
+        impl_->error = why;
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    impl_->error = std::string("simulator error at t = ") + std::to_string(integ.getTime()) + " s: " + e.what();
   }
-  impl_->state = impl_->integrator->getState();
+  impl_->state = integ.getState();
   impl_->report();
+  return impl_->error.empty();
 }
+
+const std::string& HandSimulation::error() const { return impl_->error; }
+long HandSimulation::integratorSteps() const { return impl_->integrator->getNumStepsTaken(); }
 
 const std::string& HandSimulation::visualizerStatus() const { return impl_->viz_status; }
 long HandSimulation::visualizerFrames() const { return impl_->frames; }

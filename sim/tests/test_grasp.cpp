@@ -422,7 +422,7 @@ TEST(SimbodyPalm, ObjectFallingOntoThePalmFaceStopsThere) {
     config.palm_collision = palm;
     inhand_sim::HandSimulation sim(model, config);
     sim.setJointAngles(model.neutralConfiguration());
-    sim.advanceTo(0.3);
+    EXPECT_TRUE(sim.advanceTo(0.3)) << sim.error();
     const double y = sim.objectPose().translation.y();
     if (palm) {
       EXPECT_NEAR(y, config.palm_face_y - 0.025, 1.5e-3) << "resting on the face";
@@ -461,7 +461,7 @@ TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
       sim.setJointAngles(plan.q_contact);
       sim.freezeObject();
       sim.setJointTargets(q_target);
-      sim.advanceTo(0.3);
+      EXPECT_TRUE(sim.advanceTo(0.3)) << sim.error();
       std::vector<double> out;
       for (int f : plan.fingers) out.push_back(sim.contacts()[std::size_t(f)].normal_force);
       return out;

@@ -33,7 +33,7 @@ TEST(SimbodyContact, SensedPointNormalAndForceOfASpherePair) {
   inhand_sim::HandSimulation sim(model, config);
   sim.setJointAngles(model.neutralConfiguration());
   sim.freezeObject();
-  sim.advanceTo(0.05);
+  EXPECT_TRUE(sim.advanceTo(0.05)) << sim.error();
   const auto contacts = sim.contacts();
   ASSERT_TRUE(contacts[0].in_contact);
   for (int f = 1; f < 5; ++f) EXPECT_FALSE(contacts[std::size_t(f)].in_contact) << f;
@@ -67,7 +67,7 @@ TEST(SimbodyContact, EveryIntegratorGivesTheSameStaticContactForce) {
     inhand_sim::HandSimulation sim(model, config);
     sim.setJointAngles(model.neutralConfiguration());
     sim.freezeObject();
-    sim.advanceTo(0.05);
+    EXPECT_TRUE(sim.advanceTo(0.05)) << sim.error();
     const double f = sim.contacts()[0].normal_force;
     ASSERT_GT(f, 0.0) << int(kind);
     if (kind == inhand_sim::IntegratorKind::kCPodesBdf) reference = f;
@@ -83,18 +83,18 @@ TEST(SimbodyContact, FrozenObjectDoesNotMoveAndReleasedOneDoes) {
   sim.freezeObject();
   EXPECT_TRUE(sim.objectFrozen());
   const auto before = sim.objectPose();
-  sim.advanceTo(0.2);
+  EXPECT_TRUE(sim.advanceTo(0.2)) << sim.error();
   EXPECT_GT(sim.contacts()[0].normal_force, 0.0) << "the finger pushes";
   EXPECT_EQ(sim.objectPose().translation, before.translation);
   EXPECT_EQ(sim.objectPose().rotation, before.rotation);
   sim.unfreezeObject();
   EXPECT_FALSE(sim.objectFrozen());
-  sim.advanceTo(0.3);
+  EXPECT_TRUE(sim.advanceTo(0.3)) << sim.error();
   EXPECT_LT(sim.objectPose().translation.y(), before.translation.y() - 1e-4) << "pushed away along -y";
   // Re-freeze holds it where it is now.
   sim.freezeObject();
   const auto later = sim.objectPose();
-  sim.advanceTo(0.4);
+  EXPECT_TRUE(sim.advanceTo(0.4)) << sim.error();
   EXPECT_EQ(sim.objectPose().translation, later.translation);
 }
 
@@ -135,11 +135,11 @@ struct SpinRig {
     // The object is on the pad's -y side: pushed along +y until the contact
     // has settled, then turned about y for t.
     sim.setObjectExternalForce(Eigen::Vector3d(0, fn, 0), Eigen::Vector3d::Zero());
-    sim.advanceTo(0.2);
+    EXPECT_TRUE(sim.advanceTo(0.2)) << sim.error();
     EXPECT_NEAR(sim.contacts()[0].normal_force, fn, 0.01 * fn);
     EXPECT_LT(std::abs(sim.objectTwist()[4]), 0.01) << "settled: at most a slow drift";
     sim.setObjectExternalForce(Eigen::Vector3d(0, fn, 0), Eigen::Vector3d(0, tau, 0));
-    sim.advanceTo(0.2 + t);
+    EXPECT_TRUE(sim.advanceTo(0.2 + t)) << sim.error();
     EXPECT_NEAR(sim.contacts()[0].normal_force, fn, 0.05 * fn);
     return sim.objectTwist()[4];
   }
@@ -240,6 +240,40 @@ TEST(ControlLoop, RunsWholePeriodsAppliesTargetsAndLogs) {
   }
   std::fclose(f);
   EXPECT_EQ(lines, 100);
+}
+
+}  // namespace
+
+namespace {
+
+// Servos far too stiff for the integrator (1e7 N m/rad, no damping) pulling
+// the fingers off their angles: advanceTo() does not hang; the integrator-work
+// watchdog ends it with a message, and every later call fails at once.
+TEST(SimbodyWatchdog, AnUnresolvableSystemStopsWithAMessage) {
+  const auto model = inhand::shadowHand<double>();
+  auto config = sphereOnFirstFinger(0.5e-3);
+  config.servo.kp = 1e7;
+  config.servo.kd = 0;
+  inhand_sim::HandSimulation sim(model, config);
+  sim.setJointAngles(model.neutralConfiguration());
+  Eigen::VectorXd target = model.neutralConfiguration();
+  target.array() += 0.3;
+  sim.setJointTargets(target);
+  EXPECT_FALSE(sim.advanceTo(0.01));
+  EXPECT_NE(sim.error().find("watchdog"), std::string::npos) << sim.error();
+  EXPECT_LT(sim.time(), 0.01);
+  EXPECT_GT(sim.integratorSteps(), 2000);
+  const std::string first = sim.error();
+  EXPECT_FALSE(sim.advanceTo(0.02));
+  EXPECT_EQ(sim.error(), first);
+  // Without the watchdog's step limit, the wall-time limit ends it instead.
+  config.max_steps_per_second = 0;
+  config.max_wall_per_call = 0.5;
+  inhand_sim::HandSimulation slow(model, config);
+  slow.setJointAngles(model.neutralConfiguration());
+  slow.setJointTargets(target);
+  EXPECT_FALSE(slow.advanceTo(0.01));
+  EXPECT_NE(slow.error().find("of wall time"), std::string::npos) << slow.error();
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(SimbodyCoupledHand, CouplingConstraintHoldsAndActuatorTargetsAreReached) {
   sim.setActuatorTargets(a);
   double worst_split = 0;
   for (int k = 1; k <= 60; ++k) {
-    sim.advanceTo(0.01 * k);
+    EXPECT_TRUE(sim.advanceTo(0.01 * k)) << sim.error();
     const Eigen::VectorXd qk = sim.jointAngles();
     for (const char* f : {"FF", "MF", "RF", "LF"})
       worst_split = std::max(worst_split, std::abs(qk[model.jointIndex(std::string(f) + "J1")] -

@@ -64,7 +64,8 @@ class ControlLoop {
 
   ControlLoop(HandSimulation& sim, SensorModel& sensors, double period = 1e-3);
   /// Runs whole periods until time >= @p t_end [s] (at least one cycle if
-  /// t_end > now), or until @p done (if given) returns true after a cycle.
+  /// t_end > now), until @p done (if given) returns true after a cycle, or
+  /// until the simulation fails (HandSimulation::error() says why).
   /// @return the number of cycles run.
   int runUntil(double t_end, const Controller& controller, int phase, CsvLog* log = nullptr,
                const std::function<bool(const Cycle&)>& done = {});

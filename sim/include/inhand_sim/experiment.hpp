@@ -213,6 +213,11 @@ constexpr double kReleaseWindow = 0.02;
 struct ExperimentResult {
   bool ok = false;      ///< Grasped and never dropped.
   std::string message;  ///< What went wrong.
+  /// Why the simulator stopped the run (an integrator failure, a watchdog of
+  /// SimOptions, an exception while building the system); empty when it did
+  /// not. The run then failed (ok false) and the results stop there.
+  std::string simulator_error;
+  long integrator_steps = 0;  ///< Integrator steps the run took (HandSimulation::integratorSteps()).
   GraspPlan plan;
   /// ExperimentOptions::grasp.on_pose: the plan made for the object's pose and
   /// used for the grasp (ok = false: off, or not possible, `message` says why;
@@ -250,7 +255,8 @@ struct ExperimentResult {
 /// translation's and the rotation's far ends, or each waypoint; none for a hold.
 std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& config);
 
-/// Runs the experiment (deterministic for a given config and seed).
+/// Runs the experiment (deterministic for a given config and seed). Never
+/// throws for a simulator failure: ExperimentResult::simulator_error says it.
 ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentOptions& config);
 
 /// The result (and the config's main settings) as a JSON document.

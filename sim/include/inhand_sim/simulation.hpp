@@ -112,6 +112,15 @@ struct SimOptions {
   /// HandSimulation::visualizerStatus() says why.
   bool visualize = false;
   double visualize_interval = 1.0 / 30;  ///< [s] of simulated time.
+  /// Watchdog on integrator work: HandSimulation::advanceTo() fails (and the
+  /// simulation stops) when an interval needs more than this many integrator
+  /// steps per simulated second (plus a floor of 2000 steps per call): a
+  /// stiffness or mass the integrator cannot resolve otherwise makes it crawl
+  /// at ever smaller steps. 0: no limit.
+  double max_steps_per_second = 1e6;
+  /// Watchdog on wall time: advanceTo() fails when one call takes longer than
+  /// this [s of wall time]. 0: no limit.
+  double max_wall_per_call = 30;
 };
 
 /// Mean face edge of the mesh the harness builds for @p object [m] (0 for
@@ -163,8 +172,15 @@ class HandSimulation {
   void unfreezeObject();
   /// Whether the object is frozen.
   bool objectFrozen() const;
-  /// Integrates to absolute time @p t [s].
-  void advanceTo(double t);
+  /// Integrates to absolute time @p t [s]. Never throws: when the integrator
+  /// fails (a simulator exception) or a watchdog of SimOptions ends the call,
+  /// it returns false, error() says why, and every later call returns false
+  /// at once (the state stays where it stopped).
+  [[nodiscard]] bool advanceTo(double t);
+  /// Why the simulation stopped (empty while it runs).
+  const std::string& error() const;
+  /// Integrator steps taken so far.
+  long integratorSteps() const;
   /// Current time [s].
   double time() const;
 
