@@ -68,6 +68,13 @@ foreach(_case
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
 
+# A run judges itself: with 1 m of contact-position noise the controller rejects
+# every contact and never controls the grasp, and though the object stays in
+# the hand the verdict fails (exit 1) and names the check.
+add_test(NAME app.paper_experiment_absurd_noise_fails
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --noise 1,0 --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise' > '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; rc=$?; cat '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; test $rc -eq 1 && grep -q 'FAIL. controller active' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out' && grep -q '\"name\": \"controller active\", \"pass\": false' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise/summary.json'")
+set_tests_properties(app.paper_experiment_absurd_noise_fails PROPERTIES LABELS "app;sim" TIMEOUT 120)
+
 # A short hold of the sphere, then the plots of scripts/plot_results.py from its log.
 add_test(NAME app.paper_experiment_hold_and_plots
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "inhand_sim/cli.hpp"
+#include "inhand_sim/verdict.hpp"
 
 int main(int argc, char** argv) {
   inhand_sim::ExperimentOptions config;
@@ -113,6 +114,10 @@ int main(int argc, char** argv) {
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);
   if (!r.visualizer.empty()) std::printf("%s; %ld frames shown\n", r.visualizer.c_str(), r.visualizer_frames);
+  const inhand_sim::Verdict verdict = inhand_sim::judgeRun(config, r);
+  std::printf("verdict: %s\n", verdict.pass ? "pass" : "FAIL");
+  for (const auto& c : verdict.checks)
+    std::printf("  [%-4s] %-17s %s\n", c.pass ? "ok" : "FAIL", c.name.c_str(), c.detail.c_str());
   {
     std::ofstream json(out_dir + "/summary.json");
     json << inhand_sim::toJson(config, r);
@@ -121,5 +126,6 @@ int main(int argc, char** argv) {
   std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
   if (!r.ok) std::fprintf(stderr, "paper_experiment: %s\n", r.message.c_str());
   if (!r.simulator_error.empty()) return 3;  // the simulator stopped the run
-  return r.ok ? 0 : 1;
+  if (!verdict.pass) std::fprintf(stderr, "paper_experiment: %s\n", verdict.summary().c_str());
+  return verdict.pass ? 0 : 1;
 }

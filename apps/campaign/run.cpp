@@ -13,15 +13,17 @@
 
 #include "campaign.hpp"
 #include "inhand_sim/cli.hpp"
+#include "inhand_sim/verdict.hpp"
 
 namespace inhand_campaign {
 
 namespace {
 
-/// The success bound of a trial's task metric (twice the experiments' tolerance).
-double positionBound(const Trial& t) {
-  if (t.noise > 0) return 3e-3;
-  return t.tactile ? 2e-3 : 1e-3;
+/// The campaign judges at twice the experiments' tolerances.
+inhand_sim::VerdictOptions campaignVerdict() {
+  inhand_sim::VerdictOptions o;
+  o.scale = 2;
+  return o;
 }
 
 }  // namespace
@@ -41,9 +43,13 @@ std::string runTrial(const Trial& t) {
     r = inhand_sim::runExperiment(model, config);
   }
   double metric = 0, bound = 0, max_pos = 0, max_angle = 0, settled_pos = 0, settled_angle = 0;
-  bool success = parsed.ok && r.ok && r.bad_outputs == 0 && r.phases.size() == 2;
+  const inhand_sim::VerdictOptions judge = campaignVerdict();
+  const inhand_sim::Verdict verdict = inhand_sim::judgeRun(config, r, judge);
+  const bool success = parsed.ok && verdict.pass;
   if (parsed.ok && !r.ok) reason = r.dropped ? "dropped" : r.message;
   if (r.bad_outputs > 0) reason = "non-finite or out-of-limit command";
+  if (parsed.ok && reason.empty() && !success) reason = verdict.firstFailure()->name;
+  const double position_bound = judge.scale * inhand_sim::positionTolerance(config, judge);
   if (!r.phases.empty()) {
     settled_pos = r.phases[0].final_position;
     settled_angle = r.phases[0].final_angle;
@@ -54,17 +60,13 @@ std::string runTrial(const Trial& t) {
     max_angle = p.max_angle;
     if (t.task == "translate") {
       metric = p.rms_task;
-      bound = positionBound(t);
+      bound = position_bound;
     } else if (t.task == "rotate") {
       metric = p.rms_task;
-      bound = 0.02;
+      bound = judge.scale * judge.rotate_rms;
     } else {  // waypoints: position and orientation, as fractions of their bounds
-      metric = std::max(p.rms_position / positionBound(t), p.rms_angle / 0.02);
+      metric = std::max(p.rms_position / position_bound, p.rms_angle / (judge.scale * judge.rotate_rms));
       bound = 1;
-    }
-    if (success && !(metric <= bound)) {
-      success = false;
-      reason = "tracking";
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/experiment.hpp"
 
+#include "inhand_sim/verdict.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -340,6 +342,9 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
       c.actuator_target = a;
     }
     if (c.phase > 0) {
+      ++result.judged_cycles;
+      if (inhand::isUsable(s) && s != inhand::ControllerStatus::kNoGrasp && s != inhand::ControllerStatus::kStaleInput)
+        ++result.controlled_cycles;
       result.flags_seen |= out.flags;
       if (s == inhand::ControllerStatus::kStaleInput) ++result.stale_cycles_reported;
       for (std::size_t f = 0; f < c.truth.size(); ++f)
@@ -578,7 +583,16 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
     for (std::size_t f = 0; f < p.rms_force_error.size(); ++f) o << (f ? ", " : "") << p.rms_force_error[f];
     o << "]}";
   }
-  o << "\n  ]\n}\n";
+  o << "\n  ],\n";
+  const Verdict v = judgeRun(config, r);
+  o << "  \"verdict\": {\"pass\": " << (v.pass ? "true" : "false") << ", \"summary\": " << jsonString(v.summary())
+    << ", \"checks\": [";
+  for (std::size_t k = 0; k < v.checks.size(); ++k)
+    o << (k ? "," : "") << "\n    {\"name\": " << jsonString(v.checks[k].name)
+      << ", \"pass\": " << (v.checks[k].pass ? "true" : "false") << ", \"detail\": " << jsonString(v.checks[k].detail)
+      << "}";
+  o << "]},\n";
+  o << "  \"judged_cycles\": " << r.judged_cycles << ",\n  \"controlled_cycles\": " << r.controlled_cycles << "\n}\n";
   return o.str();
 }
 

@@ -217,6 +217,9 @@ struct ExperimentResult {
   /// SimOptions, an exception while building the system); empty when it did
   /// not. The run then failed (ok false) and the results stop there.
   std::string simulator_error;
+  /// Cycles after phase 0, and those in which the controller controlled the
+  /// grasp: a usable status other than kNoGrasp and kStaleInput.
+  long judged_cycles = 0, controlled_cycles = 0;
   long integrator_steps = 0;  ///< Integrator steps the run took (HandSimulation::integratorSteps()).
   GraspPlan plan;
   /// ExperimentOptions::grasp.on_pose: the plan made for the object's pose and
