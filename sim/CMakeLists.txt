@@ -4,7 +4,7 @@
 # library that the applications (apps/), the tutorial 06 and the end-to-end
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
-  src/simulation.cpp src/sensors.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp src/cli.cpp)
+  src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp src/cli.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
