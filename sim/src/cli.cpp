@@ -61,7 +61,14 @@ void printExperimentUsage(std::FILE* out) {
       "  --noise SPEC         none | paper (0.5 cm, 0.3 N) | SIGMA_POS,SIGMA_FORCE [m,N] (default none)\n"
       "  --dropout P,K        a contact is reported lost for K cycles with probability P per cycle\n"
       "  --tactile            contact points from a 34-taxel fingertip array\n"
-      "  --seed N             noise seed (default 1)\n"
+      "  --seed N             noise seed, of the contacts and the camera (default 1)\n"
+      "  --camera [RATE,LATENCY]  the object pose from a camera: frames at RATE [Hz], each delivered LATENCY\n"
+      "                       [s] after its capture and held until the next (default off; 30,0.05 when no\n"
+      "                       value is given); off, the exact pose every cycle\n"
+      "  --camera-noise SP,SR camera noise: Gaussian sigma per position axis [m] and per rotation-vector\n"
+      "                       component [rad] (default 0.001,0.02; implies --camera)\n"
+      "  --occlusion P        camera occlusion gaps of U(0.1, 0.5) s start at P per second of visibility\n"
+      "                       (default 0; implies --camera)\n"
       "controller:\n"
       "  --kpp K --kpf K --kif K   composite controller gains (default 0.1, 0.02, 0)\n"
       "  --feedforward        velocity feed-forward (default on): the planned object motion moves the\n"
@@ -184,6 +191,17 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentO
       config.sim.visualize = true;
       continue;
     }
+    if (arg == "--camera") {  // an optional value: the next argument unless it is an option
+      config.sensing.camera.enabled = true;
+      if (i + 1 >= argc || args[std::size_t(i + 1)].rfind("--", 0) == 0) continue;
+      std::vector<double> v;
+      const std::string value = args[std::size_t(++i)];
+      if (!numbers(value, &v, 2) || !(v[0] > 0 && v[0] <= 1000) || !(v[1] >= 0 && v[1] <= 1))
+        return fail("--camera needs RATE,LATENCY with RATE in (0, 1000] Hz and LATENCY in [0, 1] s, or no value");
+      config.sensing.camera.rate = v[0];
+      config.sensing.camera.latency = v[1];
+      continue;
+    }
     if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);
     const std::string value = args[std::size_t(++i)];
     std::vector<double> v;
@@ -288,7 +306,17 @@ ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentO
       config.sensing.noise.dropout_cycles = int(v[1]);
     } else if (arg == "--seed") {
       if (!is_number || x < 0) return fail("--seed needs a non-negative integer");
-      config.sensing.noise.seed = std::uint64_t(x);
+      config.sensing.noise.seed = config.sensing.camera.seed = std::uint64_t(x);
+    } else if (arg == "--camera-noise") {
+      if (!numbers(value, &v, 2) || !(v[0] >= 0 && v[0] <= 0.1) || !(v[1] >= 0 && v[1] <= 1))
+        return fail("--camera-noise needs SIGMA_POS,SIGMA_ROT within [0, 0.1] m and [0, 1] rad");
+      config.sensing.camera.enabled = true;
+      config.sensing.camera.position_sigma = v[0];
+      config.sensing.camera.rotation_sigma = v[1];
+    } else if (arg == "--occlusion") {
+      if (!is_number || !(x >= 0 && x <= 100)) return fail("--occlusion needs a rate in [0, 100] per second");
+      config.sensing.camera.enabled = true;
+      config.sensing.camera.occlusion_rate = x;
     } else if (arg == "--max-speed") {
       if (!numbers(value, &v, 2) || !(v[0] > 0) || !(v[1] > 0)) return fail("--max-speed needs V,W > 0");
       config.controller.motion.max_linear_speed = v[0];

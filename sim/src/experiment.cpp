@@ -464,6 +464,12 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
     << ", \"dropout_probability\": " << config.sensing.noise.dropout_probability
     << ", \"tactile_array\": " << (config.sensing.noise.tactile_array ? "true" : "false")
     << ", \"seed\": " << config.sensing.noise.seed << "},\n";
+  const CameraOptions& cam = config.sensing.camera;
+  o << "  \"camera\": {\"enabled\": " << (cam.enabled ? "true" : "false") << ", \"rate\": " << cam.rate
+    << ", \"latency\": " << cam.latency << ", \"position_sigma\": " << cam.position_sigma
+    << ", \"rotation_sigma\": " << cam.rotation_sigma << ", \"occlusion_rate\": " << cam.occlusion_rate
+    << ", \"occlusion_gap\": [" << cam.occlusion_min << ", " << cam.occlusion_max << "], \"seed\": " << cam.seed
+    << "},\n";
   o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf
     << ", \"kIf\": " << config.controller.kIf << "},\n";
   o << "  \"planner\": \"" << (config.controller.paper_planner ? "paper" : "general") << "\",\n";

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "inhand_sim/cli.hpp"
 #include "inhand_sim/experiment.hpp"
@@ -243,6 +245,58 @@ TEST(ExperimentArgs, SoftFingerAndSlipVelocitySetTheContactModel) {
     inhand_sim::ExperimentOptions c;
     EXPECT_FALSE(inhand_sim::parseExperimentArgs({"--slip-velocity", bad}, c).ok) << bad;
   }
+}
+
+// --camera [RATE,LATENCY], --camera-noise and --occlusion: off by default, the
+// issue's defaults when on without values, --seed seeds it, the other two turn
+// it on too, nonsense is refused, and summary.json says what was used.
+TEST(ExperimentArgs, CameraOptionsSetTheCameraModel) {
+  using inhand_sim::parseExperimentArgs;
+  inhand_sim::ExperimentOptions config;
+  EXPECT_FALSE(config.sensing.camera.enabled);
+  ASSERT_TRUE(parseExperimentArgs({"--camera", "--seed", "7"}, config).ok);
+  const auto& c = config.sensing.camera;
+  EXPECT_TRUE(c.enabled);
+  EXPECT_EQ(c.rate, 30.0);
+  EXPECT_EQ(c.latency, 0.05);
+  EXPECT_EQ(c.position_sigma, 0.001);
+  EXPECT_EQ(c.rotation_sigma, 0.02);
+  EXPECT_EQ(c.occlusion_rate, 0.0);
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(config.sensing.noise.seed, 7u);
+  inhand_sim::ExperimentOptions set;
+  ASSERT_TRUE(
+      parseExperimentArgs({"--camera", "60,0.033", "--camera-noise", "0.002,0.01", "--occlusion", "0.5"}, set).ok);
+  EXPECT_EQ(set.sensing.camera.rate, 60.0);
+  EXPECT_EQ(set.sensing.camera.latency, 0.033);
+  EXPECT_EQ(set.sensing.camera.position_sigma, 0.002);
+  EXPECT_EQ(set.sensing.camera.rotation_sigma, 0.01);
+  EXPECT_EQ(set.sensing.camera.occlusion_rate, 0.5);
+  const std::string json = inhand_sim::toJson(set, inhand_sim::ExperimentResult{});
+  EXPECT_NE(json.find("\"camera\": {\"enabled\": true, \"rate\": 60, \"latency\": 0.033, \"position_sigma\": 0.002, "
+                      "\"rotation_sigma\": 0.01, \"occlusion_rate\": 0.5, \"occlusion_gap\": [0.1, 0.5], \"seed\": 1}"),
+            std::string::npos)
+      << json;
+  for (const char* option : {"--occlusion", "--camera-noise"}) {
+    inhand_sim::ExperimentOptions on;
+    ASSERT_TRUE(parseExperimentArgs({option, option == std::string("--occlusion") ? "1" : "0,0"}, on).ok) << option;
+    EXPECT_TRUE(on.sensing.camera.enabled) << option;
+    EXPECT_EQ(on.sensing.camera.rate, 30.0) << option;
+  }
+  inhand_sim::ExperimentOptions last;
+  EXPECT_TRUE(parseExperimentArgs({"--camera"}, last).ok);
+  EXPECT_TRUE(last.sensing.camera.enabled);
+  const auto refused = [](const std::vector<std::string>& args) {
+    inhand_sim::ExperimentOptions o;
+    const auto r = parseExperimentArgs(args, o);
+    return !r.ok && r.error.find(args[0]) != std::string::npos;
+  };
+  for (const char* bad : {"0,0.05", "30", "30,-0.01", "30,2", "2000,0.05", "nan,0.05", "x", "-5,0.05"})
+    EXPECT_TRUE(refused({"--camera", bad})) << bad;
+  for (const char* bad : {"-0.001,0.02", "0.001", "0.2,0.02", "0.001,inf", "x"})
+    EXPECT_TRUE(refused({"--camera-noise", bad})) << bad;
+  for (const char* bad : {"-1", "101", "inf", "x"}) EXPECT_TRUE(refused({"--occlusion", bad})) << bad;
+  EXPECT_TRUE(refused({"--occlusion"})) << "a missing value";
 }
 
 // Velocity feed-forward (ControllerOptions::velocity_feedforward) in the

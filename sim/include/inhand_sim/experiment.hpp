@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "inhand/control/hierarchical_controller.hpp"
+#include "inhand_sim/camera.hpp"
 #include "inhand_sim/grasp.hpp"
 
 namespace inhand_sim {
@@ -102,6 +103,10 @@ struct HandOptions {
 /// What the controller is told of the hand and the object (ExperimentOptions::sensing).
 struct SensingOptions {
   NoiseOptions noise;  ///< Contact sensing: noise, dropouts, tactile array (default exact).
+  /// The object pose from a camera (default off: the exact pose every cycle).
+  /// On, the controller gets the latest delivered frame, held until the next
+  /// one (the true pose until the first arrives); the log records both.
+  CameraOptions camera;
 };
 
 /// Phase 0: the grasp routine and where the object is when it closes
