@@ -61,6 +61,12 @@ int main(int argc, char** argv) {
         config.controller.kPp, config.controller.motion.max_linear_speed, config.controller.motion.max_angular_speed);
   for (const auto& o : config.hand.joint_limits)
     std::printf("joint limits changed: %s in [%.4f, %.4f] rad\n", o.joint.c_str(), o.lower, o.upper);
+  const auto& camera = config.sensing.camera;
+  if (camera.enabled)
+    std::printf(
+        "object pose from a camera: %.0f Hz, %.0f ms late, noise %.1f mm / %.3f rad, occlusion gaps %.2f per s; "
+        "the latest frame held between frames\n",
+        camera.rate, 1e3 * camera.latency, 1e3 * camera.position_sigma, camera.rotation_sigma, camera.occlusion_rate);
   const auto r = inhand_sim::runExperiment(model, config);
   if (r.plan.ok)
     std::printf(
@@ -109,6 +115,11 @@ int main(int argc, char** argv) {
   std::printf(
       "\n(translate: task = y_r error, off-axis = the rest of the position error; rotate: task = angle about\n"
       " x_r, angle max = the other angles; stabilise/hold: task = 0, angle = orientation error.)\n");
+  if (camera.enabled)
+    std::printf(
+        "camera after the grasp: %ld frames, %ld cycles occluded; pose given to the controller off by %.3f mm "
+        "/ %.4f rad RMS\n",
+        r.camera_frames, r.camera_occluded_cycles, 1e3 * r.camera_position_rms, r.camera_angle_rms);
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);

@@ -29,6 +29,8 @@ CameraModel::CameraModel(const CameraOptions& options)
 std::optional<CameraFrame> CameraModel::poll(double t, const inhand::Pose<double>& true_pose) {
   if (!options_.enabled) return std::nullopt;
   const double dt = first_poll_ ? 0.0 : t - last_t_;
+  if (first_poll_ && options_.rate > 0)  // instants before the first poll are not captured
+    next_capture_ = long(std::ceil((t - kTimeTolerance) * options_.rate));
   first_poll_ = false;
   last_t_ = t;
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace inhand_sim {
@@ -195,6 +196,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
     for (int f = 0; f < model.numFingers(); ++f) extra.push_back("f" + std::to_string(f) + "_slip");
     extra.push_back("grip_scale");
     for (const char* c : {"load_x", "load_y", "load_z"}) extra.push_back(c);
+    if (config.sensing.camera.enabled)  // the pose the controller got, beside the true obj_* columns
+      for (const char* c :
+           {"cam_x", "cam_y", "cam_z", "cam_rx", "cam_ry", "cam_rz", "cam_stamp", "cam_new", "cam_occluded"})
+        extra.push_back(c);
     log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq(), extra);
     if (!log->ok()) {
       result.message = "cannot write " + config.csv_path;
@@ -265,6 +270,15 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
   }
   Accumulator* acc = nullptr;
   int worst = 0;
+  // The camera (SensingOptions::camera): the latest delivered frame, held
+  // between frames; until the first arrives, the true pose at the hand-over.
+  const bool use_camera = config.sensing.camera.enabled;
+  CameraModel camera(config.sensing.camera);
+  CameraFrame held;
+  held.stamp = -1;
+  bool frame_new = false;
+  double camera_sum_pos = 0, camera_sum_angle = 0;
+  long camera_n = 0;
   // Faults (phase 2): their state.
   const FaultOptions& faults = config.faults;
   double t2 = -1;  // start of phase 2
@@ -282,6 +296,25 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
     in.time = c.time;
     in.sensor_time = c.time;  // stamped: the controller checks their age
     in.object_pose = c.object_pose;
+    if (use_camera) {
+      const std::optional<CameraFrame> frame = camera.poll(c.time, c.object_pose);
+      frame_new = frame.has_value();
+      if (frame_new) {
+        held = *frame;
+      } else if (held.stamp < 0) {
+        held.pose = c.object_pose;
+        held.stamp = c.time;
+      }
+      in.object_pose = held.pose;
+      if (c.phase > 0) {
+        result.camera_frames += frame_new ? 1 : 0;
+        result.camera_occluded_cycles += camera.occluded() ? 1 : 0;
+        camera_sum_pos += (held.pose.translation - c.object_pose.translation).squaredNorm();
+        camera_sum_angle +=
+            inhand::logSO3<double>(held.pose.rotation * c.object_pose.rotation.transpose()).squaredNorm();
+        ++camera_n;
+      }
+    }
     for (std::size_t f = 0; f < c.measured.size(); ++f) {
       in.contact[f].valid = c.measured[f].valid;
       in.contact[f].point = c.measured[f].point;
@@ -359,6 +392,14 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
       for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].slip_speed);
       c.extra.push_back(out.grip_scale);
       for (int k = 0; k < 3; ++k) c.extra.push_back(out.load_force[k]);
+      if (use_camera) {
+        const Eigen::Vector3d rc = inhand::logSO3<double>(held.pose.rotation);
+        for (int k = 0; k < 3; ++k) c.extra.push_back(held.pose.translation[k]);
+        for (int k = 0; k < 3; ++k) c.extra.push_back(rc[k]);
+        c.extra.push_back(held.stamp);
+        c.extra.push_back(frame_new ? 1.0 : 0.0);
+        c.extra.push_back(camera.occluded() ? 1.0 : 0.0);
+      }
     }
     int contacts = 0;
     for (const auto& t : c.truth) contacts += t.in_contact ? 1 : 0;
@@ -443,6 +484,10 @@ ExperimentResult runExperiment(const Model& given_model, const ExperimentOptions
     }
   }
   result.worst_status = worst;
+  if (camera_n > 0) {
+    result.camera_position_rms = std::sqrt(camera_sum_pos / double(camera_n));
+    result.camera_angle_rms = std::sqrt(camera_sum_angle / double(camera_n));
+  }
   result.real_time_factor = loop.simulatedSeconds() / loop.wallSeconds();
   result.visualizer = sim.visualizerStatus();
   result.visualizer_frames = sim.visualizerFrames();
@@ -469,6 +514,8 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
     << ", \"latency\": " << cam.latency << ", \"position_sigma\": " << cam.position_sigma
     << ", \"rotation_sigma\": " << cam.rotation_sigma << ", \"occlusion_rate\": " << cam.occlusion_rate
     << ", \"occlusion_gap\": [" << cam.occlusion_min << ", " << cam.occlusion_max << "], \"seed\": " << cam.seed
+    << ", \"frames\": " << r.camera_frames << ", \"occluded_cycles\": " << r.camera_occluded_cycles
+    << ", \"position_error_rms\": " << r.camera_position_rms << ", \"angle_error_rms\": " << r.camera_angle_rms
     << "},\n";
   o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf
     << ", \"kIf\": " << config.controller.kIf << "},\n";

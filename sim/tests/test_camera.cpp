@@ -103,6 +103,21 @@ TEST(CameraModel, FrameRateAndLatencyAreExactToOneControlCycle) {
       EXPECT_EQ(r.frames[i].pose.rotation, p.rotation) << i;
     }
   }
+  // Polled from 13 ms on: the first capture is at the first instant after
+  // that, 1/30 s, and the others follow at the rate.
+  {
+    CameraModel late(exact());
+    std::vector<double> stamps;
+    for (long k = 13; k < 1000; ++k) {
+      const double t = double(k) * 1e-3;
+      if (const auto frame = late.poll(t, truth(t))) stamps.push_back(frame->stamp);
+    }
+    ASSERT_GT(stamps.size(), 20u);
+    for (std::size_t i = 0; i < stamps.size(); ++i) {
+      EXPECT_GE(stamps[i], double(i + 1) / 30 - 1e-9) << i;
+      EXPECT_LT(stamps[i], double(i + 1) / 30 + 1e-3 - 1e-9) << i;
+    }
+  }
   // A rate above the polling rate captures at every poll, one frame each.
   CameraOptions fast = exact();
   fast.rate = 2000;

@@ -274,7 +274,8 @@ TEST(ExperimentArgs, CameraOptionsSetTheCameraModel) {
   EXPECT_EQ(set.sensing.camera.occlusion_rate, 0.5);
   const std::string json = inhand_sim::toJson(set, inhand_sim::ExperimentResult{});
   EXPECT_NE(json.find("\"camera\": {\"enabled\": true, \"rate\": 60, \"latency\": 0.033, \"position_sigma\": 0.002, "
-                      "\"rotation_sigma\": 0.01, \"occlusion_rate\": 0.5, \"occlusion_gap\": [0.1, 0.5], \"seed\": 1}"),
+                      "\"rotation_sigma\": 0.01, \"occlusion_rate\": 0.5, \"occlusion_gap\": [0.1, 0.5], \"seed\": 1, "
+                      "\"frames\": 0"),
             std::string::npos)
       << json;
   for (const char* option : {"--occlusion", "--camera-noise"}) {
@@ -546,6 +547,37 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   EXPECT_LT(replanned.grasp.imbalance, 0.5 * offset.grasp.imbalance);
   ASSERT_TRUE(replanned.ok) << replanned.message;
   EXPECT_FALSE(replanned.dropped);
+}
+
+// The camera baseline (SensingOptions::camera): the controller gets the latest
+// frame, held between frames. 2 s after the grasp of the box (1 s stabilise,
+// 1 s hold) at 30 Hz give 60 frames, and the pose the controller got is off
+// the true one by the camera's noise: per frame a squared error of mean
+// 3 sigma^2 and variance 6 sigma^4 (3 Gaussian axes), so over n frames its RMS
+// lies within sigma sqrt(3 +- 5 sqrt(6 / n)) (5 standard errors); the upper
+// bounds leave 0.3 mm and 0.005 rad for the object's motion over a frame's age
+// (50 to 83 ms).
+TEST(CameraBaseline, TheControllerGetsTheHeldNoisyFrames) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentOptions config;
+  config.sim.object.shape = inhand_sim::ObjectShape::kBox;
+  config.task.kind = inhand_sim::Task::kHold;
+  config.task.hold_time = 1;
+  const auto exact = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(exact.ok) << exact.message;
+  EXPECT_EQ(exact.camera_frames, 0);
+  EXPECT_EQ(exact.camera_position_rms, 0.0);
+  config.sensing.camera = inhand_sim::CameraOptions::defaults();
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NEAR(double(r.camera_frames), 60, 1);
+  EXPECT_EQ(r.camera_occluded_cycles, 0);
+  const double n = double(r.camera_frames), band = 5 * std::sqrt(6 / n);
+  const auto& c = config.sensing.camera;
+  EXPECT_GE(r.camera_position_rms, c.position_sigma * std::sqrt(3 - band));
+  EXPECT_LE(r.camera_position_rms, c.position_sigma * std::sqrt(3 + band) + 0.3e-3);
+  EXPECT_GE(r.camera_angle_rms, c.rotation_sigma * std::sqrt(3 - band));
+  EXPECT_LE(r.camera_angle_rms, c.rotation_sigma * std::sqrt(3 + band) + 0.005);
 }
 
 }  // namespace

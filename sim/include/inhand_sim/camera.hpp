@@ -20,9 +20,10 @@ namespace inhand_sim {
 struct CameraOptions {
   /// Use the camera. Off: CameraModel::poll() never returns a frame.
   bool enabled = false;
-  /// Frame rate [Hz]: captures are due at k / rate (k = 0, 1, ...) of
-  /// simulated time, each taken at the first poll at or after its instant; at
-  /// most one per poll (a rate above the polling rate captures every poll).
+  /// Frame rate [Hz]: captures are due at the instants k / rate (k integer)
+  /// of simulated time from the first poll on, each taken at the first poll at
+  /// or after its instant; at most one per poll (a rate above the polling rate
+  /// captures every poll).
   double rate = 30;
   /// From capture to delivery [s]: a frame is returned by the first poll at or
   /// after its capture time + latency.

@@ -243,6 +243,12 @@ struct ExperimentResult {
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
+  /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded,
+  /// and the RMS error of the pose the controller got (the held frame) against
+  /// the true pose [m, rad].
+  long camera_frames = 0;
+  long camera_occluded_cycles = 0;
+  double camera_position_rms = 0, camera_angle_rms = 0;
   double phase2_start = -1;  ///< When phase 2 began [s].
   /// SimOptions::visualize: HandSimulation::visualizerStatus() at the end
   /// (empty when not asked for) and the frames shown.
