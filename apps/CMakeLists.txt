@@ -36,6 +36,7 @@ foreach(_case
     "paper_experiment_bad_load_gains|paper_experiment|--load-gains;500,-1,10"
     "paper_experiment_bad_grasp_on_pose|paper_experiment|--grasp-on-pose;again"
     "paper_experiment_bad_joint_limit|paper_experiment|--joint-limit;THJ5=1.5,-1"
+    "paper_experiment_bad_camera|paper_experiment|--camera;30,-0.05"
     "campaign_bad_argument|campaign|--faults;meteor"
     "campaign_bad_oracle_grip|campaign|--oracle-grip;0"
     "campaign_bad_demo_args|campaign|--demo-args;--grip -1"
