@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "inhand/control/hierarchical_controller.hpp"
+#include "inhand_sim/camera.hpp"
 #include "inhand_sim/grasp.hpp"
 
 namespace inhand_sim {
@@ -102,6 +103,10 @@ struct HandOptions {
 /// What the controller is told of the hand and the object (ExperimentOptions::sensing).
 struct SensingOptions {
   NoiseOptions noise;  ///< Contact sensing: noise, dropouts, tactile array (default exact).
+  /// The object pose from a camera (default off: the exact pose every cycle).
+  /// On, the controller gets the latest delivered frame, held until the next
+  /// one (the true pose until the first arrives); the log records both.
+  CameraOptions camera;
 };
 
 /// Phase 0: the grasp routine and where the object is when it closes
@@ -246,6 +251,12 @@ struct ExperimentResult {
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
+  /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded,
+  /// and the RMS error of the pose the controller got (the held frame) against
+  /// the true pose [m, rad].
+  long camera_frames = 0;
+  long camera_occluded_cycles = 0;
+  double camera_position_rms = 0, camera_angle_rms = 0;
   double phase2_start = -1;  ///< When phase 2 began [s].
   /// SimOptions::visualize: HandSimulation::visualizerStatus() at the end
   /// (empty when not asked for) and the frames shown.
