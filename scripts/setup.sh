@@ -20,6 +20,8 @@ packages=(
   liborocos-kdl-dev      # cross-checks and benchmarks against KDL
   python3-matplotlib     # the demo's plots (scripts/plot_results.py, run by Debian's /usr/bin/python3)
   liburdfdom-dev         # the optional URDF loader (inhand/io) and its tests
+  libcli11-dev           # the applications' command lines (apps/, sim/)
+  nlohmann-json3-dev     # the applications' summary.json (writing and reading)
   doxygen                # the API reference (CMake target inhand_docs)
   pkgconf                # the pkg-config packaging test
   clang libclang-rt-14-dev  # the libFuzzer target and its corpus replay
