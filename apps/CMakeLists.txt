@@ -73,8 +73,16 @@ endforeach()
 # every contact and never controls the grasp, and though the object stays in
 # the hand the verdict fails (exit 1) and names the check.
 add_test(NAME app.paper_experiment_absurd_noise_fails
-         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --noise 1,0 --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise' > '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; rc=$?; cat '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; test $rc -eq 1 && grep -q 'FAIL. controller active' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out' && grep -q '\"name\": \"controller active\", \"pass\": false' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise/summary.json'")
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --noise 1,0 --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise' > '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; rc=$?; cat '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; test $rc -eq 1 && grep -q 'FAIL. controller active' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out' && grep -A1 '\"name\": \"controller active\"' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise/summary.json' | grep -q '\"pass\": false'")
 set_tests_properties(app.paper_experiment_absurd_noise_fails PROPERTIES LABELS "app;sim" TIMEOUT 120)
+
+# A summary reproduces its run: summary.json records every parameter and the
+# command line, and --from-summary replays it to the same per-cycle log; a file
+# that is not a summary is refused (exit 2).
+set(_replay "${CMAKE_CURRENT_BINARY_DIR}/demo_replay")
+add_test(NAME app.paper_experiment_replay_from_summary
+         COMMAND bash -c "set -e; mkdir -p '${_replay}'; $<TARGET_FILE:paper_experiment> --object box --mass 0.08 --friction 0.9,0.7 --noise paper --seed 3 --task hold --duration 0.2 --out '${_replay}/first' >/dev/null; $<TARGET_FILE:paper_experiment> --from-summary '${_replay}/first/summary.json' --out '${_replay}/again' >/dev/null; cmp '${_replay}/first/log.csv' '${_replay}/again/log.csv'; grep -q '\"static_friction\": 0.9' '${_replay}/again/summary.json'; echo '{}' > '${_replay}/empty.json'; rc=0; $<TARGET_FILE:paper_experiment> --from-summary '${_replay}/empty.json' --out '${_replay}/none' || rc=$?; test $rc -eq 2")
+set_tests_properties(app.paper_experiment_replay_from_summary PROPERTIES LABELS "app;sim" TIMEOUT 120)
 
 # A short hold of the sphere, then the plots of scripts/plot_results.py from its log.
 add_test(NAME app.paper_experiment_hold_and_plots

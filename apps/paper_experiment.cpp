@@ -21,6 +21,7 @@
 #include <string>
 
 #include "inhand_sim/cli.hpp"
+#include "inhand_sim/summary.hpp"
 #include "inhand_sim/verdict.hpp"
 
 int main(int argc, char** argv) {
@@ -29,8 +30,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "paper_experiment: %s (see --help)\n", message.c_str());
     return 2;
   };
-  const inhand_sim::ParsedArgs args =
-      inhand_sim::parseExperimentArgs(std::vector<std::string>(argv + 1, argv + argc), config);
+  // --from-summary FILE: the arguments recorded in a run's summary.json, then
+  // the others given here (later options override earlier ones; --out is not
+  // recorded, so a replay writes where it is told).
+  std::vector<std::string> given(argv + 1, argv + argc), run_args;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    if (given[i] != "--from-summary") {
+      run_args.push_back(given[i]);
+      continue;
+    }
+    if (i + 1 >= given.size()) return fail("--from-summary needs a summary.json");
+    std::string error;
+    const auto recorded = inhand_sim::commandLineFromSummary(given[++i], error);
+    if (!error.empty()) return fail(error);
+    run_args.insert(run_args.begin(), recorded.begin(), recorded.end());
+  }
+  const inhand_sim::ParsedArgs args = inhand_sim::parseExperimentArgs(run_args, config);
   if (args.help) {
     inhand_sim::printExperimentUsage(stdout);
     return 0;
@@ -131,7 +146,7 @@ int main(int argc, char** argv) {
     std::printf("  [%-4s] %-17s %s\n", c.pass ? "ok" : "FAIL", c.name.c_str(), c.detail.c_str());
   {
     std::ofstream json(out_dir + "/summary.json");
-    json << inhand_sim::toJson(config, r);
+    json << inhand_sim::toJson(config, r, inhand_sim::withoutOutputOptions(run_args));
     if (!json) return fail("cannot write " + out_dir + "/summary.json");
   }
   std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());

@@ -10,7 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 out=${INHAND_RESULTS_DIR:-$INHAND_ROOT/results}
 status=0
 "$INHAND_BUILD_DIR/apps/paper_experiment" --out "$out" "$@" || status=$?
-if [ "$status" -le 1 ] && [ -f "$out/summary.json" ]; then
+if [ "$status" -ne 2 ] && [ -f "$out/summary.json" ]; then  # plots unless the command line was refused
   /usr/bin/python3 "$INHAND_ROOT/scripts/plot_results.py" "$out"
 fi
 exit "$status"

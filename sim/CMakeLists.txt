@@ -5,11 +5,13 @@
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
   src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp
-  src/verdict.cpp src/cli.cpp)
+  src/verdict.cpp src/summary.cpp src/cli.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+find_package(nlohmann_json 3 REQUIRED)  # summary.json (Debian nlohmann-json3-dev)
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
+target_link_libraries(inhand_sim PRIVATE nlohmann_json::nlohmann_json)
 
 if(INHAND_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,15 +1,17 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/experiment.hpp"
 
-#include "inhand_sim/verdict.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "inhand/version.hpp"
+#include "inhand_sim/verdict.hpp"
 
 namespace inhand_sim {
 
@@ -514,27 +516,6 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   return result;
 }
 
-/// @p s as a JSON string literal (quotes, backslashes and control characters escaped).
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(c));
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 ExperimentResult runExperiment(const Model& model, const ExperimentOptions& config) {
@@ -548,105 +529,267 @@ ExperimentResult runExperiment(const Model& model, const ExperimentOptions& conf
   }
 }
 
-std::string toJson(const ExperimentOptions& config, const ExperimentResult& r) {
-  std::ostringstream o;
-  o.precision(6);
-  o << "{\n  \"object\": \"" << toString(config.sim.object.shape) << "\",\n";
-  o << "  \"mass\": " << config.sim.object.mass << ",\n";
-  o << "  \"task\": \"" << toString(config.task.kind) << "\",\n";
-  o << "  \"noise\": {\"position_sigma\": " << config.sensing.noise.position_sigma
-    << ", \"force_sigma\": " << config.sensing.noise.force_sigma
-    << ", \"dropout_probability\": " << config.sensing.noise.dropout_probability
-    << ", \"tactile_array\": " << (config.sensing.noise.tactile_array ? "true" : "false")
-    << ", \"seed\": " << config.sensing.noise.seed << "},\n";
-  const CameraOptions& cam = config.sensing.camera;
-  o << "  \"camera\": {\"enabled\": " << (cam.enabled ? "true" : "false") << ", \"rate\": " << cam.rate
-    << ", \"latency\": " << cam.latency << ", \"position_sigma\": " << cam.position_sigma
-    << ", \"rotation_sigma\": " << cam.rotation_sigma << ", \"occlusion_rate\": " << cam.occlusion_rate
-    << ", \"occlusion_gap\": [" << cam.occlusion_min << ", " << cam.occlusion_max << "], \"seed\": " << cam.seed
-    << ", \"frames\": " << r.camera_frames << ", \"occluded_cycles\": " << r.camera_occluded_cycles
-    << ", \"position_error_rms\": " << r.camera_position_rms << ", \"angle_error_rms\": " << r.camera_angle_rms
-    << "},\n";
-  o << "  \"gains\": {\"kPp\": " << config.controller.kPp << ", \"kPf\": " << config.controller.kPf
-    << ", \"kIf\": " << config.controller.kIf << "},\n";
-  o << "  \"planner\": \"" << (config.controller.paper_planner ? "paper" : "general") << "\",\n";
-  o << "  \"balance_weight\": " << config.controller.balance_weight << ",\n";
-  o << "  \"balance_moment\": " << (config.controller.balance_moment ? "true" : "false") << ",\n";
-  o << "  \"squeeze\": {\"grip_force\": " << config.grasp.options.grip_force
-    << ", \"balance_moment\": " << (config.grasp.options.balance_moment ? "true" : "false")
-    << ", \"end_share\": " << config.grasp.options.end_share << "},\n";
-  o << "  \"force_rigid_rejection\": " << config.controller.force_rigid_rejection << ",\n";
-  o << "  \"velocity_feedforward\": " << (config.controller.velocity_feedforward ? "true" : "false") << ",\n";
-  o << "  \"max_speed\": [" << config.controller.motion.max_linear_speed << ", "
-    << config.controller.motion.max_angular_speed << "],\n";
-  o << "  \"coupled\": " << (config.hand.coupled ? "true" : "false") << ",\n";
-  o << "  \"grip_adaptation\": " << (config.controller.grip_adaptation ? "true" : "false") << ",\n";
-  o << "  \"release_grip\": {\"scale\": " << config.controller.releaseScale()
-    << ", \"relax_delay\": " << config.controller.relax_delay << ", \"relax_rate\": " << config.controller.relax_rate
-    << ", \"relax_once\": " << (config.controller.relax_once ? "true" : "false") << "},\n";
-  o << "  \"load_compensation\": {\"enabled\": " << (config.controller.load.enabled ? "true" : "false")
-    << ", \"stiffness\": " << config.controller.load.stiffness
-    << ", \"integral_gain\": " << config.controller.load.integral_gain
-    << ", \"max_force\": " << config.controller.load.max_force << "},\n";
-  o << "  \"servo\": {\"kp\": " << config.sim.servo.kp << ", \"kd\": " << config.sim.servo.kd << "},\n";
-  o << "  \"contact\": {\"soft_finger\": " << config.sim.contact.soft_finger
-    << ", \"transition_velocity\": " << config.sim.contact.transition_velocity << "},\n";
-  const FaultOptions& f = config.faults;
-  o << "  \"faults\": {\"stale_start\": " << f.stale_start << ", \"stale_cycles\": " << f.stale_cycles
-    << ", \"impulse_time\": " << f.impulse_time << ", \"impulse\": [" << f.impulse.x() << ", " << f.impulse.y() << ", "
-    << f.impulse.z() << "], \"mass_change_time\": " << f.mass_change_time << ", \"added_mass\": " << f.added_mass
-    << ", \"stuck_finger\": " << f.stuck_finger << ", \"stuck_start\": " << f.stuck_start
-    << ", \"stuck_duration\": " << f.stuck_duration << "},\n";
-  o << "  \"phase2_start\": " << r.phase2_start << ", \"stale_cycles_injected\": " << r.stale_cycles_injected
-    << ", \"stale_cycles_reported\": " << r.stale_cycles_reported << ", \"hidden_contacts\": " << r.hidden_contacts
-    << ", \"bad_outputs\": " << r.bad_outputs << ", \"flags_seen\": " << r.flags_seen << ",\n";
-  o << "  \"palm_shift\": " << r.palm_shift << ", \"release_speed\": " << r.release_speed << ",\n";
-  o << "  \"ok\": " << (r.ok ? "true" : "false") << ",\n";
-  o << "  \"message\": " << jsonString(r.message) << ",\n";
-  o << "  \"simulator_error\": " << jsonString(r.simulator_error) << ",\n";
-  o << "  \"integrator_steps\": " << r.integrator_steps << ",\n";
-  o << "  \"dropped\": " << (r.dropped ? "true" : "false") << ",\n";
-  o << "  \"drop_time\": " << r.drop_time << ",\n";
-  o << "  \"real_time_factor\": " << r.real_time_factor << ",\n";
-  o << "  \"reference\": [";
-  for (int i = 0; i < 3; ++i)
-    o << (i ? ", " : "") << "[" << r.plan.reference(i, 0) << ", " << r.plan.reference(i, 1) << ", "
-      << r.plan.reference(i, 2) << "]";
-  o << "],\n";
-  o << "  \"grasp_theta\": " << std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)) << ",\n";
-  o << "  \"grasp_on_pose\": {\"mode\": \""
-    << (config.grasp.on_pose == GraspOnPose::kCarry    ? "carry"
-        : config.grasp.on_pose == GraspOnPose::kReplan ? "replan"
-                                                       : "off")
-    << "\", \"moved\": " << (r.pose_plan.ok ? "true" : "false") << ", \"carried\": " << r.pose_plan.carried << "},\n";
-  o << "  \"task_aware_grasp\": {\"on\": " << (config.grasp.task_aware ? "true" : "false")
-    << ", \"joint_margin\": " << r.plan.joint_margin << ", \"task_margin\": " << r.plan.task_margin
-    << ", \"task_shortfall\": " << r.plan.task_shortfall << "},\n";
-  o << "  \"grasp_imbalance\": {\"planned\": " << r.plan.imbalance << ", \"actual\": " << r.grasp.imbalance
-    << ", \"net_normal_force\": " << r.grasp.net_normal_force << "},\n";
-  o << "  \"phases\": [";
-  for (std::size_t k = 0; k < r.phases.size(); ++k) {
-    const PhaseMetrics& p = r.phases[k];
-    o << (k ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"start\": " << p.start << ", \"end\": " << p.end
-      << ", \"rms_task\": " << p.rms_task << ", \"max_task\": " << p.max_task
-      << ", \"max_off_axis\": " << p.max_off_axis << ", \"rms_position\": " << p.rms_position
-      << ", \"max_position\": " << p.max_position << ", \"rms_angle\": " << p.rms_angle
-      << ", \"max_angle\": " << p.max_angle << ", \"final_position\": " << p.final_position
-      << ", \"final_angle\": " << p.final_angle << ", \"rms_force_error\": [";
-    for (std::size_t f = 0; f < p.rms_force_error.size(); ++f) o << (f ? ", " : "") << p.rms_force_error[f];
-    o << "]}";
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json poseJson(const inhand::Pose<double>& p) {
+  return Json{{"translation", vec(p.translation)}, {"rotation_vector", vec(inhand::logSO3<double>(p.rotation))}};
+}
+
+const char* graspOnPoseName(GraspOnPose g) {
+  return g == GraspOnPose::kCarry ? "carry" : g == GraspOnPose::kReplan ? "replan" : "off";
+}
+
+const char* integratorName(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::kCPodesBdf:
+      return "cpodes_bdf";
+    case IntegratorKind::kRungeKuttaMerson:
+      return "runge_kutta_merson";
+    case IntegratorKind::kSemiExplicitEuler2:
+      return "semi_explicit_euler2";
   }
-  o << "\n  ],\n";
+  return "unknown";
+}
+
+/// Every setting of the run, grouped as ExperimentOptions is.
+Json parametersJson(const ExperimentOptions& c) {
+  const ObjectOptions& ob = c.sim.object;
+  const ContactOptions& ct = c.sim.contact;
+  const ServoOptions& sv = c.sim.servo;
+  const NoiseOptions& n = c.sensing.noise;
+  const CameraOptions& cam = c.sensing.camera;
+  const GraspOptions& g = c.grasp.options;
+  const ExperimentControllerOptions& k = c.controller;
+  const FaultOptions& f = c.faults;
+  Json joint_limits = Json::array();
+  for (const auto& j : c.hand.joint_limits)
+    joint_limits.push_back({{"joint", j.joint}, {"lower", j.lower}, {"upper", j.upper}});
+  Json waypoints = Json::array();
+  for (const auto& w : c.task.waypoints)
+    waypoints.push_back({{"translation", vec(w.translation)}, {"rotation", vec(w.rotation)}, {"duration", w.duration}});
+  return Json{{"object",
+               {{"shape", toString(ob.shape)},
+                {"radius", ob.effectiveRadius()},
+                {"height", ob.height},
+                {"box_size", vec(ob.box_size)},
+                {"semi_axes", vec(ob.semi_axes)},
+                {"mass", ob.mass},
+                {"mesh_edge", ob.mesh_edge},
+                {"pose", poseJson(ob.pose)}}},
+              {"contact",
+               {{"stiffness", ct.stiffness},
+                {"dissipation", ct.dissipation},
+                {"static_friction", ct.static_friction},
+                {"dynamic_friction", ct.dynamic_friction},
+                {"viscous_friction", ct.viscous_friction},
+                {"transition_velocity", ct.transition_velocity},
+                {"mesh_layer", ct.mesh_layer},
+                {"soft_finger", ct.soft_finger}}},
+              {"servo",
+               {{"kp", sv.kp},
+                {"kd", sv.kd},
+                {"stop_stiffness", sv.stop_stiffness},
+                {"stop_dissipation", sv.stop_dissipation}}},
+              {"rig",
+               {{"gravity", c.sim.gravity},
+                {"gravity_vector", vec(c.sim.gravity_vector)},
+                {"integrator", integratorName(c.sim.integrator)},
+                {"accuracy", c.sim.accuracy},
+                {"max_step", c.sim.max_step},
+                {"palm_collision", c.sim.palm_collision},
+                {"palm_face_y", c.sim.palm_face_y},
+                {"max_steps_per_second", c.sim.max_steps_per_second},
+                {"max_wall_per_call", c.sim.max_wall_per_call}}},
+              {"hand", {{"coupled", c.hand.coupled}, {"joint_limits", joint_limits}}},
+              {"sensing",
+               {{"noise",
+                 {{"position_sigma", n.position_sigma},
+                  {"force_sigma", n.force_sigma},
+                  {"dropout_probability", n.dropout_probability},
+                  {"dropout_cycles", n.dropout_cycles},
+                  {"tactile_array", n.tactile_array},
+                  {"taxels", n.taxels},
+                  {"pad_angle", n.pad_angle},
+                  {"seed", n.seed}}},
+                {"camera",
+                 {{"enabled", cam.enabled},
+                  {"rate", cam.rate},
+                  {"latency", cam.latency},
+                  {"position_sigma", cam.position_sigma},
+                  {"rotation_sigma", cam.rotation_sigma},
+                  {"occlusion_rate", cam.occlusion_rate},
+                  {"occlusion_gap", {cam.occlusion_min, cam.occlusion_max}},
+                  {"seed", cam.seed}}}}},
+              {"grasp",
+               {{"grip_force", g.grip_force},
+                {"close_speed", g.close_speed},
+                {"squeeze_time", g.squeeze_time},
+                {"force_gain", g.force_gain},
+                {"max_close_time", g.max_close_time},
+                {"balance_moment", g.balance_moment},
+                {"min_share", g.min_share},
+                {"end_share", g.end_share},
+                {"on_pose", graspOnPoseName(c.grasp.on_pose)},
+                {"task_aware", c.grasp.task_aware},
+                {"object_offset", poseJson(c.grasp.object_offset)}}},
+              {"task",
+               {{"kind", toString(c.task.kind)},
+                {"translation", c.task.translation},
+                {"rotation", c.task.rotation},
+                {"move_time", c.task.move_time},
+                {"pause", c.task.pause},
+                {"stabilise_time", c.task.stabilise_time},
+                {"hold_time", c.task.hold_time},
+                {"waypoints", waypoints}}},
+              {"controller",
+               {{"kPp", k.kPp},
+                {"kPf", k.kPf},
+                {"kIf", k.kIf},
+                {"planner", k.paper_planner ? "paper" : "general"},
+                {"balance_weight", k.balance_weight},
+                {"balance_moment", k.balance_moment},
+                {"force_rigid_rejection", k.force_rigid_rejection},
+                {"velocity_feedforward", k.velocity_feedforward},
+                {"max_speed", {k.motion.max_linear_speed, k.motion.max_angular_speed}},
+                {"period", k.period},
+                {"grip_adaptation", k.grip_adaptation},
+                {"release_grip",
+                 {{"scale", k.releaseScale()},
+                  {"relax_delay", k.relax_delay},
+                  {"relax_rate", k.relax_rate},
+                  {"relax_once", k.relax_once}}},
+                {"load_compensation",
+                 {{"enabled", k.load.enabled},
+                  {"stiffness", k.load.stiffness},
+                  {"integral_gain", k.load.integral_gain},
+                  {"max_force", k.load.max_force}}},
+                {"cold_start", k.cold_start}}},
+              {"faults",
+               {{"stale_start", f.stale_start},
+                {"stale_cycles", f.stale_cycles},
+                {"impulse_time", f.impulse_time},
+                {"impulse", vec(f.impulse)},
+                {"mass_change_time", f.mass_change_time},
+                {"added_mass", f.added_mass},
+                {"stuck_finger", f.stuck_finger},
+                {"stuck_start", f.stuck_start},
+                {"stuck_duration", f.stuck_duration}}}};
+}
+
+}  // namespace
+
+std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
+                   const std::vector<std::string>& command_line) {
+  const ExperimentControllerOptions& k = config.controller;
+  const CameraOptions& cam = config.sensing.camera;
+  const FaultOptions& f = config.faults;
+  Json o;
+  o["inhand_version"] = inhand::kVersionString;
+  o["command_line"] = command_line;
+  o["object"] = toString(config.sim.object.shape);
+  o["mass"] = config.sim.object.mass;
+  o["task"] = toString(config.task.kind);
+  o["noise"] = {{"position_sigma", config.sensing.noise.position_sigma},
+                {"force_sigma", config.sensing.noise.force_sigma},
+                {"dropout_probability", config.sensing.noise.dropout_probability},
+                {"tactile_array", config.sensing.noise.tactile_array},
+                {"seed", config.sensing.noise.seed}};
+  o["camera"] = {{"enabled", cam.enabled},
+                 {"rate", cam.rate},
+                 {"latency", cam.latency},
+                 {"position_sigma", cam.position_sigma},
+                 {"rotation_sigma", cam.rotation_sigma},
+                 {"occlusion_rate", cam.occlusion_rate},
+                 {"occlusion_gap", {cam.occlusion_min, cam.occlusion_max}},
+                 {"seed", cam.seed},
+                 {"frames", r.camera_frames},
+                 {"occluded_cycles", r.camera_occluded_cycles},
+                 {"position_error_rms", r.camera_position_rms},
+                 {"angle_error_rms", r.camera_angle_rms}};
+  o["gains"] = {{"kPp", k.kPp}, {"kPf", k.kPf}, {"kIf", k.kIf}};
+  o["planner"] = k.paper_planner ? "paper" : "general";
+  o["balance_weight"] = k.balance_weight;
+  o["balance_moment"] = k.balance_moment;
+  o["squeeze"] = {{"grip_force", config.grasp.options.grip_force},
+                  {"balance_moment", config.grasp.options.balance_moment},
+                  {"end_share", config.grasp.options.end_share}};
+  o["force_rigid_rejection"] = k.force_rigid_rejection;
+  o["velocity_feedforward"] = k.velocity_feedforward;
+  o["max_speed"] = {k.motion.max_linear_speed, k.motion.max_angular_speed};
+  o["coupled"] = config.hand.coupled;
+  o["grip_adaptation"] = k.grip_adaptation;
+  o["release_grip"] = {{"scale", k.releaseScale()},
+                       {"relax_delay", k.relax_delay},
+                       {"relax_rate", k.relax_rate},
+                       {"relax_once", k.relax_once}};
+  o["load_compensation"] = {{"enabled", k.load.enabled},
+                            {"stiffness", k.load.stiffness},
+                            {"integral_gain", k.load.integral_gain},
+                            {"max_force", k.load.max_force}};
+  o["servo"] = {{"kp", config.sim.servo.kp}, {"kd", config.sim.servo.kd}};
+  o["contact"] = {{"soft_finger", config.sim.contact.soft_finger},
+                  {"transition_velocity", config.sim.contact.transition_velocity}};
+  o["faults"] = {
+      {"stale_start", f.stale_start},   {"stale_cycles", f.stale_cycles},         {"impulse_time", f.impulse_time},
+      {"impulse", vec(f.impulse)},      {"mass_change_time", f.mass_change_time}, {"added_mass", f.added_mass},
+      {"stuck_finger", f.stuck_finger}, {"stuck_start", f.stuck_start},           {"stuck_duration", f.stuck_duration}};
+  o["parameters"] = parametersJson(config);
+  o["phase2_start"] = r.phase2_start;
+  o["stale_cycles_injected"] = r.stale_cycles_injected;
+  o["stale_cycles_reported"] = r.stale_cycles_reported;
+  o["hidden_contacts"] = r.hidden_contacts;
+  o["bad_outputs"] = r.bad_outputs;
+  o["flags_seen"] = r.flags_seen;
+  o["palm_shift"] = r.palm_shift;
+  o["release_speed"] = r.release_speed;
+  o["ok"] = r.ok;
+  o["message"] = r.message;
+  o["simulator_error"] = r.simulator_error;
+  o["integrator_steps"] = r.integrator_steps;
+  o["dropped"] = r.dropped;
+  o["drop_time"] = r.drop_time;
+  o["real_time_factor"] = r.real_time_factor;
+  Json reference = Json::array();
+  for (int i = 0; i < 3; ++i)
+    reference.push_back({r.plan.reference(i, 0), r.plan.reference(i, 1), r.plan.reference(i, 2)});
+  o["reference"] = reference;
+  o["grasp_theta"] = std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1));
+  o["grasp_on_pose"] = {
+      {"mode", graspOnPoseName(config.grasp.on_pose)}, {"moved", r.pose_plan.ok}, {"carried", r.pose_plan.carried}};
+  o["task_aware_grasp"] = {{"on", config.grasp.task_aware},
+                           {"joint_margin", r.plan.joint_margin},
+                           {"task_margin", r.plan.task_margin},
+                           {"task_shortfall", r.plan.task_shortfall}};
+  o["grasp_imbalance"] = {
+      {"planned", r.plan.imbalance}, {"actual", r.grasp.imbalance}, {"net_normal_force", r.grasp.net_normal_force}};
+  Json phases = Json::array();
+  for (const PhaseMetrics& p : r.phases)
+    phases.push_back({{"name", p.name},
+                      {"start", p.start},
+                      {"end", p.end},
+                      {"rms_task", p.rms_task},
+                      {"max_task", p.max_task},
+                      {"max_off_axis", p.max_off_axis},
+                      {"rms_position", p.rms_position},
+                      {"max_position", p.max_position},
+                      {"rms_angle", p.rms_angle},
+                      {"max_angle", p.max_angle},
+                      {"final_position", p.final_position},
+                      {"final_angle", p.final_angle},
+                      {"rms_force_error", p.rms_force_error}});
+  o["phases"] = phases;
   const Verdict v = judgeRun(config, r);
-  o << "  \"verdict\": {\"pass\": " << (v.pass ? "true" : "false") << ", \"summary\": " << jsonString(v.summary())
-    << ", \"checks\": [";
-  for (std::size_t k = 0; k < v.checks.size(); ++k)
-    o << (k ? "," : "") << "\n    {\"name\": " << jsonString(v.checks[k].name)
-      << ", \"pass\": " << (v.checks[k].pass ? "true" : "false") << ", \"detail\": " << jsonString(v.checks[k].detail)
-      << "}";
-  o << "]},\n";
-  o << "  \"judged_cycles\": " << r.judged_cycles << ",\n  \"controlled_cycles\": " << r.controlled_cycles << "\n}\n";
-  return o.str();
+  Json checks = Json::array();
+  for (const auto& c : v.checks) checks.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
+  o["verdict"] = {{"pass", v.pass}, {"summary", v.summary()}, {"checks", checks}};
+  o["judged_cycles"] = r.judged_cycles;
+  o["controlled_cycles"] = r.controlled_cycles;
+  // Invalid UTF-8 in a message (a simulator's text) is replaced, never thrown.
+  return o.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace inhand_sim

@@ -273,7 +273,11 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& con
 /// throws for a simulator failure: ExperimentResult::simulator_error says it.
 ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentOptions& config);
 
-/// The result (and the config's main settings) as a JSON document.
-std::string toJson(const ExperimentOptions& config, const ExperimentResult& result);
+/// The result as a JSON document (summary.json): the main settings at the top
+/// level, every setting under "parameters", the library version, and
+/// @p command_line, the arguments that reproduce the run
+/// (`paper_experiment --from-summary` replays them).
+std::string toJson(const ExperimentOptions& config, const ExperimentResult& result,
+                   const std::vector<std::string>& command_line = {});
 
 }  // namespace inhand_sim

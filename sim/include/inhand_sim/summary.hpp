@@ -1,0 +1,20 @@
+// Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Replaying a run from its summary.json: the command line it records.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace inhand_sim {
+
+/// The arguments recorded in the summary.json at @p path (toJson()'s
+/// "command_line"). On failure (no file, not JSON, no list of strings) returns
+/// nothing and sets @p error.
+std::vector<std::string> commandLineFromSummary(const std::string& path, std::string& error);
+
+/// @p args without the output options (--out and its value): what a summary
+/// records, so that a replay writes where it is told.
+std::vector<std::string> withoutOutputOptions(const std::vector<std::string>& args);
+
+}  // namespace inhand_sim
