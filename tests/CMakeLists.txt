@@ -8,7 +8,8 @@ inhand_add_test(test_control control/test_control_parts.cpp control/test_control
   control/test_measurement_validation.cpp control/test_slip_estimation.cpp control/test_grip_adaptation.cpp
   control/test_load_compensation.cpp control/test_rigid_motion_rejection.cpp control/test_command_limits.cpp
   control/test_grasp_forces.cpp control/test_contact_velocities.cpp control/test_hand_monitor.cpp
-  control/test_instantiation.cpp control/test_controller_ownership.cpp control/test_controller_defaults.cpp)
+  control/test_instantiation.cpp control/test_controller_ownership.cpp control/test_controller_defaults.cpp
+  control/test_object_estimation.cpp)
 
 # Cross-check against KDL (test-only dependency, Debian liborocos-kdl-dev).
 find_package(orocos_kdl CONFIG REQUIRED)

@@ -16,6 +16,7 @@
 #include "inhand/control/hierarchical_controller.hpp"
 #include "inhand/control/load_compensation.hpp"
 #include "inhand/control/measurement_validation.hpp"
+#include "inhand/control/object_estimation.hpp"
 #include "inhand/control/pose_error.hpp"
 #include "inhand/control/rigid_motion_rejection.hpp"
 #include "inhand/control/slip_estimation.hpp"

@@ -34,7 +34,19 @@ namespace inhand {
   template bool updateSlip<S, F, J>(const GripAdaptationOptions<S>&, const HandData<S, F, J>&, const S&,               \
                                     const Pose<S>&, bool, SlipState<S, F>&);                                           \
   template void rejectRigidForceMotion<S, F, J>(S, const HandData<S, F, J>&, const Vector3<S>&,                        \
-                                                FixedOrDynamicArray<FingerOutput<S>, F>&);
+                                                FixedOrDynamicArray<FingerOutput<S>, F>&);                             \
+  INHAND_INSTANTIATE_ESTIMATION(S, F, J)
+
+#define INHAND_INSTANTIATE_ESTIMATION(S, F, J)                                                                   \
+  template struct ObjectEstimateState<S, F>;                                                                     \
+  template bool contactMotion<S, F, J>(const ObjectEstimationOptions<S>&, const HandData<S, F, J>&,              \
+                                       const FixedOrDynamicArray<EstimatorContact<S>, F>&, Pose<S>&);            \
+  template Pose<S> motionSince<S, F, 128>(const ObjectEstimateState<S, F>&, const S&);                           \
+  template std::uint32_t fuseObjectFrame<S, F, 128>(const ObjectEstimationOptions<S>&, const Pose<S>&, const S&, \
+                                                    const S&, ObjectEstimateState<S, F>&);                       \
+  template std::uint32_t updateObjectEstimate<S, F, J, 128>(const ObjectEstimationOptions<S>&,                   \
+                                                            const HandData<S, F, J>&, const S&, const Pose<S>&,  \
+                                                            const S&, bool, ObjectEstimateState<S, F>&, Pose<S>&);
 
 #define INHAND_INSTANTIATE_SCALAR_STAGES(S)                                                                           \
   template struct GripAdaptationOptions<S>;                                                                           \
@@ -45,6 +57,10 @@ namespace inhand {
   template struct ContactMeasurement<S>;                                                                              \
   template struct FingerOutput<S>;                                                                                    \
   template struct ContactSlip<S>;                                                                                     \
+  template struct ObjectEstimationOptions<S>;                                                                         \
+  template struct ObjectMotionSample<S>;                                                                              \
+  template struct EstimatorContact<S>;                                                                                \
+  template void detail::symmetricEigen4<S>(Eigen::Matrix<S, 4, 4>&, Eigen::Matrix<S, 4, 4>&);                         \
   template S gripStartScale<S>(const GripAdaptationOptions<S>&);                                                      \
   template void resetGripAdaptation<S>(const GripAdaptationOptions<S>&, GripAdaptationState<S>&);                     \
   template S gripScale<S>(const GripAdaptationOptions<S>&, const GripAdaptationState<S>&);                            \
@@ -68,6 +84,7 @@ INHAND_INSTANTIATE_SCALAR_STAGES(AD)
 template struct SlipState<AD, 5>;
 template bool updateSlip<AD, 5, 5>(const GripAdaptationOptions<AD>&, const HandData<AD, 5, 5>&, const AD&,
                                    const Pose<AD>&, bool, SlipState<AD, 5>&);
+INHAND_INSTANTIATE_ESTIMATION(AD, 5, 5)
 template std::uint32_t limitCommand<AD>(const HandModel<AD, 5, 5>::JointVector&,
                                         const HandModel<AD, 5, 5>::JointVector&,
                                         const HandModel<AD, 5, 5>::JointVector&,

@@ -97,10 +97,16 @@ enum ControllerFlag : std::uint32_t {
   kFlagGripRaised = 1u << 17,          ///< Grip adaptation raised the grip (slip, or the object off its target).
   kFlagSlip = 1u << 18,                ///< A contact slides faster than GripAdaptationOptions::slip_speed.
   kFlagIkVelocityLimited = 1u << 19,   ///< Some finger's IK was scaled down to the joint velocity limits.
+  /// A time-stamped object pose older than the estimator's history (or than
+  /// the last exact pose): ignored.
+  kFlagPoseFrameStale = 1u << 20,
+  /// A time-stamped object pose was rejected (NaN, not a rotation, a stamp in
+  /// the future, or too far from the estimate at its stamp): ignored.
+  kFlagPoseFrameRejected = 1u << 21,
 };
 
 /// Number of ControllerFlag bits: the flags are 1u << i for 0 <= i < this.
-constexpr int kControllerFlagCount = 20;
+constexpr int kControllerFlagCount = 22;
 
 /// Name of one ControllerFlag bit (static string, never null); "unknown flag"
 /// for 0, a combination of bits or an unused bit. To name every flag of
@@ -148,6 +154,10 @@ constexpr const char* toString(ControllerFlag f) {
       return "slip";
     case kFlagIkVelocityLimited:
       return "IK velocity limited";
+    case kFlagPoseFrameStale:
+      return "pose frame stale";
+    case kFlagPoseFrameRejected:
+      return "pose frame rejected";
   }
   return "unknown flag";
 }

@@ -37,13 +37,13 @@ Vector3<Scalar> logSO3(const Matrix3<Scalar>& r) {
   using std::acos;
   using std::atan2;
   using std::sqrt;
-  const Vector3<Scalar> v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));      // 2 sin(t) axis
-  const Scalar s = Scalar(0.5) * v.norm();                                               // sin(t)
-  const Scalar c = clamp(Scalar(0.5) * (r.trace() - Scalar(1)), Scalar(-1), Scalar(1));  // cos(t)
+  const Vector3<Scalar> v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));              // 2 sin(t) axis
+  const Scalar s = Scalar(0.5) * v.norm();                                                       // sin(t)
+  const Scalar c = clamp(Scalar(Scalar(0.5) * (r.trace() - Scalar(1))), Scalar(-1), Scalar(1));  // cos(t)
   const Scalar t = atan2(s, c);
   if (c > Scalar(0)) {
     // t < pi/2: t / sin(t) is well conditioned; series for tiny angles.
-    const Scalar f = s < Scalar(1e-6) ? Scalar(0.5) + t * t / Scalar(12) : Scalar(0.5) * t / s;
+    const Scalar f = s < Scalar(1e-6) ? Scalar(Scalar(0.5) + t * t / Scalar(12)) : Scalar(Scalar(0.5) * t / s);
     return f * v;
   }
   // t >= pi/2: take the axis from R + R^T = 2 cos(t) I + 2 (1 - cos(t)) a a^T.
@@ -52,7 +52,7 @@ Vector3<Scalar> logSO3(const Matrix3<Scalar>& r) {
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (r(i, i) > r(k, k)) k = i;
-  a[k] = sqrt(clamp((r(k, k) - c) / one_minus_c, Scalar(0), Scalar(1)));
+  a[k] = sqrt(clamp(Scalar((r(k, k) - c) / one_minus_c), Scalar(0), Scalar(1)));
   for (int i = 0; i < 3; ++i)
     if (i != k) a[i] = Scalar(0.5) * (r(i, k) + r(k, i)) / (one_minus_c * a[k]);
   // Sign from the antisymmetric part (v = 2 sin(t) a); at exactly pi either sign is right.
