@@ -174,6 +174,62 @@ TEST(ControllerClosedLoop, FollowsThePapersRotation) {
   EXPECT_LT(loop.forceError(), 0.02);
 }
 
+// The paper's translation and rotation with a camera instead of the exact
+// pose: a frame every 33 cycles (30 Hz), captured 50 ms before it arrives,
+// and no pose in between. The estimator carries each frame to now by the
+// contacts' motion and propagates between frames. Measured (worst over the
+// run): translation 0.08 um / 0.34 urad off the plan, the estimate 3e-11 m /
+// 3e-8 rad off the truth (the springs keep their deflections: the contacts
+// move rigidly); rotation 8 um / 3.3 urad off the plan, the estimate 7.5 um /
+// 3.2 urad (the deflections change as the object turns). Bounds: about three
+// times those.
+TEST(ControllerClosedLoop, TracksWithADelayedCameraEvery33Cycles) {
+  for (const bool rotate : {false, true}) {
+    ClosedLoop loop;
+    for (int k = 0; k < 1500; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+    const inhand::Pose<double> start = loop.grasp.object;
+    const auto traj =
+        rotate ? inhand::rotateAndReturn<double>(start, loop.t, Eigen::Vector3d::UnitX(), start.translation, -0.2, 1.0,
+                                                 0.5)
+               : inhand::reciprocatingTranslation<double>(start, loop.t, Eigen::Vector3d::UnitY(), 0.005, 1.0, 0.5);
+    ASSERT_TRUE(loop.controller->setTrajectory(traj));
+    std::vector<std::pair<double, inhand::Pose<double>>> seen;  // (time, true pose) of every cycle
+    int frames = 0;
+    loop.corrupt = [&](Controller::Input& in) {
+      seen.emplace_back(in.time, in.object_pose);
+      const std::size_t k = seen.size() - 1;
+      in.object_pose_valid = k % 33 == 0 && k >= 50;
+      if (!in.object_pose_valid) return;
+      in.object_pose = seen[k - 50].second;
+      in.object_pose_time = seen[k - 50].first;
+      ++frames;
+    };
+    double worst_p = 0, worst_r = 0, estimate_p = 0, estimate_r = 0;
+    while (loop.t < traj.startTime() + traj.duration() + 0.5) {
+      ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+      ASSERT_EQ(loop.out.flags & (inhand::kFlagPoseFrameStale | inhand::kFlagPoseFrameRejected), 0u);
+      ASSERT_TRUE(loop.out.estimate_valid);
+      const auto want = traj.evaluate(loop.t);
+      const auto& truth = seen.back().second;  // the pose the controller acted on
+      worst_p = std::max(worst_p, (loop.grasp.object.translation - want.pose.translation).norm());
+      worst_r =
+          std::max(worst_r, inhand::logSO3<double>(loop.grasp.object.rotation * want.pose.rotation.transpose()).norm());
+      estimate_p = std::max(estimate_p, (loop.out.estimated_pose.translation - truth.translation).norm());
+      estimate_r = std::max(
+          estimate_r, inhand::logSO3<double>(loop.out.estimated_pose.rotation * truth.rotation.transpose()).norm());
+    }
+    EXPECT_GT(frames, 60);
+    EXPECT_LT(worst_p, rotate ? 25e-6 : 0.25e-6);
+    EXPECT_LT(worst_r, rotate ? 10e-6 : 1e-6);
+    EXPECT_LT(estimate_p, rotate ? 25e-6 : 1e-9);
+    EXPECT_LT(estimate_r, rotate ? 10e-6 : 0.1e-6);
+    EXPECT_LT(loop.forceError(), 0.02);
+    const std::string motion = rotate ? "rotate" : "translate";
+    RecordProperty(motion + "_tracking_error_m", std::to_string(worst_p));
+    RecordProperty(motion + "_estimate_error_m", std::to_string(estimate_p));
+  }
+}
+
 // Velocity feed-forward (ControllerOptions::velocity_feedforward) on the
 // paper's rotation with a low position gain: the paper's law asks each cycle
 // for kPp of the step to the plan at t + dt and lags behind a moving plan;

@@ -5,6 +5,8 @@
 // operator new both watch the loop.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 #include "allocation_counter.hpp"
@@ -66,7 +68,10 @@ TEST(NoAllocation, AllegroHandDouble) {
 // grasp (so the controller sees real, changing contacts), replayed while both
 // allocation checks watch.
 // With @p coupled, the IK runs in actuated coordinates (J1 + J2 one actuator).
-void controllerAllocations(bool coupled) {
+// With @p camera, the object pose comes as a camera would send it: a frame
+// every 33 cycles, stamped 50 cycles earlier, and none in between; now and
+// then a stale frame and a NaN one (the estimator's every path).
+void controllerAllocations(bool coupled, bool camera = false) {
   using Controller = inhand::HierarchicalController<double, 5, 5>;
   const auto model = inhand::shadowHand<double>();
   SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
@@ -76,11 +81,13 @@ void controllerAllocations(bool coupled) {
   config.load.enabled = true;
   Controller controller(model, config);
   std::vector<Controller::Input> inputs;
+  std::vector<inhand::Pose<double>> poses;  // the recorded object poses
   Controller::Output out(model);
   for (int k = 0; k < 500; ++k) {
     Controller::Input in(model);
     grasp.measure(in, 0.001 * k);
     inputs.push_back(in);
+    poses.push_back(in.object_pose);
     ASSERT_TRUE(inhand::isUsable(controller.step(in, out)));
     grasp.apply(out.q_target);
   }
@@ -98,6 +105,13 @@ void controllerAllocations(bool coupled) {
       Controller::Input& in = inputs[std::size_t(k % 500)];
       in.time = 0.001 * k;
       if (k % 1000 == 999) in.contact[1].valid = !in.contact[1].valid;  // losses and re-acquisitions too
+      if (camera) {
+        const int late = k % 1000 == 660 ? 200 : 50;  // once in a while older than the history
+        in.object_pose_valid = k % 33 == 0 && k >= late;
+        in.object_pose = poses[std::size_t((k - (in.object_pose_valid ? late : 0)) % 500)];
+        in.object_pose_time = 0.001 * (k - late);
+        if (k % 1000 == 990) in.object_pose.translation.x() = std::nan("");  // rejected
+      }
       usable += inhand::isUsable(controller.step(in, out));
     }
     Eigen::internal::set_is_malloc_allowed(true);
@@ -108,6 +122,7 @@ void controllerAllocations(bool coupled) {
 }
 TEST(NoAllocation, HierarchicalControllerStep) { controllerAllocations(false); }
 TEST(NoAllocation, HierarchicalControllerStepCoupled) { controllerAllocations(true); }
+TEST(NoAllocation, HierarchicalControllerStepWithCameraFrames) { controllerAllocations(false, true); }
 
 // The counter itself works: a std::vector allocation is seen.
 TEST(NoAllocation, CounterSeesAllocations) {

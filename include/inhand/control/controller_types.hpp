@@ -15,6 +15,7 @@
 #include "inhand/control/force_planner.hpp"
 #include "inhand/control/grip_adaptation.hpp"
 #include "inhand/control/load_compensation.hpp"
+#include "inhand/control/object_estimation.hpp"
 #include "inhand/control/pose_error.hpp"
 #include "inhand/control/state_monitor.hpp"
 #include "inhand/control/trajectory.hpp"
@@ -52,9 +53,11 @@ struct ControllerOptions {
   /// actuated coordinates with the couplings of its own model (ik.actuation is
   /// not read).
   HandIkOptions<Scalar, Fingers, MaxJoints> ik;
-  StateMonitorOptions<Scalar> monitor;    ///< Monitor thresholds.
-  GripAdaptationOptions<Scalar> grip;     ///< Grip adaptation (off by default).
-  LoadCompensationOptions<Scalar> load;   ///< Load compensation (off by default).
+  StateMonitorOptions<Scalar> monitor;   ///< Monitor thresholds.
+  GripAdaptationOptions<Scalar> grip;    ///< Grip adaptation (off by default).
+  LoadCompensationOptions<Scalar> load;  ///< Load compensation (off by default).
+  /// Object-state estimation, for time-stamped poses (ControllerInput::object_pose_time).
+  ObjectEstimationOptions<Scalar> estimation;
   Scalar max_contact_force = Scalar(50);  ///< Measured forces above this are rejected as absurd [N].
   /// Contact points farther than this from their finger's tip frame are
   /// rejected as absurd (kInvalidContact) [m].
@@ -122,7 +125,15 @@ struct ControllerInput {
   typename Model::JointVector q;                                       ///< Measured joint angles [rad].
   FixedOrDynamicArray<ContactMeasurement<Scalar>, Fingers> contact{};  ///< Per finger.
   Pose<Scalar> object_pose;                                            ///< Measured object pose in R.
-  Scalar time = Scalar(0);                                             ///< [s], increasing.
+  /// When object_pose was captured (a camera frame) [s], on the clock of
+  /// `time`: the controller then uses the estimator's pose, the frame fused
+  /// at its stamp (updateObjectEstimate()). NaN (the default): object_pose is
+  /// exact and fresh, and is used as given.
+  Scalar object_pose_time = std::numeric_limits<Scalar>::quiet_NaN();
+  /// False: no pose this cycle (object_pose is not read); the controller uses
+  /// the estimator's pose, propagated by the contacts' motion.
+  bool object_pose_valid = true;
+  Scalar time = Scalar(0);  ///< [s], increasing.
   /// When q, the contacts and the pose were measured [s], on the clock of
   /// `time`. NaN (the default): not stamped, no staleness check.
   Scalar sensor_time = std::numeric_limits<Scalar>::quiet_NaN();
@@ -174,6 +185,10 @@ struct ControllerOutput {
   Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();  ///< Planner's sum f^t n minus load_force [N].
   /// The resultant asked of the planner (LoadCompensationOptions; 0 when off) [N].
   Vector3<Scalar> load_force = Vector3<Scalar>::Zero();
+  /// The estimator's object pose in R (ObjectEstimateState::pose): with an
+  /// exact pose each cycle, that pose.
+  Pose<Scalar> estimated_pose;
+  bool estimate_valid = false;                      ///< estimated_pose holds an estimate.
   int active_contacts = 0;                          ///< Fingers in contact and controlled.
   Scalar grip_scale = Scalar(1);                    ///< Factor on the desired forces (grip adaptation; 1 when off).
   ControllerStatus status = ControllerStatus::kOk;  ///< Most severe problem (same as step()'s return).

@@ -4,10 +4,10 @@
 /// control cycle from measured joint angles, contacts and object pose to joint
 /// position targets. step() sequences the stages, each in its own header:
 ///
-///   measurement validation -> slip estimation -> trajectory and finger motion
-///   (micro-manipulation) -> grip adaptation, load compensation -> force
-///   planner -> composite position/force law -> rigid-motion rejection ->
-///   WDLS IK -> command limits -> state monitor
+///   measurement validation -> object-state estimation -> slip estimation ->
+///   trajectory and finger motion (micro-manipulation) -> grip adaptation,
+///   load compensation -> force planner -> composite position/force law ->
+///   rigid-motion rejection -> WDLS IK -> command limits -> state monitor
 #pragma once
 
 #include <cstdint>
@@ -60,6 +60,7 @@ class HierarchicalController {
         plan_result_(model.numFingers()),
         actuation_(model),
         slip_(model.numFingers()),
+        estimate_(model.numFingers()),
         q_cmd_(model.neutralConfiguration()),
         lower_(model.lowerLimits()),
         upper_(model.upperLimits()) {
@@ -83,6 +84,7 @@ class HierarchicalController {
     resetGripAdaptation(options_.grip, grip_);
     load_.reset();
     slip_.reset();
+    estimate_.reset();
     clock_.initialized = false;
     has_start_command_ = false;
     has_trajectory_ = false;
@@ -154,7 +156,9 @@ class HierarchicalController {
     (void)forwardKinematics(model_, data_, q_);  // q_ is finite and sized: always kOk
     out.flags |= updateContacts(model_, data_, in.contact, options_, out.finger);
     out.active_contacts = trackContacts(out);
-    const Pose<Scalar>& pose = in.object_pose;
+    Pose<Scalar> pose;  // in.object_pose, or for a stamped pose or none the estimate
+    out.flags |= updateObjectEstimate(options_.estimation, data_, in.time, in.object_pose, in.object_pose_time,
+                                      in.object_pose_valid, estimate_, pose);
     Vector3<Scalar> centroid;
     out.flags |= validateObjectPose(pose, data_, options_.max_object_distance, centroid);
     const bool pose_ok = !(out.flags & kFlagInvalidObjectPose);
@@ -198,6 +202,8 @@ class HierarchicalController {
     (void)actuation_.toActuators(out.q_target, out.actuator_target);  // sizes checked above
 
     out.flags |= monitorHand(model_, q_, ik_, options_.monitor, state_, out.finger);
+    out.estimated_pose = estimate_.pose;
+    out.estimate_valid = estimate_.valid;
     out.status = mostSevereStatus(out.flags);
     return out.status;
   }
@@ -260,6 +266,8 @@ class HierarchicalController {
     }
     out.residual_force.setZero();
     out.load_force.setZero();
+    out.estimated_pose = estimate_.pose;
+    out.estimate_valid = estimate_.valid;
     out.grip_scale = gripScale(options_.grip, grip_);
     out.ik_status = Status::kInactive;
     out.status = s;
@@ -277,6 +285,7 @@ class HierarchicalController {
   FixedOrDynamicArray<bool, Fingers> was_active_{};
   FixedOrDynamicArray<bool, Fingers> ik_enabled_{};  // per cycle: enabled in options_.ik and in contact
   SlipState<Scalar, Fingers> slip_;
+  ObjectEstimateState<Scalar, Fingers> estimate_;
   GripAdaptationState<Scalar> grip_;
   LoadCompensationState<Scalar> load_;
   MeasurementClock<Scalar> clock_;
