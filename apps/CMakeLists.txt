@@ -52,13 +52,37 @@ add_test(NAME app.campaign_bad_setup COMMAND campaign --setup paper)
 set_tests_properties(app.campaign_bad_setup PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "--setup needs rated or demo")
 
-# Physics the simulator cannot resolve: the run ends within a bounded time with
-# exit 3, its summary written, and one message that says why (a 1e7 N m/rad
-# servo trips the integrator-work watchdog; a 1 µg box makes the integrator
-# fail), not a hang, an abort or a flood of integrator messages.
+# Values no real rig has, integers that are not, options of another shape or
+# task: exit 2 and a message naming the option, the value and the range.
 foreach(_case
-    "extreme_servo|--servo 1e7,0 --object sphere|watchdog: [0-9]+ integrator steps"
-    "extreme_light_object|--mass 1e-9 --object box|simulator error at t = ")
+    "refuses_extreme_servo|--servo 1e7,0|--servo: KP = 1e7 is outside \\[0.05, 50\\] N m/rad"
+    "refuses_light_object|--mass 1e-9 --object box|--mass: M = 1e-9 is outside \\[0.001, 2\\] kg"
+    "refuses_non_integer_seed|--seed 1.5|--seed: '1.5' is not an integer"
+    "refuses_box_on_sphere|--box 0.1,0.1,0.1 --object sphere|--box does not apply to --object sphere"
+    "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _args)
+  list(GET _parts 2 _pattern)
+  add_test(NAME app.paper_experiment_${_name}
+           COMMAND bash -c "out=$($<TARGET_FILE:paper_experiment> ${_args} --out '${CMAKE_CURRENT_BINARY_DIR}/demo_${_name}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -qE -e \"${_pattern}\"")
+  set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS app)
+endforeach()
+
+# docs/options.md is the option table as --help-markdown prints it (regenerate:
+# build/apps/paper_experiment --help-markdown > docs/options.md).
+add_test(NAME app.options_doc_is_current
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --help-markdown | diff -u '${PROJECT_SOURCE_DIR}/docs/options.md' -")
+set_tests_properties(app.options_doc_is_current PROPERTIES LABELS app)
+
+# Physics the simulator cannot resolve (--allow-extreme lifts the rig ranges):
+# the run ends within a bounded time with exit 3, its summary written, and one
+# message that says why (a 1e7 N m/rad servo trips the integrator-work
+# watchdog; a 1 µg box makes the integrator fail), not a hang, an abort or a
+# flood of integrator messages.
+foreach(_case
+    "extreme_servo|--servo 1e7,0 --object sphere --allow-extreme|watchdog: [0-9]+ integrator steps"
+    "extreme_light_object|--mass 1e-9 --object box --allow-extreme|simulator error at t = ")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _args)
@@ -69,11 +93,12 @@ foreach(_case
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
 
-# A run judges itself: with 1 m of contact-position noise the controller rejects
+# A run judges itself: with 1 m of contact-position noise (--allow-extreme: far
+# past the rig's 2 cm) the controller rejects
 # every contact and never controls the grasp, and though the object stays in
 # the hand the verdict fails (exit 1) and names the check.
 add_test(NAME app.paper_experiment_absurd_noise_fails
-         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --noise 1,0 --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise' > '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; rc=$?; cat '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; test $rc -eq 1 && grep -q 'FAIL. controller active' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out' && grep -q '\"name\": \"controller active\", \"pass\": false' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise/summary.json'")
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --noise 1,0 --allow-extreme --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise' > '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; rc=$?; cat '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out'; test $rc -eq 1 && grep -q 'FAIL. controller active' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise.out' && grep -q '\"name\": \"controller active\", \"pass\": false' '${CMAKE_CURRENT_BINARY_DIR}/demo_absurd_noise/summary.json'")
 set_tests_properties(app.paper_experiment_absurd_noise_fails PROPERTIES LABELS "app;sim" TIMEOUT 120)
 
 # A short hold of the sphere, then the plots of scripts/plot_results.py from its log.

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
     inhand_sim::printExperimentUsage(stdout);
     return 0;
   }
+  if (args.markdown) {
+    std::fputs(inhand_sim::experimentOptionsMarkdown().c_str(), stdout);
+    return 0;
+  }
   if (!args.ok) return fail(args.error);
   const std::string& out_dir = args.out_dir;
   // Output folder (one level is created; its parent must exist).

@@ -10,6 +10,9 @@ add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
+# The command line (src/cli.cpp): CLI11, header-only (Debian libcli11-dev).
+find_package(CLI11 2.1 CONFIG REQUIRED)
+target_link_libraries(inhand_sim PRIVATE CLI11::CLI11)
 
 if(INHAND_BUILD_TESTS)
   add_subdirectory(tests)

@@ -129,8 +129,10 @@ int main(int argc, char** argv) {
       inhand_sim::ExperimentOptions probe;
       const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, probe);
       const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
-      if (!parsed.ok || parsed.help || own)
-        return fail("--demo-args: " + (parsed.ok ? std::string("--help and --out are the campaign's") : parsed.error));
+      const bool campaigns = parsed.help || parsed.markdown || own;
+      if (!parsed.ok || campaigns)
+        return fail("--demo-args: " +
+                    (campaigns ? std::string("--help, --help-markdown and --out are the campaign's") : parsed.error));
       continue;
     }
     if (arg == "--grip") {

@@ -1,416 +1,1029 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/cli.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <set>
+#include <sstream>
 #include <string>
 
 namespace inhand_sim {
 
 namespace {
 
-bool number(const char* text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text, &end);
-  return end != text && *end == '\0' && std::isfinite(*value);
+// --- The option table ---------------------------------------------------------
+
+constexpr unsigned kAllShapes = 0xFu;  // one bit per ObjectShape
+constexpr unsigned kAllTasks = 0x1Fu;  // one bit per Task
+unsigned bit(ObjectShape s) { return 1u << unsigned(s); }
+unsigned bit(Task t) { return 1u << unsigned(t); }
+
+/// One number of an option's value, with the range a real rig has.
+struct Field {
+  std::string name;  ///< As in the value's syntax, e.g. "KP".
+  double lo = 0, hi = 0;
+  std::string unit;      ///< Empty: dimensionless.
+  bool integer = false;  ///< Whole numbers only.
+  /// The range is also the code's domain (kept with --allow-extreme). Else
+  /// --allow-extreme keeps only the sign the range implies (lo > 0: > 0,
+  /// lo >= 0: >= 0).
+  bool hard = false;
+};
+
+using Groups = std::vector<std::vector<double>>;
+
+/// A parsed value.
+struct Value {
+  std::string word;  ///< One of OptionSpec::words (or the text of a kText option).
+  std::string name;  ///< NAME of NAME=NUMBERS (OptionSpec::named).
+  Groups groups;     ///< The numbers: one group, or several (OptionSpec::list); none for a word.
+  const std::vector<double>& numbers() const { return groups.front(); }
+};
+
+enum class Kind { kFlag, kWord, kNumbers, kText };
+
+/// One option: what the parser, the help, the Markdown reference and
+/// validate() know of it.
+struct OptionSpec {
+  std::string name, group, metavar, help;
+  Kind kind = Kind::kNumbers;
+  std::vector<std::string> words;   ///< Accepted words (kWord; alternatives to the numbers of kNumbers).
+  std::vector<Field> fields;        ///< kNumbers: the numbers, in order.
+  std::vector<std::size_t> counts;  ///< Accepted counts of numbers (empty: all the fields).
+  bool optional_value = false;      ///< The value may be left out (--camera).
+  bool list = false;                ///< ';'-separated groups of the fields (--waypoints).
+  bool named = false;               ///< NAME=NUMBERS (--joint-limit).
+  unsigned shapes = kAllShapes;     ///< Objects it applies to.
+  unsigned tasks = kAllTasks;       ///< Tasks it applies to.
+  std::string applies;              ///< Other condition, for the docs (see condition).
+  /// Why it does not apply to a parsed config (empty: it does).
+  std::function<std::string(const ExperimentOptions&)> condition;
+  /// A check across the numbers of one group (empty: fine), e.g. MD <= MS.
+  std::function<std::string(const std::vector<double>&)> relation;
+  std::function<bool(const std::string&)> name_ok;  ///< named: NAME is valid.
+  std::string name_text;                            ///< named: what NAME is.
+  std::function<void(ExperimentOptions&, ParsedArgs&, const Value&)> apply;
+  /// The values a config holds for it, to validate (empty: off, or nothing to check).
+  std::function<Groups(const ExperimentOptions&)> current;
+  /// Its default as text (from a default ExperimentOptions).
+  std::function<std::string(const ExperimentOptions&)> show;
+};
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
 
-bool numbers(const std::string& text, std::vector<double>* out, std::size_t count) {
-  out->clear();
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    double v = 0;
-    if (!number(item.c_str(), &v)) return false;
-    out->push_back(v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+std::string whole(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", x);
+  return b;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : sep) + i;
+  return out;
+}
+
+std::string joinGroups(const Groups& groups) {
+  std::vector<std::string> gs;
+  for (const auto& g : groups) {
+    std::vector<std::string> items;
+    for (double x : g) items.push_back(num(x));
+    gs.push_back(join(items, ","));
   }
-  return out->size() == count;
+  return join(gs, ";");
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = text.find(sep, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+std::string rangeText(const Field& f) {
+  const std::string unit = f.unit.empty() ? "" : " " + f.unit;
+  if (f.integer) return "{" + whole(f.lo) + ", ..., " + whole(f.hi) + "}" + unit;
+  return "[" + num(f.lo) + ", " + num(f.hi) + "]" + unit;
+}
+
+std::string shapesText(unsigned shapes) {
+  std::vector<std::string> names;
+  for (auto s : {ObjectShape::kSphere, ObjectShape::kCylinder, ObjectShape::kBox, ObjectShape::kEllipsoid})
+    if (shapes & bit(s)) names.push_back(toString(s));
+  return join(names, ", ");
+}
+
+std::string tasksText(unsigned tasks) {
+  std::vector<std::string> names;
+  for (auto t : {Task::kTranslate, Task::kRotate, Task::kTranslateAndRotate, Task::kHold, Task::kWaypoints})
+    if (tasks & bit(t)) names.push_back(toString(t));
+  return join(names, ", ");
+}
+
+/// Decimal numbers only (no hex, inf, nan, spaces); integers without a point or exponent.
+bool parseNumber(const std::string& text, bool integer, double* x) {
+  if (text.empty() || text.find_first_not_of(integer ? "+-0123456789" : "+-0123456789.eE") != std::string::npos)
+    return false;
+  char* end = nullptr;
+  *x = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(*x);
+}
+
+/// Empty, or what is wrong with @p x (written @p text) for @p f.
+std::string checkNumber(const Field& f, double x, const std::string& text, OptionBounds bounds) {
+  const std::string is = f.name + " = " + text;
+  if (!std::isfinite(x)) return is + " is not a finite number";
+  if (f.integer && x != std::floor(x)) return is + " is not an integer (" + f.name + " in " + rangeText(f) + ")";
+  if (bounds == OptionBounds::kRig || f.hard) {
+    if (!(x >= f.lo && x <= f.hi)) return is + " is outside " + rangeText(f);
+  } else if ((f.lo > 0 && !(x > 0)) || (f.lo >= 0 && !(x >= 0))) {
+    return is + " needs to be " + (f.lo > 0 ? "> 0" : ">= 0");
+  }
+  return {};
+}
+
+/// Empty, or what is wrong with @p text as a value of @p spec (*out: the value).
+std::string parseValue(const OptionSpec& spec, const std::string& text, OptionBounds bounds, Value* out) {
+  *out = Value{};
+  if (spec.optional_value && text.empty()) return {};
+  if (std::find(spec.words.begin(), spec.words.end(), text) != spec.words.end() || spec.kind == Kind::kText) {
+    if (text.empty()) return "needs " + spec.metavar;
+    out->word = text;
+    return {};
+  }
+  if (spec.kind == Kind::kWord) return "'" + text + "' is not one of " + join(spec.words, ", ");
+  std::string rest = text;
+  if (spec.named) {
+    const std::size_t eq = text.find('=');
+    out->name = eq == std::string::npos ? std::string() : text.substr(0, eq);
+    if (eq == std::string::npos || !spec.name_ok(out->name))
+      return "'" + text + "' needs " + spec.metavar + " with " + spec.name_text;
+    rest = text.substr(eq + 1);
+  }
+  std::vector<std::string> groups = spec.list ? split(rest, ';') : std::vector<std::string>{rest};
+  if (spec.list && groups.size() > 1 && groups.back().empty()) groups.pop_back();  // a trailing ';'
+  if (spec.list && groups.size() > kMaxWaypoints)
+    return "'" + text + "' has " + std::to_string(groups.size()) + " items, at most " + std::to_string(kMaxWaypoints);
+  std::vector<std::size_t> counts = spec.counts;
+  if (counts.empty()) counts.push_back(spec.fields.size());
+  for (const std::string& g : groups) {
+    const std::vector<std::string> items = split(g, ',');
+    if (std::find(counts.begin(), counts.end(), items.size()) == counts.end()) {
+      std::string alternatives = spec.words.empty() ? "" : join(spec.words, ", ") + " or ";
+      return "'" + g + "' needs " + alternatives + spec.metavar;
+    }
+    std::vector<double> numbers;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Field& f = spec.fields[i];
+      double x = 0;
+      if (!parseNumber(items[i], f.integer, &x))
+        return "'" + items[i] + "' is not " + (f.integer ? "an integer" : "a finite number") + " (" + f.name + " in " +
+               rangeText(f) + ")";
+      const std::string error = checkNumber(f, x, items[i], bounds);
+      if (!error.empty()) return error;
+      numbers.push_back(x);
+    }
+    if (spec.relation) {
+      const std::string error = spec.relation(numbers);
+      if (!error.empty()) return "'" + g + "': " + error;
+    }
+    out->groups.push_back(numbers);
+  }
+  return {};
+}
+
+// Builders of the table's rows.
+using Apply = std::function<void(ExperimentOptions&, const Value&)>;
+using Current = std::function<Groups(const ExperimentOptions&)>;
+
+OptionSpec flagOption(const char* name, const char* group, const char* help,
+                      std::function<void(ExperimentOptions&)> apply, std::function<bool(const ExperimentOptions&)> on) {
+  OptionSpec s;
+  s.name = name;
+  s.group = group;
+  s.help = help;
+  s.kind = Kind::kFlag;
+  s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value&) { apply(c); };
+  s.show = [on](const ExperimentOptions& c) { return std::string(on(c) ? "on" : "off"); };
+  return s;
+}
+
+OptionSpec wordOption(const char* name, const char* group, const char* metavar, const char* help,
+                      std::vector<std::string> words, Apply apply,
+                      std::function<std::string(const ExperimentOptions&)> show) {
+  OptionSpec s;
+  s.name = name;
+  s.group = group;
+  s.metavar = metavar;
+  s.help = help;
+  s.kind = Kind::kWord;
+  s.words = std::move(words);
+  s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value& v) { apply(c, v); };
+  s.show = std::move(show);
+  return s;
+}
+
+OptionSpec numberOption(const char* name, const char* group, const char* metavar, const char* help,
+                        std::vector<Field> fields, Apply apply, Current current) {
+  OptionSpec s;
+  s.name = name;
+  s.group = group;
+  s.metavar = metavar;
+  s.help = help;
+  s.fields = std::move(fields);
+  s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value& v) { apply(c, v); };
+  s.current = current;
+  s.show = [current](const ExperimentOptions& c) {
+    const Groups g = current(c);
+    return g.empty() ? std::string("off") : joinGroups(g);
+  };
+  return s;
+}
+
+Eigen::Vector3d vec3(const std::vector<double>& v, std::size_t first = 0) {
+  return Eigen::Vector3d(v[first], v[first + 1], v[first + 2]);
+}
+
+std::vector<double> list(const Eigen::Vector3d& a) { return {a.x(), a.y(), a.z()}; }
+
+const char* kObject = "object";
+const char* kTask = "task";
+const char* kSensing = "sensing";
+const char* kController = "controller";
+const char* kFaults = "faults";
+const char* kOutput = "output";
+
+/// A phase-2 time of a fault [s] (faults start at most 10 min into phase 2).
+Field faultTime() { return {"T", 0, 600, "s"}; }
+
+std::vector<OptionSpec> buildTable() {
+  std::vector<OptionSpec> t;
+  using C = ExperimentOptions;
+  using V = Value;
+  // object
+  t.push_back(wordOption(
+      "--object", kObject, "NAME", "the object", {"sphere", "cylinder", "box", "ellipsoid"},
+      [](C& c, const V& v) {
+        const ObjectShape shapes[] = {ObjectShape::kSphere, ObjectShape::kCylinder, ObjectShape::kBox,
+                                      ObjectShape::kEllipsoid};
+        for (ObjectShape s : shapes)
+          if (v.word == toString(s)) c.sim.object.shape = s;
+      },
+      [](const C& c) { return std::string(toString(c.sim.object.shape)); }));
+  t.push_back(numberOption(
+      "--radius", kObject, "R", "sphere or cylinder radius", {{"R", 0.005, 0.06, "m"}},
+      [](C& c, const V& v) { c.sim.object.radius = v.numbers()[0]; },
+      [](const C& c) { return c.sim.object.radius < 0 ? Groups{} : Groups{{c.sim.object.radius}}; }));
+  t.back().shapes = bit(ObjectShape::kSphere) | bit(ObjectShape::kCylinder);
+  t.back().show = [](const C& c) {
+    ObjectOptions sphere = c.sim.object, cylinder = c.sim.object;
+    sphere.shape = ObjectShape::kSphere;
+    cylinder.shape = ObjectShape::kCylinder;
+    return num(sphere.effectiveRadius()) + " (sphere), " + num(cylinder.effectiveRadius()) + " (cylinder)";
+  };
+  t.push_back(numberOption(
+      "--height", kObject, "H", "cylinder height", {{"H", 0.01, 0.3, "m"}},
+      [](C& c, const V& v) { c.sim.object.height = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.object.height}}; }));
+  t.back().shapes = bit(ObjectShape::kCylinder);
+  t.push_back(numberOption(
+      "--box", kObject, "X,Y,Z", "box edges", {{"X", 0.01, 0.3, "m"}, {"Y", 0.01, 0.3, "m"}, {"Z", 0.01, 0.3, "m"}},
+      [](C& c, const V& v) { c.sim.object.box_size = vec3(v.numbers()); },
+      [](const C& c) { return Groups{list(c.sim.object.box_size)}; }));
+  t.back().shapes = bit(ObjectShape::kBox);
+  t.push_back(numberOption(
+      "--semi-axes", kObject, "A,B,C", "ellipsoid semi-axes",
+      {{"A", 0.005, 0.15, "m"}, {"B", 0.005, 0.15, "m"}, {"C", 0.005, 0.15, "m"}},
+      [](C& c, const V& v) { c.sim.object.semi_axes = vec3(v.numbers()); },
+      [](const C& c) { return Groups{list(c.sim.object.semi_axes)}; }));
+  t.back().shapes = bit(ObjectShape::kEllipsoid);
+  t.push_back(numberOption(
+      "--mass", kObject, "M", "object mass", {{"M", 0.001, 2, "kg"}},
+      [](C& c, const V& v) { c.sim.object.mass = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.object.mass}}; }));
+  t.push_back(numberOption(
+      "--friction", kObject, "MS,MD", "static and dynamic friction coefficients, MD <= MS",
+      {{"MS", 0.05, 3, ""}, {"MD", 0.05, 3, ""}},
+      [](C& c, const V& v) {
+        c.sim.contact.static_friction = v.numbers()[0];
+        c.sim.contact.dynamic_friction = v.numbers()[1];
+      },
+      [](const C& c) {
+        return Groups{{c.sim.contact.static_friction, c.sim.contact.dynamic_friction}};
+      }));
+  t.back().relation = [](const std::vector<double>& v) { return v[1] <= v[0] ? std::string() : "needs MD <= MS"; };
+  t.push_back(numberOption(
+      "--mesh-edge", kObject, "E", "mean face edge of the meshed objects", {{"E", 2e-4, 0.01, "m", false, true}},
+      [](C& c, const V& v) { c.sim.object.mesh_edge = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.object.mesh_edge}}; }));
+  t.back().shapes = bit(ObjectShape::kCylinder) | bit(ObjectShape::kBox);
+  t.push_back(numberOption(
+      "--soft-finger", kObject, "S",
+      "fingertip torsional friction, S times a Hertz patch's (0: point contacts; the exact shapes, sphere and "
+      "ellipsoid, get it, the meshed ones resist the spin by their elastic foundation)",
+      {{"S", 0, 10, "", false, true}}, [](C& c, const V& v) { c.sim.contact.soft_finger = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.contact.soft_finger}}; }));
+  t.push_back(numberOption(
+      "--slip-velocity", kObject, "V",
+      "friction's transition velocity: below it friction is smoothed and objects creep",
+      {{"V", 1e-6, 0.1, "m/s", false, true}},
+      [](C& c, const V& v) { c.sim.contact.transition_velocity = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.contact.transition_velocity}}; }));
+  // task
+  t.push_back(wordOption(
+      "--task", kTask, "NAME", "phase 2's task", {"translate", "rotate", "translate+rotate", "hold", "waypoints"},
+      [](C& c, const V& v) {
+        for (Task k : {Task::kTranslate, Task::kRotate, Task::kTranslateAndRotate, Task::kHold, Task::kWaypoints})
+          if (v.word == toString(k)) c.task.kind = k;
+      },
+      [](const C& c) { return std::string(toString(c.task.kind)); }));
+  t.push_back(numberOption(
+      "--amplitude", kTask, "A", "translation along y_r", {{"A", -0.03, 0.03, "m", false, true}},
+      [](C& c, const V& v) { c.task.translation = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.task.translation}}; }));
+  t.back().tasks = bit(Task::kTranslate) | bit(Task::kTranslateAndRotate);
+  t.push_back(numberOption(
+      "--angle", kTask, "A", "rotation about x_r", {{"A", -0.6, 0.6, "rad", false, true}},
+      [](C& c, const V& v) { c.task.rotation = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.task.rotation}}; }));
+  t.back().tasks = bit(Task::kRotate) | bit(Task::kTranslateAndRotate);
+  t.push_back(numberOption(
+      "--move-time", kTask, "T", "duration of each move", {{"T", 0.05, 60, "s"}},
+      [](C& c, const V& v) { c.task.move_time = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.task.move_time}}; }));
+  t.back().tasks = bit(Task::kTranslate) | bit(Task::kRotate) | bit(Task::kTranslateAndRotate);
+  t.push_back(numberOption(
+      "--waypoints", kTask, "'x,y,z,rx,ry,rz,T;...'",
+      "offsets from the release pose in the reference frame, each reached in T",
+      {{"x", -0.03, 0.03, "m"},
+       {"y", -0.03, 0.03, "m"},
+       {"z", -0.03, 0.03, "m"},
+       {"rx", -0.6, 0.6, "rad"},
+       {"ry", -0.6, 0.6, "rad"},
+       {"rz", -0.6, 0.6, "rad"},
+       {"T", 0.05, 60, "s"}},
+      [](C& c, const V& v) {
+        c.task.waypoints.clear();
+        for (const auto& g : v.groups) {
+          Waypoint w;
+          w.translation = vec3(g);
+          w.rotation = vec3(g, 3);
+          w.duration = g[6];
+          c.task.waypoints.push_back(w);
+        }
+      },
+      [](const C& c) {
+        Groups g;
+        for (const Waypoint& w : c.task.waypoints) {
+          std::vector<double> v = list(w.translation);
+          for (double r : list(w.rotation)) v.push_back(r);
+          v.push_back(w.duration);
+          g.push_back(v);
+        }
+        return g;
+      }));
+  t.back().list = true;
+  t.back().tasks = bit(Task::kWaypoints);
+  t.back().show = [](const C&) { return std::string("none"); };
+  t.push_back(numberOption(
+      "--duration", kTask, "T", "hold time of the hold task", {{"T", 0.01, 600, "s"}},
+      [](C& c, const V& v) { c.task.hold_time = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.task.hold_time}}; }));
+  t.back().tasks = bit(Task::kHold);
+  // sensing
+  t.push_back(numberOption(
+      "--noise", kSensing, "SP,SF",
+      "contact sensing noise: Gaussian sigma on each contact point coordinate and on the normal force; none, or "
+      "paper (0.005,0.3)",
+      {{"SP", 0, 0.02, "m"}, {"SF", 0, 2, "N"}},
+      [](C& c, const V& v) {
+        NoiseOptions n;
+        if (v.word == "paper") n = NoiseOptions::paper();
+        if (v.word.empty()) {
+          n.position_sigma = v.numbers()[0];
+          n.force_sigma = v.numbers()[1];
+        }
+        c.sensing.noise.position_sigma = n.position_sigma;
+        c.sensing.noise.force_sigma = n.force_sigma;
+      },
+      [](const C& c) {
+        return Groups{{c.sensing.noise.position_sigma, c.sensing.noise.force_sigma}};
+      }));
+  t.back().words = {"none", "paper"};
+  t.back().show = [](const C& c) {
+    const auto& n = c.sensing.noise;
+    return n.position_sigma == 0 && n.force_sigma == 0 ? std::string("none")
+                                                       : num(n.position_sigma) + "," + num(n.force_sigma);
+  };
+  t.push_back(numberOption(
+      "--dropout", kSensing, "P,K", "a contact is reported lost for K cycles with probability P per cycle",
+      {{"P", 0, 1, "", false, true}, {"K", 1, 1000, "cycles", true}},
+      [](C& c, const V& v) {
+        c.sensing.noise.dropout_probability = v.numbers()[0];
+        c.sensing.noise.dropout_cycles = int(v.numbers()[1]);
+      },
+      [](const C& c) {
+        return Groups{{c.sensing.noise.dropout_probability, double(c.sensing.noise.dropout_cycles)}};
+      }));
+  t.push_back(flagOption(
+      "--tactile", kSensing, "contact points from a 34-taxel fingertip array",
+      [](C& c) { c.sensing.noise.tactile_array = true; }, [](const C& c) { return c.sensing.noise.tactile_array; }));
+  t.push_back(numberOption(
+      "--seed", kSensing, "N", "noise seed, of the contacts and the camera",
+      {{"N", 0, 9007199254740992.0, "", true, true}},
+      [](C& c, const V& v) { c.sensing.noise.seed = c.sensing.camera.seed = std::uint64_t(v.numbers()[0]); },
+      [](const C& c) {
+        return Groups{{double(c.sensing.noise.seed)}, {double(c.sensing.camera.seed)}};
+      }));
+  t.back().show = [](const C& c) { return std::to_string(c.sensing.noise.seed); };
+  t.push_back(numberOption(
+      "--camera", kSensing, "[RATE,LATENCY]",
+      "the object pose from a camera: frames at RATE, each delivered LATENCY after its capture and held until the "
+      "next (the value may be left out); off, the exact pose every cycle",
+      {{"RATE", 1, 1000, "Hz"}, {"LATENCY", 0, 1, "s"}},
+      [](C& c, const V& v) {
+        c.sensing.camera.enabled = true;
+        if (v.groups.empty()) return;
+        c.sensing.camera.rate = v.numbers()[0];
+        c.sensing.camera.latency = v.numbers()[1];
+      },
+      [](const C& c) {
+        return c.sensing.camera.enabled ? Groups{{c.sensing.camera.rate, c.sensing.camera.latency}} : Groups{};
+      }));
+  t.back().optional_value = true;
+  t.back().show = [](const C& c) {
+    return "off; " + num(c.sensing.camera.rate) + "," + num(c.sensing.camera.latency) + " without a value";
+  };
+  t.push_back(numberOption(
+      "--camera-noise", kSensing, "SP,SR",
+      "camera noise: Gaussian sigma per position axis and per rotation-vector component (implies --camera)",
+      {{"SP", 0, 0.1, "m"}, {"SR", 0, 1, "rad"}},
+      [](C& c, const V& v) {
+        c.sensing.camera.enabled = true;
+        c.sensing.camera.position_sigma = v.numbers()[0];
+        c.sensing.camera.rotation_sigma = v.numbers()[1];
+      },
+      [](const C& c) {
+        return c.sensing.camera.enabled ? Groups{{c.sensing.camera.position_sigma, c.sensing.camera.rotation_sigma}}
+                                        : Groups{};
+      }));
+  t.back().show = [](const C& c) {
+    return num(c.sensing.camera.position_sigma) + "," + num(c.sensing.camera.rotation_sigma);
+  };
+  t.push_back(numberOption(
+      "--occlusion", kSensing, "P",
+      "camera occlusion gaps of U(0.1, 0.5) s start at P per second of visibility (implies --camera)",
+      {{"P", 0, 100, "1/s"}},
+      [](C& c, const V& v) {
+        c.sensing.camera.enabled = true;
+        c.sensing.camera.occlusion_rate = v.numbers()[0];
+      },
+      [](const C& c) { return c.sensing.camera.enabled ? Groups{{c.sensing.camera.occlusion_rate}} : Groups{}; }));
+  t.back().show = [](const C& c) { return num(c.sensing.camera.occlusion_rate); };
+  // controller
+  t.push_back(numberOption(
+      "--kpp", kController, "K", "composite controller position gain (1 follows the micro-step in one cycle)",
+      {{"K", 0, 1, ""}}, [](C& c, const V& v) { c.controller.kPp = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.kPp}}; }));
+  t.push_back(numberOption(
+      "--kpf", kController, "K", "composite controller force gain: contact speed per newton of force error",
+      {{"K", 0, 1, "m/(s N)"}}, [](C& c, const V& v) { c.controller.kPf = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.kPf}}; }));
+  t.push_back(numberOption(
+      "--kif", kController, "K", "composite controller force integral gain", {{"K", 0, 10, "m/(s^2 N)"}},
+      [](C& c, const V& v) { c.controller.kIf = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.kIf}}; }));
+  t.push_back(flagOption(
+      "--feedforward", kController,
+      "velocity feed-forward: the planned object motion moves the contacts at gain 1, kPp acts on "
+      "the tracking error alone",
+      [](C& c) { c.controller.velocity_feedforward = true; },
+      [](const C& c) { return c.controller.velocity_feedforward; }));
+  t.push_back(numberOption(
+      "--max-speed", kController, "V,W",
+      "object correction limits: pose error per cycle at most V*dt, W*dt (the fingers move kPp of it per cycle)",
+      {{"V", 1e-4, 1, "m/s"}, {"W", 1e-3, 10, "rad/s"}},
+      [](C& c, const V& v) {
+        c.controller.motion.max_linear_speed = v.numbers()[0];
+        c.controller.motion.max_angular_speed = v.numbers()[1];
+      },
+      [](const C& c) {
+        return Groups{{c.controller.motion.max_linear_speed, c.controller.motion.max_angular_speed}};
+      }));
+  t.push_back(flagOption(
+      "--paper-law", kController,
+      "the paper's position law: kPp 0.3 of the step to the plan at t + dt, no feed-forward, "
+      "--max-speed 0.05,1 (later options override it)",
+      [](C& c) { usePaperLaw(c); }, [](const C&) { return false; }));
+  t.push_back(numberOption(
+      "--grip", kController, "F", "desired grip force per finger", {{"F", 0.05, 20, "N"}},
+      [](C& c, const V& v) { c.grasp.options.grip_force = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.grasp.options.grip_force}}; }));
+  t.push_back(wordOption(
+      "--planner", kController, "NAME", "the force planner", {"general", "paper"},
+      [](C& c, const V& v) { c.controller.paper_planner = v.word == "paper"; },
+      [](const C& c) { return std::string(c.controller.paper_planner ? "paper" : "general"); }));
+  const auto general = [](const C& c) {
+    return c.controller.paper_planner ? std::string("applies to --planner general only") : std::string();
+  };
+  t.push_back(numberOption(
+      "--balance-weight", kController, "W",
+      "weight of the force balance against the desired forces (the library's default 1e4 balances almost exactly)",
+      {{"W", 0.01, 1e6, ""}}, [](C& c, const V& v) { c.controller.balance_weight = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.balance_weight}}; }));
+  t.back().applies = "--planner general";
+  t.back().condition = general;
+  t.push_back(flagOption(
+      "--balance-moment", kController, "balance the moment of the normal forces about the object too",
+      [](C& c) { c.controller.balance_moment = true; }, [](const C& c) { return c.controller.balance_moment; }));
+  t.back().applies = "--planner general";
+  t.back().condition = general;
+  t.push_back(numberOption(
+      "--rigid-reject", kController, "S",
+      "remove the share S of the force loop's rigid object motion (the least-squares twist of the force parts; 0: "
+      "the paper)",
+      {{"S", 0, 1, "", false, true}}, [](C& c, const V& v) { c.controller.force_rigid_rejection = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.force_rigid_rejection}}; }));
+  t.push_back(wordOption(
+      "--grasp-on-pose", kController, "MODE",
+      "a grasp for the object's measured pose before the fingers close: carry (the plan moved with the object), "
+      "replan (a new plan for the object where it is) or off (the plan as it is)",
+      {"off", "carry", "replan"},
+      [](C& c, const V& v) {
+        c.grasp.on_pose = v.word == "carry"    ? GraspOnPose::kCarry
+                          : v.word == "replan" ? GraspOnPose::kReplan
+                                               : GraspOnPose::kOff;
+      },
+      [](const C& c) {
+        return std::string(c.grasp.on_pose == GraspOnPose::kCarry    ? "carry"
+                           : c.grasp.on_pose == GraspOnPose::kReplan ? "replan"
+                                                                     : "off");
+      }));
+  t.push_back(flagOption(
+      "--task-grasp", kController,
+      "plan the grasp with room for the task: the postures with the fingertips carried to the "
+      "task's extremes count in the planner's joint margin",
+      [](C& c) { c.grasp.task_aware = true; }, [](const C& c) { return c.grasp.task_aware; }));
+  t.push_back(flagOption(
+      "--cold-start", kController,
+      "the controller starts from the measured angles, not the squeeze's targets (drops the grip's "
+      "preload at the hand-over; for comparison)",
+      [](C& c) { c.controller.cold_start = true; }, [](const C& c) { return c.controller.cold_start; }));
+  t.push_back(numberOption(
+      "--joint-limit", kController, "J=LO,HI",
+      "change finger joint J's limits for this run (repeatable; e.g. THJ5=-1.0472,1.5 for a thumb with more range)",
+      {{"LO", -3.1416, 3.1416, "rad"}, {"HI", -3.1416, 3.1416, "rad"}},
+      [](C& c, const V& v) {
+        c.hand.joint_limits.push_back({v.name, v.numbers()[0], v.numbers()[1]});
+      },
+      [](const C& c) {
+        Groups g;
+        for (const auto& l : c.hand.joint_limits) g.push_back({l.lower, l.upper});
+        return g;
+      }));
+  t.back().named = true;
+  t.back().name_ok = [](const std::string& name) {
+    static const auto hand = inhand::shadowHand<double>();
+    return !name.empty() && hand.fingerOfJoint(hand.jointIndex(name)) >= 0;
+  };
+  t.back().name_text = "J a finger joint of the hand (e.g. THJ5)";
+  t.back().relation = [](const std::vector<double>& v) { return v[0] < v[1] ? std::string() : "needs LO < HI"; };
+  t.back().show = [](const C&) { return std::string("the model's"); };
+  t.push_back(flagOption(
+      "--uniform-squeeze", kController,
+      "squeeze every finger to --grip and the thumb to their balance, and hold those (the paper; "
+      "off: shares that also balance the contacts' moment)",
+      [](C& c) { c.grasp.options.balance_moment = false; },
+      [](const C& c) { return !c.grasp.options.balance_moment; }));
+  t.push_back(numberOption(
+      "--squeeze-ends", kController, "R",
+      "the balanced squeeze: the two outer fingers along x_r start from (1 + R) of the grip, the ones between from "
+      "less (same sum)",
+      {{"R", 0, 1, "", false, true}}, [](C& c, const V& v) { c.grasp.options.end_share = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.grasp.options.end_share}}; }));
+  t.back().applies = "the balanced squeeze (not --uniform-squeeze)";
+  t.back().condition = [](const C& c) {
+    return c.grasp.options.balance_moment ? std::string() : std::string("does not apply with --uniform-squeeze");
+  };
+  t.push_back(flagOption(
+      "--grip-adapt", kController,
+      "grip adaptation: raise the desired forces (up to 3x) while a contact slips (> 4 mm/s over "
+      "the object) or the object is more than 2 mm off its target",
+      [](C& c) { c.controller.grip_adaptation = true; }, [](const C& c) { return c.controller.grip_adaptation; }));
+  t.push_back(numberOption(
+      "--release-grip", kController, "S[,DELAY,RATE]",
+      "a firm grip at the release: squeeze with S x --grip, then (no slip for DELAY) relax to --grip at RATE x per "
+      "second; a slip raises it as --grip-adapt does (S 1: off)",
+      {{"S", 1, 5, "", false, true}, {"DELAY", 0, 60, "s"}, {"RATE", 0.01, 100, "1/s"}},
+      [](C& c, const V& v) {
+        c.controller.release_scale = v.numbers()[0];
+        if (v.numbers().size() == 3) {
+          c.controller.relax_delay = v.numbers()[1];
+          c.controller.relax_rate = v.numbers()[2];
+        }
+      },
+      [](const C& c) {
+        return Groups{{c.controller.release_scale, c.controller.relax_delay, c.controller.relax_rate}};
+      }));
+  t.back().counts = {1, 3};
+  t.push_back(flagOption(
+      "--relax-repeat", kController,
+      "with --release-grip: relax again after each quiet DELAY (off: a slip once the grip falls "
+      "ends the relaxation)",
+      [](C& c) { c.controller.relax_once = false; }, [](const C& c) { return !c.controller.relax_once; }));
+  t.push_back(flagOption(
+      "--load-comp", kController,
+      "load compensation: the planned forces push the object back toward its target (a PI law on "
+      "its position error)",
+      [](C& c) { c.controller.load.enabled = true; }, [](const C& c) { return c.controller.load.enabled; }));
+  t.push_back(numberOption(
+      "--load-gains", kController, "KP,KI,MAX", "load compensation's gains (implies --load-comp)",
+      {{"KP", 0, 1e4, "N/m"}, {"KI", 0, 1e5, "N/(m s)"}, {"MAX", 0, 20, "N"}},
+      [](C& c, const V& v) {
+        c.controller.load.enabled = true;
+        c.controller.load.stiffness = v.numbers()[0];
+        c.controller.load.integral_gain = v.numbers()[1];
+        c.controller.load.max_force = v.numbers()[2];
+      },
+      [](const C& c) {
+        const auto& l = c.controller.load;
+        return Groups{{l.stiffness, l.integral_gain, l.max_force}};
+      }));
+  t.push_back(flagOption(
+      "--coupled", kController,
+      "the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated coordinates",
+      [](C& c) { c.hand.coupled = true; }, [](const C& c) { return c.hand.coupled; }));
+  t.push_back(numberOption(
+      "--period", kController, "T", "control period", {{"T", 1e-4, 0.02, "s", false, true}},
+      [](C& c, const V& v) { c.controller.period = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.period}}; }));
+  t.push_back(numberOption(
+      "--servo", kController, "KP,KD", "the simulated hand's joint servos: stiffness and damping",
+      {{"KP", 0.05, 50, "N m/rad"}, {"KD", 0, 1, "N m s/rad"}},
+      [](C& c, const V& v) {
+        c.sim.servo.kp = v.numbers()[0];
+        c.sim.servo.kd = v.numbers()[1];
+      },
+      [](const C& c) {
+        return Groups{{c.sim.servo.kp, c.sim.servo.kd}};
+      }));
+  // faults
+  t.push_back(numberOption(
+      "--offset", kFaults, "X,Y,Z,RX,RY,RZ",
+      "object offset from the planned grasp pose, reference frame (one that puts the object within 1 mm of the "
+      "palm's face, or into it, is moved back to 1 mm in front of it)",
+      {{"X", -0.02, 0.02, "m", false, true},
+       {"Y", -0.02, 0.02, "m", false, true},
+       {"Z", -0.02, 0.02, "m", false, true},
+       {"RX", -0.5, 0.5, "rad", false, true},
+       {"RY", -0.5, 0.5, "rad", false, true},
+       {"RZ", -0.5, 0.5, "rad", false, true}},
+      [](C& c, const V& v) {
+        c.grasp.object_offset.translation = vec3(v.numbers());
+        c.grasp.object_offset.rotation = inhand::expSO3<double>(vec3(v.numbers(), 3));
+      },
+      [](const C& c) {
+        std::vector<double> v = list(c.grasp.object_offset.translation);
+        for (double r : list(inhand::logSO3<double>(c.grasp.object_offset.rotation))) v.push_back(r);
+        return Groups{v};
+      }));
+  t.push_back(numberOption(
+      "--stale", kFaults, "T,K",
+      "at T (from the start of phase 2) the controller gets the same (stale, stamped) "
+      "measurement for K cycles",
+      {faultTime(), {"K", 1, 100000, "cycles", true}},
+      [](C& c, const V& v) {
+        c.faults.stale_start = v.numbers()[0];
+        c.faults.stale_cycles = int(v.numbers()[1]);
+      },
+      [](const C& c) {
+        return c.faults.stale_start >= 0 ? Groups{{c.faults.stale_start, double(c.faults.stale_cycles)}} : Groups{};
+      }));
+  t.push_back(numberOption(
+      "--impulse", kFaults, "T,JX,JY,JZ",
+      "at T (from the start of phase 2) an impulse on the object, reference frame (one cycle's force)",
+      {faultTime(), {"JX", -0.1, 0.1, "N s"}, {"JY", -0.1, 0.1, "N s"}, {"JZ", -0.1, 0.1, "N s"}},
+      [](C& c, const V& v) {
+        c.faults.impulse_time = v.numbers()[0];
+        c.faults.impulse = vec3(v.numbers(), 1);
+      },
+      [](const C& c) {
+        const auto& f = c.faults;
+        return f.impulse_time >= 0 ? Groups{{f.impulse_time, f.impulse.x(), f.impulse.y(), f.impulse.z()}} : Groups{};
+      }));
+  t.push_back(numberOption(
+      "--add-mass", kFaults, "T,M",
+      "at T (from the start of phase 2) the object's weight grows by that of M (inertia unchanged)",
+      {faultTime(), {"M", 0, 2, "kg"}},
+      [](C& c, const V& v) {
+        c.faults.mass_change_time = v.numbers()[0];
+        c.faults.added_mass = v.numbers()[1];
+      },
+      [](const C& c) {
+        return c.faults.mass_change_time >= 0 ? Groups{{c.faults.mass_change_time, c.faults.added_mass}} : Groups{};
+      }));
+  t.push_back(numberOption(
+      "--stuck", kFaults, "F,T,D",
+      "finger F's servos (0 FF .. 4 TH) keep their targets from T (from the start of "
+      "phase 2) for D",
+      {{"F", 0, 4, "", true, true}, faultTime(), {"D", 0.001, 600, "s"}},
+      [](C& c, const V& v) {
+        c.faults.stuck_finger = int(v.numbers()[0]);
+        c.faults.stuck_start = v.numbers()[1];
+        c.faults.stuck_duration = v.numbers()[2];
+      },
+      [](const C& c) {
+        const auto& f = c.faults;
+        return f.stuck_finger >= 0 ? Groups{{double(f.stuck_finger), f.stuck_start, f.stuck_duration}} : Groups{};
+      }));
+  t.push_back(flagOption(
+      "--allow-extreme", kFaults,
+      "accept values outside the rig ranges (anywhere on the line; values keep their form and sign): "
+      "stress tests of the simulator, whose watchdog ends a run it cannot resolve",
+      [](C&) {}, [](const C&) { return false; }));
+  // output
+  OptionSpec out;
+  out.name = "--out";
+  out.group = kOutput;
+  out.metavar = "DIR";
+  out.help = "write DIR/log.csv (every cycle) and DIR/summary.json";
+  out.kind = Kind::kText;
+  out.apply = [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; };
+  out.show = [](const C&) { return ParsedArgs{}.out_dir; };
+  t.push_back(out);
+  t.push_back(flagOption(
+      "--visualize", kOutput,
+      "show the run in Simbody's visualizer (needs a display; without one the run goes on without "
+      "it and says so)",
+      [](C& c) { c.sim.visualize = true; }, [](const C& c) { return c.sim.visualize; }));
+  t.push_back(flagOption(
+      "--help-markdown", kOutput, "print the options as Markdown (docs/options.md) and exit", [](C&) {},
+      [](const C&) { return false; }));
+  return t;
+}
+
+const std::vector<OptionSpec>& table() {
+  static const std::vector<OptionSpec> t = buildTable();
+  return t;
+}
+
+std::string unitsText(const OptionSpec& s) {
+  std::vector<std::string> units;
+  for (const Field& f : s.fields)
+    if (!f.unit.empty() && std::find(units.begin(), units.end(), f.unit) == units.end()) units.push_back(f.unit);
+  return join(units, ", ");
+}
+
+std::string rangesText(const OptionSpec& s) {
+  if (s.kind == Kind::kWord) return join(s.words, ", ");
+  std::vector<std::string> parts;
+  for (const std::string& w : s.words) parts.push_back(w);
+  for (const Field& f : s.fields) parts.push_back((s.fields.size() > 1 ? f.name + " " : "") + rangeText(f));
+  if (!s.relation || s.fields.size() < 2) return join(parts, "; ");
+  return join(parts, "; ") + (s.name == "--friction" ? "; MD <= MS" : "; LO < HI");
+}
+
+std::string appliesText(const OptionSpec& s) {
+  std::vector<std::string> parts;
+  if (s.shapes != kAllShapes) parts.push_back("--object " + shapesText(s.shapes));
+  if (s.tasks != kAllTasks) parts.push_back("--task " + tasksText(s.tasks));
+  if (!s.applies.empty()) parts.push_back(s.applies);
+  return join(parts, "; ");
+}
+
+std::string description(const OptionSpec& s, const ExperimentOptions& defaults) {
+  std::string d = s.help;
+  if (s.kind == Kind::kWord) d += "; one of " + rangesText(s);
+  if (s.kind == Kind::kNumbers) d += "; range " + rangesText(s);
+  d += "; default " + s.show(defaults);
+  const std::string applies = appliesText(s);
+  if (!applies.empty()) d += "; only for " + applies;
+  return d;
+}
+
+// --- The parser ---------------------------------------------------------------
+
+struct ParseState {
+  ExperimentOptions* config = nullptr;
+  ParsedArgs* result = nullptr;
+  OptionBounds bounds = OptionBounds::kRig;
+  std::set<std::string> given;  ///< Options that were on the line.
+};
+
+/// Registers the table with @p app; the callbacks apply to @p state (in the
+/// line's order: each runs as its option is parsed).
+void registerOptions(CLI::App& app, ParseState& state) {
+  static const ExperimentOptions defaults;
+  app.description("paper_experiment: the paper's experiment with the inhand controller in the Simbody harness");
+  app.footer(
+      "Ranges are those of a real rig (docs/options.md); --allow-extreme lifts them. Options that do not apply to "
+      "the object or task are refused.");
+  app.get_formatter()->column_width(36);
+  for (const OptionSpec& spec : table()) {
+    CLI::Option* o = nullptr;
+    const std::string desc = description(spec, defaults);
+    if (spec.kind == Kind::kFlag) {
+      o = app.add_flag_callback(
+          spec.name,
+          [&state, &spec] {
+            state.given.insert(spec.name);
+            spec.apply(*state.config, *state.result, Value{});
+          },
+          desc);
+    } else {
+      o = app.add_option(
+          spec.name,
+          [&state, &spec](const CLI::results_t& results) {
+            Value v;
+            const std::string text = results.empty() ? std::string() : results.front();
+            const std::string error = parseValue(spec, text, state.bounds, &v);
+            if (!error.empty()) throw CLI::ValidationError(spec.name, error);
+            state.given.insert(spec.name);
+            spec.apply(*state.config, *state.result, v);
+            return true;
+          },
+          desc);
+      o->type_name(spec.metavar);
+      if (spec.optional_value)
+        o->expected(0, 1);
+      else
+        o->expected(1);
+      o->check(CLI::Validator(
+          [&state, &spec](std::string& text) {
+            Value v;
+            return parseValue(spec, text, state.bounds, &v);
+          },
+          ""));
+    }
+    o->group(spec.group)->trigger_on_parse();
+  }
+  app.set_help_flag("-h,--help", "print this help and exit")->group(kOutput);
+}
+
+bool contains(const std::vector<std::string>& args, const char* word) {
+  return std::find(args.begin(), args.end(), word) != args.end();
+}
+
+/// Empty, or why an option on the line does not apply to @p config.
+std::string applicability(const ParseState& state) {
+  const ExperimentOptions& c = *state.config;
+  for (const OptionSpec& spec : table()) {
+    if (!state.given.count(spec.name)) continue;
+    if (!(spec.shapes & bit(c.sim.object.shape)))
+      return spec.name + " does not apply to --object " + toString(c.sim.object.shape) + " (only to " +
+             shapesText(spec.shapes) + ")";
+    if (!(spec.tasks & bit(c.task.kind)))
+      return spec.name + " does not apply to --task " + toString(c.task.kind) + " (only to " + tasksText(spec.tasks) +
+             ")";
+    if (spec.condition) {
+      const std::string why = spec.condition(c);
+      if (!why.empty()) return spec.name + " " + why;
+    }
+  }
+  return {};
 }
 
 }  // namespace
 
 void printExperimentUsage(std::FILE* out) {
-  std::fprintf(
-      out,
-      "usage: paper_experiment [options]\n"
-      "object:\n"
-      "  --object NAME        sphere | cylinder | box | ellipsoid (default cylinder)\n"
-      "  --radius R           sphere/cylinder radius [m] (default 0.025 / 0.014)\n"
-      "  --height H           cylinder height [m] (default 0.09)\n"
-      "  --box X,Y,Z          box edges [m] (default 0.06,0.04,0.21)\n"
-      "  --semi-axes A,B,C    ellipsoid semi-axes [m] (default 0.020,0.025,0.035)\n"
-      "  --mass M             [kg] (default 0.05)\n"
-      "  --friction MS,MD     static, dynamic friction (default 1.0,0.8)\n"
-      "  --mesh-edge E        mean face edge of meshed objects (cylinder, box) [m] (default 0.002)\n"
-      "  --soft-finger S      fingertip torsional friction, S times a Hertz patch's (default 0: point contacts)\n"
-      "  --slip-velocity V    friction's transition velocity: below it friction is smoothed and objects creep [m/s] "
-      "(default 0.001)\n"
-      "task:\n"
-      "  --task NAME          translate | rotate | translate+rotate | hold | waypoints (default translate+rotate)\n"
-      "  --amplitude A        translation along y [m] (default 0.005)\n"
-      "  --angle A            rotation about x [rad] (default -0.2)\n"
-      "  --move-time T        duration of each move [s] (default 1)\n"
-      "  --waypoints LIST     'x,y,z,rx,ry,rz,T;...' offsets from the release pose in the reference frame\n"
-      "                       [m, rad, s] (task waypoints)\n"
-      "  --duration T         hold time of the hold task [s] (default 2)\n"
-      "sensing:\n"
-      "  --noise SPEC         none | paper (0.5 cm, 0.3 N) | SIGMA_POS,SIGMA_FORCE [m,N] (default none)\n"
-      "  --dropout P,K        a contact is reported lost for K cycles with probability P per cycle\n"
-      "  --tactile            contact points from a 34-taxel fingertip array\n"
-      "  --seed N             noise seed, of the contacts and the camera (default 1)\n"
-      "  --camera [RATE,LATENCY]  the object pose from a camera: frames at RATE [Hz], each delivered LATENCY\n"
-      "                       [s] after its capture and held until the next (default off; 30,0.05 when no\n"
-      "                       value is given); off, the exact pose every cycle\n"
-      "  --camera-noise SP,SR camera noise: Gaussian sigma per position axis [m] and per rotation-vector\n"
-      "                       component [rad] (default 0.001,0.02; implies --camera)\n"
-      "  --occlusion P        camera occlusion gaps of U(0.1, 0.5) s start at P per second of visibility\n"
-      "                       (default 0; implies --camera)\n"
-      "controller:\n"
-      "  --kpp K --kpf K --kif K   composite controller gains (default 0.1, 0.02, 0)\n"
-      "  --feedforward        velocity feed-forward (default on): the planned object motion moves the\n"
-      "                       contacts at gain 1, kPp acts on the tracking error alone\n"
-      "  --max-speed V,W      object correction limits: pose error per cycle at most V*dt [m], W*dt [rad]\n"
-      "                       (default 0.05,3; the fingers move kPp of it per cycle)\n"
-      "  --paper-law          the paper's position law: kPp 0.3 of the step to the plan at t + dt, no\n"
-      "                       feed-forward, --max-speed 0.05,1 (later options override it)\n"
-      "  --grip F             desired grip force per finger [N] (default 1)\n"
-      "  --planner NAME       general | paper (default general)\n"
-      "  --balance-weight W   general planner: weight of the force balance against the desired forces\n"
-      "                       (default 100; the library's default 1e4 balances almost exactly)\n"
-      "  --balance-moment     general planner: balance the moment of the normal forces about the object too\n"
-      "  --rigid-reject S     remove the share S in [0, 1] of the force loop's rigid object motion\n"
-      "                       (the least-squares twist of the force parts; default 0, the paper)\n"
-      "  --grasp-on-pose M    a grasp for the object's measured pose before the fingers close (pose-aware,\n"
-      "                       against an --offset): carry (the plan moved with the object) or replan (a new\n"
-      "                       plan for the object where it is); default off, the plan as it is\n"
-      "  --task-grasp         plan the grasp with room for the task: the postures with the fingertips carried\n"
-      "                       to the task's extremes count in the planner's joint margin\n"
-      "  --cold-start         the controller starts from the measured angles, not the squeeze's targets\n"
-      "                       (drops the grip's preload at the hand-over; for comparison)\n"
-      "  --joint-limit J=LO,HI  change finger joint J's limits [rad] for this run (repeatable; what-if runs,\n"
-      "                       e.g. THJ5=-1.0472,1.5 for a thumb with more range)\n"
-      "  --uniform-squeeze    squeeze every finger to --grip and the thumb to their balance, and hold those\n"
-      "                       (the paper; default: shares that also balance the contacts' moment)\n"
-      "  --squeeze-ends R     with the balanced squeeze: the two outer fingers along x_r start from\n"
-      "                       (1 + R) of the grip, the ones between from less (same sum; default 0)\n"
-      "  --grip-adapt         grip adaptation: raise the desired forces (up to 3x) while a contact slips\n"
-      "                       (> 4 mm/s over the object) or the object is more than 2 mm off its target\n"
-      "                       (an extension of the paper's method)\n"
-      "  --release-grip S[,DELAY,RATE]  a firm grip at the release: squeeze with S x --grip, then (no slip\n"
-      "                       for DELAY s) relax to --grip at RATE x per second; a slip raises it as\n"
-      "                       --grip-adapt does (with --grip-adapt a stray too; default off; 1,0.25 when\n"
-      "                       only S is given)\n"
-      "  --relax-repeat       with --release-grip: relax again after each quiet DELAY (default: a slip\n"
-      "                       once the grip falls ends the relaxation)\n"
-      "  --load-comp          load compensation: the planned forces push the object back toward its target\n"
-      "                       (a PI law on its position error; carries an unknown weight on the normal forces)\n"
-      "  --load-gains KP,KI,MAX  its gains [N/m, N/(m s), N] (default 100,1000,5; implies --load-comp)\n"
-      "  --coupled            the coupled hand: one actuator per J1 + J2 (rigid split J1 = J2), IK in actuated\n"
-      "                       coordinates\n"
-      "  --period T           control period [s] (default 0.001)\n"
-      "  --servo KP,KD        the simulated hand's joint servos: stiffness [N m/rad], damping [N m s/rad]\n"
-      "                       (default 2,0.03)\n"
-      "faults (times from the start of phase 2):\n"
-      "  --offset X,Y,Z,RX,RY,RZ  object offset from the planned grasp pose, reference frame [m, rad]\n"
-      "                       (one that puts the object within 1 mm of the palm's face, or into it, is\n"
-      "                       moved back to 1 mm in front of it)\n"
-      "  --stale T,K          at T [s] the controller gets the same (stale, stamped) measurement for K cycles\n"
-      "  --impulse T,JX,JY,JZ at T [s] an impulse on the object [N s], reference frame (one cycle's force)\n"
-      "  --add-mass T,M       at T [s] the object's weight grows by that of M [kg] (inertia unchanged)\n"
-      "  --stuck F,T,D        finger F's servos (0 FF .. 4 TH) keep their targets from T [s] for D [s]\n"
-      "output:\n"
-      "  --out DIR            write DIR/log.csv (every cycle) and DIR/summary.json (default: results)\n"
-      "  --visualize          show the run in Simbody's visualizer (needs a display; without one the run\n"
-      "                       goes on without it and says so)\n"
-      "  --help\n");
+  ExperimentOptions config;
+  ParsedArgs result;
+  ParseState state;
+  state.config = &config;
+  state.result = &result;
+  CLI::App app;
+  registerOptions(app, state);
+  app.name("paper_experiment");
+  std::fputs(app.help().c_str(), out);
 }
 
 ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentOptions& config) {
   ParsedArgs r;
-  const auto fail = [&r](const std::string& message) {
-    r.ok = false;
-    r.error = message;
+  if (contains(args, "--help") || contains(args, "-h")) {
+    r.help = true;
     return r;
-  };
-  const int argc = int(args.size());
-  for (int i = 0; i < argc; ++i) {
-    const std::string arg = args[std::size_t(i)];
-    if (arg == "--help" || arg == "-h") {
-      r.help = true;
-      return r;
-    }
-    if (arg == "--coupled") {
-      config.hand.coupled = true;
-      continue;
-    }
-    if (arg == "--task-grasp") {
-      config.grasp.task_aware = true;
-      continue;
-    }
-    if (arg == "--paper-law") {
-      usePaperLaw(config);
-      continue;
-    }
-    if (arg == "--feedforward") {
-      config.controller.velocity_feedforward = true;
-      continue;
-    }
-    if (arg == "--cold-start") {
-      config.controller.cold_start = true;
-      continue;
-    }
-    if (arg == "--uniform-squeeze") {
-      config.grasp.options.balance_moment = false;
-      continue;
-    }
-    if (arg == "--relax-repeat") {
-      config.controller.relax_once = false;
-      continue;
-    }
-    if (arg == "--grip-adapt") {
-      config.controller.grip_adaptation = true;
-      continue;
-    }
-    if (arg == "--balance-moment") {
-      config.controller.balance_moment = true;
-      continue;
-    }
-    if (arg == "--load-comp") {
-      config.controller.load.enabled = true;
-      continue;
-    }
-    if (arg == "--tactile") {
-      config.sensing.noise.tactile_array = true;
-      continue;
-    }
-    if (arg == "--visualize") {
-      config.sim.visualize = true;
-      continue;
-    }
-    if (arg == "--camera") {  // an optional value: the next argument unless it is an option
-      config.sensing.camera.enabled = true;
-      if (i + 1 >= argc || args[std::size_t(i + 1)].rfind("--", 0) == 0) continue;
-      std::vector<double> v;
-      const std::string value = args[std::size_t(++i)];
-      if (!numbers(value, &v, 2) || !(v[0] > 0 && v[0] <= 1000) || !(v[1] >= 0 && v[1] <= 1))
-        return fail("--camera needs RATE,LATENCY with RATE in (0, 1000] Hz and LATENCY in [0, 1] s, or no value");
-      config.sensing.camera.rate = v[0];
-      config.sensing.camera.latency = v[1];
-      continue;
-    }
-    if (i + 1 >= argc) return fail("unknown option or missing value: " + arg);
-    const std::string value = args[std::size_t(++i)];
-    std::vector<double> v;
-    double x = 0;
-    const bool is_number = number(value.c_str(), &x);
-    const auto positive = [&](double* target) {
-      if (!is_number || !(x > 0)) return false;
-      *target = x;
-      return true;
-    };
-    if (arg == "--object") {
-      if (value == "sphere")
-        config.sim.object.shape = inhand_sim::ObjectShape::kSphere;
-      else if (value == "cylinder")
-        config.sim.object.shape = inhand_sim::ObjectShape::kCylinder;
-      else if (value == "box")
-        config.sim.object.shape = inhand_sim::ObjectShape::kBox;
-      else if (value == "ellipsoid")
-        config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
-      else
-        return fail("unknown object '" + value + "'");
-    } else if (arg == "--radius") {
-      if (!positive(&config.sim.object.radius)) return fail("--radius needs a positive number");
-    } else if (arg == "--height") {
-      if (!positive(&config.sim.object.height)) return fail("--height needs a positive number");
-    } else if (arg == "--mesh-edge") {
-      if (!positive(&config.sim.object.mesh_edge) || x < 2e-4) return fail("--mesh-edge needs a number >= 0.0002 m");
-    } else if (arg == "--soft-finger") {
-      if (!is_number || !(x >= 0 && x <= 10)) return fail("--soft-finger needs a number in [0, 10]");
-      config.sim.contact.soft_finger = x;
-    } else if (arg == "--slip-velocity") {
-      if (!is_number || !(x >= 1e-6 && x <= 0.1)) return fail("--slip-velocity needs a number in [1e-6, 0.1] m/s");
-      config.sim.contact.transition_velocity = x;
-    } else if (arg == "--mass") {
-      if (!positive(&config.sim.object.mass)) return fail("--mass needs a positive number");
-    } else if (arg == "--box" || arg == "--semi-axes") {
-      if (!numbers(value, &v, 3) || std::min(v[0], std::min(v[1], v[2])) <= 0)
-        return fail(arg + " needs three positive numbers X,Y,Z");
-      (arg == "--box" ? config.sim.object.box_size : config.sim.object.semi_axes) = Eigen::Vector3d(v[0], v[1], v[2]);
-    } else if (arg == "--friction") {
-      if (!numbers(value, &v, 2) || !(v[1] > 0) || v[1] > v[0]) return fail("--friction needs MS,MD with 0 < MD <= MS");
-      config.sim.contact.static_friction = v[0];
-      config.sim.contact.dynamic_friction = v[1];
-    } else if (arg == "--task") {
-      if (value == "translate")
-        config.task.kind = inhand_sim::Task::kTranslate;
-      else if (value == "rotate")
-        config.task.kind = inhand_sim::Task::kRotate;
-      else if (value == "translate+rotate")
-        config.task.kind = inhand_sim::Task::kTranslateAndRotate;
-      else if (value == "hold")
-        config.task.kind = inhand_sim::Task::kHold;
-      else if (value == "waypoints")
-        config.task.kind = inhand_sim::Task::kWaypoints;
-      else
-        return fail("unknown task '" + value + "'");
-    } else if (arg == "--amplitude") {
-      if (!is_number || std::abs(x) > 0.03) return fail("--amplitude needs a number within +-0.03 m");
-      config.task.translation = x;
-    } else if (arg == "--angle") {
-      if (!is_number || std::abs(x) > 0.6) return fail("--angle needs a number within +-0.6 rad");
-      config.task.rotation = x;
-    } else if (arg == "--move-time") {
-      if (!positive(&config.task.move_time)) return fail("--move-time needs a positive number");
-    } else if (arg == "--duration") {
-      if (!positive(&config.task.hold_time)) return fail("--duration needs a positive number");
-    } else if (arg == "--waypoints") {
-      std::size_t start = 0;
-      config.task.waypoints.clear();
-      while (start < value.size()) {
-        const std::size_t semi = value.find(';', start);
-        const std::string item = value.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
-        if (!numbers(item, &v, 7) || !(v[6] > 0))
-          return fail("--waypoints: each item needs x,y,z,rx,ry,rz,T with T > 0");
-        inhand_sim::Waypoint w;
-        w.translation = Eigen::Vector3d(v[0], v[1], v[2]);
-        w.rotation = Eigen::Vector3d(v[3], v[4], v[5]);
-        w.duration = v[6];
-        config.task.waypoints.push_back(w);
-        if (semi == std::string::npos) break;
-        start = semi + 1;
-      }
-      if (config.task.waypoints.empty() || config.task.waypoints.size() > kMaxWaypoints)
-        return fail("--waypoints needs 1 to " + std::to_string(kMaxWaypoints) + " items");
-    } else if (arg == "--noise") {
-      if (value == "none") {
-        config.sensing.noise.position_sigma = config.sensing.noise.force_sigma = 0;
-      } else if (value == "paper") {
-        const auto paper = inhand_sim::NoiseOptions::paper();
-        config.sensing.noise.position_sigma = paper.position_sigma;
-        config.sensing.noise.force_sigma = paper.force_sigma;
-      } else if (numbers(value, &v, 2) && v[0] >= 0 && v[1] >= 0) {
-        config.sensing.noise.position_sigma = v[0];
-        config.sensing.noise.force_sigma = v[1];
-      } else {
-        return fail("--noise needs none, paper or SIGMA_POS,SIGMA_FORCE");
-      }
-    } else if (arg == "--dropout") {
-      if (!numbers(value, &v, 2) || v[0] < 0 || v[0] > 1 || v[1] < 1)
-        return fail("--dropout needs P,K with 0 <= P <= 1, K >= 1");
-      config.sensing.noise.dropout_probability = v[0];
-      config.sensing.noise.dropout_cycles = int(v[1]);
-    } else if (arg == "--seed") {
-      if (!is_number || x < 0) return fail("--seed needs a non-negative integer");
-      config.sensing.noise.seed = config.sensing.camera.seed = std::uint64_t(x);
-    } else if (arg == "--camera-noise") {
-      if (!numbers(value, &v, 2) || !(v[0] >= 0 && v[0] <= 0.1) || !(v[1] >= 0 && v[1] <= 1))
-        return fail("--camera-noise needs SIGMA_POS,SIGMA_ROT within [0, 0.1] m and [0, 1] rad");
-      config.sensing.camera.enabled = true;
-      config.sensing.camera.position_sigma = v[0];
-      config.sensing.camera.rotation_sigma = v[1];
-    } else if (arg == "--occlusion") {
-      if (!is_number || !(x >= 0 && x <= 100)) return fail("--occlusion needs a rate in [0, 100] per second");
-      config.sensing.camera.enabled = true;
-      config.sensing.camera.occlusion_rate = x;
-    } else if (arg == "--max-speed") {
-      if (!numbers(value, &v, 2) || !(v[0] > 0) || !(v[1] > 0)) return fail("--max-speed needs V,W > 0");
-      config.controller.motion.max_linear_speed = v[0];
-      config.controller.motion.max_angular_speed = v[1];
-    } else if (arg == "--kpp" || arg == "--kpf" || arg == "--kif") {
-      if (!is_number || x < 0) return fail(arg + " needs a non-negative number");
-      (arg == "--kpp" ? config.controller.kPp : arg == "--kpf" ? config.controller.kPf : config.controller.kIf) = x;
-    } else if (arg == "--squeeze-ends") {
-      if (!is_number || !(x >= 0 && x <= 1)) return fail("--squeeze-ends needs a number in [0, 1]");
-      config.grasp.options.end_share = x;
-    } else if (arg == "--grip") {
-      if (!positive(&config.grasp.options.grip_force)) return fail("--grip needs a positive number");
-    } else if (arg == "--planner") {
-      if (value != "paper" && value != "general") return fail("--planner needs paper or general");
-      config.controller.paper_planner = value == "paper";
-    } else if (arg == "--grasp-on-pose") {
-      if (value == "carry")
-        config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
-      else if (value == "replan")
-        config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
-      else if (value == "off")
-        config.grasp.on_pose = inhand_sim::GraspOnPose::kOff;
-      else
-        return fail("--grasp-on-pose needs carry, replan or off");
-    } else if (arg == "--joint-limit") {
-      const std::size_t eq = value.find('=');
-      const std::string name = eq == std::string::npos ? std::string() : value.substr(0, eq);
-      const auto hand = inhand::shadowHand<double>();
-      if (hand.fingerOfJoint(hand.jointIndex(name)) < 0 || !numbers(value.substr(eq + 1), &v, 2) || !(v[0] < v[1]))
-        return fail("--joint-limit needs J=LO,HI with J a finger joint of the hand (e.g. THJ5) and LO < HI");
-      config.hand.joint_limits.push_back({name, v[0], v[1]});
-    } else if (arg == "--rigid-reject") {
-      if (!is_number || !(x >= 0 && x <= 1)) return fail("--rigid-reject needs a share in [0, 1]");
-      config.controller.force_rigid_rejection = x;
-    } else if (arg == "--balance-weight") {
-      if (!positive(&config.controller.balance_weight)) return fail("--balance-weight needs a positive number");
-    } else if (arg == "--release-grip") {
-      const bool three = numbers(value, &v, 3);
-      if ((!three && !numbers(value, &v, 1)) || !(v[0] >= 1) || !std::isfinite(v[0]) ||
-          (three && (!(v[1] >= 0) || !(v[2] > 0) || !std::isfinite(v[2]))))
-        return fail("--release-grip needs S[,DELAY,RATE]: S >= 1, DELAY >= 0 [s], RATE > 0 [1/s]");
-      config.controller.release_scale = v[0];
-      if (three) {
-        config.controller.relax_delay = v[1];
-        config.controller.relax_rate = v[2];
-      }
-    } else if (arg == "--load-gains") {
-      if (!numbers(value, &v, 3) || v[0] < 0 || v[1] < 0 || v[2] < 0)
-        return fail("--load-gains needs KP,KI,MAX, all >= 0");
-      config.controller.load.enabled = true;
-      config.controller.load.stiffness = v[0];
-      config.controller.load.integral_gain = v[1];
-      config.controller.load.max_force = v[2];
-    } else if (arg == "--servo") {
-      if (!numbers(value, &v, 2) || !(v[0] > 0) || v[1] < 0) return fail("--servo needs KP,KD with KP > 0, KD >= 0");
-      config.sim.servo.kp = v[0];
-      config.sim.servo.kd = v[1];
-    } else if (arg == "--period") {
-      if (!is_number || !(x >= 1e-4 && x <= 0.02)) return fail("--period needs a number in [0.0001, 0.02] s");
-      config.controller.period = x;
-    } else if (arg == "--out") {
-      r.out_dir = value;
-    } else if (arg == "--offset") {
-      if (!numbers(value, &v, 6) || std::abs(v[0]) > 0.02 || std::abs(v[1]) > 0.02 || std::abs(v[2]) > 0.02 ||
-          std::abs(v[3]) > 0.5 || std::abs(v[4]) > 0.5 || std::abs(v[5]) > 0.5)
-        return fail("--offset needs X,Y,Z,RX,RY,RZ within +-0.02 m and +-0.5 rad");
-      config.grasp.object_offset.translation = Eigen::Vector3d(v[0], v[1], v[2]);
-      config.grasp.object_offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(v[3], v[4], v[5]));
-    } else if (arg == "--stale") {
-      if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 1) return fail("--stale needs T,K with T >= 0, K >= 1");
-      config.faults.stale_start = v[0];
-      config.faults.stale_cycles = int(v[1]);
-    } else if (arg == "--impulse") {
-      if (!numbers(value, &v, 4) || v[0] < 0) return fail("--impulse needs T,JX,JY,JZ with T >= 0");
-      config.faults.impulse_time = v[0];
-      config.faults.impulse = Eigen::Vector3d(v[1], v[2], v[3]);
-    } else if (arg == "--add-mass") {
-      if (!numbers(value, &v, 2) || v[0] < 0 || v[1] < 0) return fail("--add-mass needs T,M with T >= 0, M >= 0");
-      config.faults.mass_change_time = v[0];
-      config.faults.added_mass = v[1];
-    } else if (arg == "--stuck") {
-      if (!numbers(value, &v, 3) || v[0] < 0 || v[0] > 4 || v[0] != std::floor(v[0]) || v[1] < 0 || v[2] <= 0)
-        return fail("--stuck needs F,T,D with finger F in 0..4, T >= 0, D > 0");
-      config.faults.stuck_finger = int(v[0]);
-      config.faults.stuck_start = v[1];
-      config.faults.stuck_duration = v[2];
-    } else {
-      return fail("unknown option " + arg);
-    }
   }
-  if (config.task.kind == inhand_sim::Task::kWaypoints && config.task.waypoints.empty())
-    return fail("--task waypoints needs --waypoints");
-  r.ok = true;
+  if (contains(args, "--help-markdown")) {
+    r.markdown = true;
+    return r;
+  }
+  r.extreme = contains(args, "--allow-extreme");
+  ParseState state;
+  state.config = &config;
+  state.result = &r;
+  state.bounds = r.extreme ? OptionBounds::kDomain : OptionBounds::kRig;
+  try {
+    CLI::App app;
+    registerOptions(app, state);
+    app.name("paper_experiment");
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes the arguments last first
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    r.error = e.what();
+    if (r.error.empty()) r.error = "bad command line";
+    return r;
+  } catch (const std::exception& e) {
+    r.error = std::string("bad command line: ") + e.what();
+    return r;
+  }
+  r.error = applicability(state);
+  if (r.error.empty() && config.task.kind == Task::kWaypoints && config.task.waypoints.empty())
+    r.error = "--task waypoints needs --waypoints";
+  if (r.error.empty()) {
+    const std::vector<std::string> problems = validate(config, state.bounds);
+    if (!problems.empty()) r.error = problems.front();
+  }
+  r.ok = r.error.empty();
   return r;
+}
+
+std::vector<std::string> validate(const ExperimentOptions& config, OptionBounds bounds) {
+  std::vector<std::string> problems;
+  for (const OptionSpec& spec : table()) {
+    if (!spec.current) continue;
+    for (const std::vector<double>& g : spec.current(config)) {
+      std::string error;
+      for (std::size_t i = 0; i < g.size() && i < spec.fields.size() && error.empty(); ++i)
+        error = checkNumber(spec.fields[i], g[i], num(g[i]), bounds);
+      if (error.empty() && spec.relation) error = spec.relation(g);
+      if (!error.empty()) problems.push_back(spec.name + ": " + error);
+    }
+    if (spec.named)
+      for (const auto& l : config.hand.joint_limits)
+        if (!spec.name_ok(l.joint)) problems.push_back(spec.name + ": '" + l.joint + "' is not a finger joint");
+  }
+  if (config.task.kind == Task::kWaypoints && config.task.waypoints.empty())
+    problems.push_back("--waypoints: the waypoints task needs at least one waypoint");
+  if (config.task.waypoints.size() > kMaxWaypoints)
+    problems.push_back("--waypoints: at most " + std::to_string(kMaxWaypoints) + " waypoints");
+  return problems;
+}
+
+std::string experimentOptionsMarkdown() {
+  static const ExperimentOptions defaults;
+  const auto cell = [](std::string text) {
+    std::string out;
+    for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return out;
+  };
+  std::ostringstream md;
+  md << "# paper_experiment's options\n\n"
+     << "<!-- Generated by `build/apps/paper_experiment --help-markdown` from the option table in sim/src/cli.cpp; "
+        "ctest app.options_doc_is_current fails when this file differs. Do not edit by hand. -->\n\n"
+     << "The demo (`build/apps/paper_experiment`) and the campaign's trials (`build/apps/campaign`, whose trials are "
+        "demo command lines) take these options. One table in `sim/src/cli.cpp` gives each option's value, unit, "
+        "default (read from `ExperimentOptions`' defaults), range and the objects and tasks it applies to; the parser, "
+        "`--help`, this page and `inhand_sim::validate()` (the same checks for an `ExperimentOptions` built in code) "
+        "all come from it.\n\n"
+     << "- A value outside its range, of the wrong form (a non-integer for an integer, `nan`, `inf`, a missing or "
+        "extra number) or an option that does not apply to the chosen object or task (e.g. `--box` with `--object "
+        "sphere`) is refused with a message naming the option, the value and the range; the programs exit 2.\n"
+     << "- Options apply in their order: a later one overrides an earlier one (e.g. `--kpp` after `--paper-law`).\n"
+     << "- The ranges are those of a real rig for a human-sized hand such as the Shadow hand: objects it can hold "
+        "(1 g to 2 kg, sizes from 5 mm to 30 cm), friction coefficients of real materials (0.05, PTFE on steel, to 3, "
+        "soft rubber), joint servos as stiff as finger-sized actuators get (at most 50 N m/rad, damping up to "
+        "1 N m s/rad; the simulator's default is 2 and 0.03, the campaign's rated servo 8 and 0.06), contact sensing "
+        "noise up to 4 times the paper's (2 cm, 2 N), grip forces up to 20 N per finger, disturbances a hand could "
+        "meet (impulses up to 0.1 N s, added masses up to 2 kg). Ranges marked *hard* are also the code's domain.\n"
+     << "- `--allow-extreme` lifts the rig ranges (not the *hard* ones, nor the form and sign of the values) for "
+        "stress tests of the simulator: its watchdog ends a run that it cannot resolve (`docs/simulation.md`).\n";
+  std::string group;
+  for (const OptionSpec& s : table()) {
+    if (s.group != group) {
+      group = s.group;
+      md << "\n## " << group << "\n\n"
+         << "| Option | Value | Unit | Default | Range | Applies to | Meaning |\n"
+         << "|---|---|---|---|---|---|---|\n";
+    }
+    std::string range = s.kind == Kind::kFlag || s.kind == Kind::kText ? "" : rangesText(s);
+    bool hard = false;
+    for (const Field& f : s.fields) hard = hard || f.hard;
+    if (hard) range += " (*hard*" + std::string(s.fields.size() > 1 ? ": " : "");
+    if (hard && s.fields.size() > 1) {
+      std::vector<std::string> names;
+      for (const Field& f : s.fields)
+        if (f.hard) names.push_back(f.name);
+      range += join(names, ", ");
+    }
+    if (hard) range += ")";
+    const std::string applies = appliesText(s);
+    md << "| `" << s.name << "` | " << (s.metavar.empty() ? "" : "`" + cell(s.metavar) + "`") << " | "
+       << cell(unitsText(s)) << " | " << cell(s.show(defaults)) << " | " << cell(range) << " | "
+       << cell(applies.empty() ? "all" : applies) << " | " << cell(s.help) << " |\n";
+  }
+  md << "| `-h`, `--help` |  |  |  |  | all | print the options and exit |\n";
+  return md.str();
 }
 
 }  // namespace inhand_sim

@@ -3,6 +3,12 @@
 /// The experiment's command line (paper_experiment's options), shared by
 /// the demo and the trial campaign: a campaign trial is a command line, so
 /// any trial can be replayed with the demo.
+///
+/// One table in cli.cpp describes every option: its name, value, unit,
+/// default (read from ExperimentOptions' defaults), the range a real rig has
+/// and the objects and tasks it applies to. The parser (CLI11), its --help,
+/// the Markdown reference (docs/options.md, --help-markdown) and validate()
+/// all come from that table.
 #pragma once
 
 #include <cstdio>
@@ -17,15 +23,36 @@ namespace inhand_sim {
 struct ParsedArgs {
   bool ok = false;                  ///< Every argument was understood.
   bool help = false;                ///< --help was given (stop, print the usage).
-  std::string error;                ///< What was wrong (ok = false).
+  bool markdown = false;            ///< --help-markdown was given (stop, print experimentOptionsMarkdown()).
+  bool extreme = false;             ///< --allow-extreme: values outside the rig ranges were accepted.
+  std::string error;                ///< What was wrong (ok = false): the option, the value and the allowed range.
   std::string out_dir = "results";  ///< --out.
 };
 
-/// Applies the options in @p args (without the program name) to @p config.
-/// Stops at the first bad one (ParsedArgs::error names it).
+/// Applies the options in @p args (without the program name) to @p config,
+/// in their order (a later option overrides an earlier one, e.g. --kpp after
+/// --paper-law). Stops at the first bad one (ParsedArgs::error names it):
+/// a value of the wrong form or outside its range, an unknown option, a
+/// missing value, or an option that does not apply to the chosen object or
+/// task. Never throws.
 ParsedArgs parseExperimentArgs(const std::vector<std::string>& args, ExperimentOptions& config);
 
 /// paper_experiment's --help text.
 void printExperimentUsage(std::FILE* out);
+
+/// The options as a Markdown reference (docs/options.md; --help-markdown).
+std::string experimentOptionsMarkdown();
+
+/// Which ranges validate() checks.
+enum class OptionBounds {
+  kRig,     ///< The ranges of a real rig (the command line's, without --allow-extreme).
+  kDomain,  ///< What the simulator takes at all: right sign, finite, integers where needed.
+};
+
+/// The problems of @p config (empty: none) against the option table's ranges,
+/// one message per value out of range, naming the option that sets it, e.g.
+/// "--mass: M = 1e-09 is outside [0.001, 2] kg". For configurations built in
+/// code: the command line's checks for library users of inhand::sim.
+std::vector<std::string> validate(const ExperimentOptions& config, OptionBounds bounds = OptionBounds::kRig);
 
 }  // namespace inhand_sim
