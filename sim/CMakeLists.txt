@@ -12,6 +12,9 @@ target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)  # summary.json (Debian nlohmann-json3-dev)
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
 target_link_libraries(inhand_sim PRIVATE nlohmann_json::nlohmann_json)
+# The command line (src/cli.cpp): CLI11, header-only (Debian libcli11-dev).
+find_package(CLI11 2.1 CONFIG REQUIRED)
+target_link_libraries(inhand_sim PRIVATE CLI11::CLI11)
 
 if(INHAND_BUILD_TESTS)
   add_subdirectory(tests)
