@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "inhand_sim/cli.hpp"
 #include "inhand_sim/experiment.hpp"
 
@@ -272,12 +274,18 @@ TEST(ExperimentArgs, CameraOptionsSetTheCameraModel) {
   EXPECT_EQ(set.sensing.camera.position_sigma, 0.002);
   EXPECT_EQ(set.sensing.camera.rotation_sigma, 0.01);
   EXPECT_EQ(set.sensing.camera.occlusion_rate, 0.5);
-  const std::string json = inhand_sim::toJson(set, inhand_sim::ExperimentResult{});
-  EXPECT_NE(json.find("\"camera\": {\"enabled\": true, \"rate\": 60, \"latency\": 0.033, \"position_sigma\": 0.002, "
-                      "\"rotation_sigma\": 0.01, \"occlusion_rate\": 0.5, \"occlusion_gap\": [0.1, 0.5], \"seed\": 1, "
-                      "\"frames\": 0"),
-            std::string::npos)
-      << json;
+  const auto json = nlohmann::json::parse(inhand_sim::toJson(set, inhand_sim::ExperimentResult{}));
+  const auto& cam = json.at("camera");
+  EXPECT_EQ(cam.at("enabled"), true);
+  EXPECT_EQ(cam.at("rate"), 60.0);
+  EXPECT_EQ(cam.at("latency"), 0.033);
+  EXPECT_EQ(cam.at("position_sigma"), 0.002);
+  EXPECT_EQ(cam.at("rotation_sigma"), 0.01);
+  EXPECT_EQ(cam.at("occlusion_rate"), 0.5);
+  EXPECT_EQ(cam.at("occlusion_gap"), nlohmann::json::array({0.1, 0.5}));
+  EXPECT_EQ(cam.at("seed"), 1);
+  EXPECT_EQ(cam.at("frames"), 0);
+  EXPECT_EQ(json.at("parameters").at("sensing").at("camera").at("rate"), 60.0);
   for (const char* option : {"--occlusion", "--camera-noise"}) {
     inhand_sim::ExperimentOptions on;
     ASSERT_TRUE(parseExperimentArgs({option, option == std::string("--occlusion") ? "1" : "0,0"}, on).ok) << option;
