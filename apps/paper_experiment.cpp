@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
       " x_r, angle max = the other angles; stabilise/hold: task = 0, angle = orientation error.)\n");
   if (camera.enabled)
     std::printf(
-        "camera after the grasp: %ld frames, %ld cycles occluded; pose given to the controller off by %.3f mm "
+        "camera after the grasp: %ld frames, %ld cycles occluded; the controller's object estimate off by %.3f mm "
         "/ %.4f rad RMS\n",
         r.camera_frames, r.camera_occluded_cycles, 1e3 * r.camera_position_rms, r.camera_angle_rms);
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",

@@ -63,9 +63,10 @@ std::string runTrial(const Trial& t) {
       bound = position_bound;
     } else if (t.task == "rotate") {
       metric = p.rms_task;
-      bound = judge.scale * judge.rotate_rms;
+      bound = judge.scale * inhand_sim::rotationTolerance(config, judge);
     } else {  // waypoints: position and orientation, as fractions of their bounds
-      metric = std::max(p.rms_position / position_bound, p.rms_angle / (judge.scale * judge.rotate_rms));
+      metric = std::max(p.rms_position / position_bound,
+                        p.rms_angle / (judge.scale * inhand_sim::rotationTolerance(config, judge)));
       bound = 1;
     }
   }

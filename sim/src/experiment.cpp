@@ -281,9 +281,13 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   }
   Accumulator* acc = nullptr;
   int worst = 0;
-  // The camera (SensingOptions::camera): the latest delivered frame, held
-  // between frames; until the first arrives, the true pose at the hand-over.
+  // The camera (SensingOptions::camera): each delivered frame goes to the
+  // controller with its capture time, which fuses it into its object estimate
+  // (propagated by the contacts' motion in between); cycles without a frame
+  // give no pose. The first cycle gives the exact pose at the hand-over (the
+  // object is frozen where the grasp was planned).
   const bool use_camera = config.sensing.camera.enabled;
+  bool camera_started = false;
   CameraModel camera(config.sensing.camera);
   CameraFrame held;
   held.stamp = -1;
@@ -316,14 +320,13 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
         held.pose = c.object_pose;
         held.stamp = c.time;
       }
-      in.object_pose = held.pose;
+      in.object_pose_valid = frame_new || !camera_started;
+      in.object_pose_time = camera_started ? held.stamp : std::numeric_limits<double>::quiet_NaN();
+      in.object_pose = camera_started ? held.pose : c.object_pose;
+      camera_started = true;
       if (c.phase > 0) {
         result.camera_frames += frame_new ? 1 : 0;
         result.camera_occluded_cycles += camera.occluded() ? 1 : 0;
-        camera_sum_pos += (held.pose.translation - c.object_pose.translation).squaredNorm();
-        camera_sum_angle +=
-            inhand::logSO3<double>(held.pose.rotation * c.object_pose.rotation.transpose()).squaredNorm();
-        ++camera_n;
       }
     }
     for (std::size_t f = 0; f < c.measured.size(); ++f) {
@@ -360,6 +363,12 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
       applied_force = force;
     }
     const inhand::ControllerStatus s = controller.step(stale ? stale_in : in, out);
+    if (use_camera && c.phase > 0) {  // the pose the controller used: its estimate
+      const inhand::Pose<double>& e = out.estimated_pose;
+      camera_sum_pos += (e.translation - c.object_pose.translation).squaredNorm();
+      camera_sum_angle += inhand::logSO3<double>(e.rotation * c.object_pose.rotation.transpose()).squaredNorm();
+      ++camera_n;
+    }
     c.q_target = out.q_target;
     // A stuck finger: its servos keep the targets they had when it stuck.
     const bool stuck = t_rel >= 0 && faults.stuck_finger >= 0 && t_rel >= faults.stuck_start - 1e-9 &&

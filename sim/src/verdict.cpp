@@ -1,6 +1,7 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/verdict.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace inhand_sim {
@@ -26,11 +27,11 @@ VerdictCheck tracking(const ExperimentOptions& config, const PhaseMetrics& p, co
     c.pass = p.rms_task <= pos;
     c.detail = "translate: y RMS " + format("%.3g mm (limit %.3g mm)", 1e3 * p.rms_task, 1e3 * pos);
   } else if (p.name == "rotate") {
-    const double lim = o.scale * o.rotate_rms;
+    const double lim = o.scale * rotationTolerance(config, o);
     c.pass = p.rms_task <= lim;
     c.detail = "rotate: angle RMS " + format("%.3g rad (limit %.3g rad)", p.rms_task, lim);
   } else if (p.name == "waypoints") {
-    const double lim = o.scale * o.rotate_rms;
+    const double lim = o.scale * rotationTolerance(config, o);
     c.pass = p.rms_position <= pos && p.rms_angle <= lim;
     c.detail = "waypoints: position RMS " + format("%.3g mm (limit %.3g mm)", 1e3 * p.rms_position, 1e3 * pos) +
                ", angle RMS " + format("%.3g rad (limit %.3g rad)", p.rms_angle, lim);
@@ -62,8 +63,15 @@ std::string Verdict::summary() const {
 
 double positionTolerance(const ExperimentOptions& config, const VerdictOptions& options) {
   const NoiseOptions& n = config.sensing.noise;
-  if (n.position_sigma > 0 || n.force_sigma > 0) return options.noisy_rms;
-  return n.tactile_array ? options.tactile_rms : options.translate_rms;
+  double tol = options.translate_rms;
+  if (n.tactile_array) tol = std::max(tol, options.tactile_rms);
+  if (config.sensing.camera.enabled) tol = std::max(tol, options.camera_rms);
+  if (n.position_sigma > 0 || n.force_sigma > 0) tol = std::max(tol, options.noisy_rms);
+  return tol;
+}
+
+double rotationTolerance(const ExperimentOptions& config, const VerdictOptions& options) {
+  return config.sensing.camera.enabled ? std::max(options.rotate_rms, options.camera_rotate_rms) : options.rotate_rms;
 }
 
 Verdict judgeRun(const ExperimentOptions& config, const ExperimentResult& r, const VerdictOptions& o) {

@@ -565,7 +565,11 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
 // lies within sigma sqrt(3 +- 5 sqrt(6 / n)) (5 standard errors); the upper
 // bounds leave 0.3 mm and 0.005 rad for the object's motion over a frame's age
 // (50 to 83 ms).
-TEST(CameraBaseline, TheControllerGetsTheHeldNoisyFrames) {
+// With the camera, the controller gets each delayed, noisy frame with its
+// capture time and fuses it into its object estimate: 30 frames a second,
+// and an estimate closer to the truth than the frames (issue 32's bound,
+// 1 mm / 0.01 rad RMS, against the frames' ~1.7 mm / 0.035 rad).
+TEST(CameraEstimate, TheControllerFusesTheDelayedNoisyFrames) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
@@ -580,12 +584,11 @@ TEST(CameraBaseline, TheControllerGetsTheHeldNoisyFrames) {
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_NEAR(double(r.camera_frames), 60, 1);
   EXPECT_EQ(r.camera_occluded_cycles, 0);
-  const double n = double(r.camera_frames), band = 5 * std::sqrt(6 / n);
-  const auto& c = config.sensing.camera;
-  EXPECT_GE(r.camera_position_rms, c.position_sigma * std::sqrt(3 - band));
-  EXPECT_LE(r.camera_position_rms, c.position_sigma * std::sqrt(3 + band) + 0.3e-3);
-  EXPECT_GE(r.camera_angle_rms, c.rotation_sigma * std::sqrt(3 - band));
-  EXPECT_LE(r.camera_angle_rms, c.rotation_sigma * std::sqrt(3 + band) + 0.005);
+  EXPECT_GT(r.camera_position_rms, 0.0);
+  EXPECT_LT(r.camera_position_rms, 1e-3);
+  EXPECT_LT(r.camera_angle_rms, 0.01);
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_LT(r.phases[1].rms_position, 1e-3);
 }
 
 }  // namespace

@@ -97,6 +97,13 @@ TEST(Verdict, TheTranslationToleranceFollowsTheSensingAndTheScale) {
   EXPECT_DOUBLE_EQ(inhand_sim::positionTolerance(config), 1.5e-3);
   r.phases[1].rms_task = 1.6e-3;
   EXPECT_FALSE(inhand_sim::judgeRun(config, r).pass);
+  // The camera: 1 mm (and 0.02 rad on rotations); contact noise still widens it.
+  config.sensing.noise = inhand_sim::NoiseOptions();
+  config.sensing.camera = inhand_sim::CameraOptions::defaults();
+  EXPECT_DOUBLE_EQ(inhand_sim::positionTolerance(config), 1e-3);
+  EXPECT_DOUBLE_EQ(inhand_sim::rotationTolerance(config), 0.02);
+  config.sensing.noise = inhand_sim::NoiseOptions::paper();
+  EXPECT_DOUBLE_EQ(inhand_sim::positionTolerance(config), 1.5e-3);
 }
 
 TEST(Verdict, HoldAndWaypointsJudgePositionAndAngle) {

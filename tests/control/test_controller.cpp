@@ -220,9 +220,9 @@ TEST(ControllerClosedLoop, TracksWithADelayedCameraEvery33Cycles) {
     }
     EXPECT_GT(frames, 60);
     EXPECT_LT(worst_p, rotate ? 25e-6 : 0.25e-6);
-    EXPECT_LT(worst_r, rotate ? 10e-6 : 1e-6);
+    EXPECT_LT(worst_r, rotate ? 20e-6 : 1e-6);
     EXPECT_LT(estimate_p, rotate ? 25e-6 : 1e-9);
-    EXPECT_LT(estimate_r, rotate ? 10e-6 : 0.1e-6);
+    EXPECT_LT(estimate_r, rotate ? 20e-6 : 0.1e-6);
     EXPECT_LT(loop.forceError(), 0.02);
     const std::string motion = rotate ? "rotate" : "translate";
     RecordProperty(motion + "_tracking_error_m", std::to_string(worst_p));

@@ -90,22 +90,25 @@ TYPED_TEST_SUITE(ObjectEstimation, Scalars);
 TYPED_TEST(ObjectEstimation, RecoversTheRigidMotionOfThreeOrMoreContacts) {
   using S = TypeParam;
   const double tol = 10 * inhand_test::Tol<S>::kExact;
-  for (int n = 3; n <= 5; ++n) {
-    this->state.reset();
-    this->contacts = n;
-    EXPECT_EQ(this->exact(0), 0u);
-    const auto before = this->truth;
-    inhand::Pose<S> m;
-    m.rotation = inhand::expSO3<S>(inhand::Vector3<S>(S(0.2), S(-0.3), S(0.25)));
-    m.translation = inhand::Vector3<S>(S(0.01), S(0.02), S(-0.005));
-    this->truth = m * this->truth;
-    EXPECT_EQ(this->none(1), 0u);
-    this->expectNear(this->pose_out, this->truth, tol);
-    const auto& sample = this->state.history[0];
-    EXPECT_LT(this->angle(sample.motion, m), tol / 0.05) << n;
-    EXPECT_LT(double((sample.motion.translation - m.translation).norm()), tol) << n;
-    this->truth = before;
-  }
+  // Both kinds of points (the contacts and the fingertips move rigidly here).
+  for (const auto points : {inhand::ContactMotionPoints::kFingertipPoints, inhand::ContactMotionPoints::kContactPoints})
+    for (int n = 3; n <= 5; ++n) {
+      this->options.points = points;
+      this->state.reset();
+      this->contacts = n;
+      EXPECT_EQ(this->exact(0), 0u);
+      const auto before = this->truth;
+      inhand::Pose<S> m;
+      m.rotation = inhand::expSO3<S>(inhand::Vector3<S>(S(0.2), S(-0.3), S(0.25)));
+      m.translation = inhand::Vector3<S>(S(0.01), S(0.02), S(-0.005));
+      this->truth = m * this->truth;
+      EXPECT_EQ(this->none(1), 0u);
+      this->expectNear(this->pose_out, this->truth, tol);
+      const auto& sample = this->state.history[0];
+      EXPECT_LT(this->angle(sample.motion, m), tol / 0.05) << n;
+      EXPECT_LT(double((sample.motion.translation - m.translation).norm()), tol) << n;
+      this->truth = before;
+    }
 }
 
 // Two contacts: the motion of the points is recovered; the rotation about
@@ -149,6 +152,7 @@ TYPED_TEST(ObjectEstimation, TwoContactsRecoverWhatIsObservable) {
 TYPED_TEST(ObjectEstimation, DelayedFrameIsFusedAndCarriedToNow) {
   using S = TypeParam;
   const double tol = 100 * inhand_test::Tol<S>::kExact;
+  this->options.gain = S(1);  // the frame replaces the estimate at its stamp
   for (const bool wrong_start : {false, true}) {
     this->state.reset();
     this->past.clear();

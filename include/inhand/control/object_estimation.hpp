@@ -33,9 +33,11 @@ enum class ContactMotionPoints {
 template <typename Scalar>
 struct ObjectEstimationOptions {
   /// Share of a camera frame's correction taken at its stamp, in (0, 1]: 1
-  /// (the default) replaces the estimate at the stamp by the frame; less
-  /// blends toward it (translation linearly, rotation along the geodesic).
-  Scalar gain = Scalar(1);
+  /// replaces the estimate at the stamp by the frame; less blends toward it
+  /// (translation linearly, rotation along the geodesic). The default, 0.1,
+  /// averages a 30 Hz camera's noise over ~10 frames while the contacts carry
+  /// the motion between them (docs/controller.md).
+  Scalar gain = Scalar(0.1);
   /// A frame farther than this from the estimate at its stamp is an outlier
   /// (kFlagPoseFrameRejected) [m].
   Scalar max_position_jump = Scalar(0.02);
@@ -51,7 +53,9 @@ struct ObjectEstimationOptions {
   /// the fingertips' (the mean rotation of the distal links about it); false:
   /// none (the smallest rotation that turns the line).
   bool twist_from_fingertips = true;
-  ContactMotionPoints points = ContactMotionPoints::kContactPoints;  ///< Points that move with the object.
+  /// Points that move with the object: by default the fingertips' material
+  /// points (right under rolling, blind to the tactile noise of the point).
+  ContactMotionPoints points = ContactMotionPoints::kFingertipPoints;
 };
 
 /// One cycle's object motion in R, x -> motion x, and the cycle's time.

@@ -252,7 +252,8 @@ struct ExperimentResult {
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
   /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded,
-  /// and the RMS error of the pose the controller got (the held frame) against
+  /// and the RMS error of the controller's object estimate (ControllerOutput::
+  /// estimated_pose, which fuses the frames) against
   /// the true pose [m, rad].
   long camera_frames = 0;
   long camera_occluded_cycles = 0;

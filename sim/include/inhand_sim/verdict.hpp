@@ -19,7 +19,9 @@ struct VerdictOptions {
   double translate_rms = 0.5e-3;    ///< RMS of the y_r error of a translation, exact sensing [m].
   double tactile_rms = 1e-3;        ///< ... with the tactile array [m].
   double noisy_rms = 1.5e-3;        ///< ... with contact noise [m].
+  double camera_rms = 1e-3;         ///< ... with the camera (SensingOptions::camera) [m].
   double rotate_rms = 0.01;         ///< RMS of the angle error about x_r of a rotation [rad].
+  double camera_rotate_rms = 0.02;  ///< ... with the camera [rad].
   double hold_position_rms = 1e-3;  ///< RMS of the position error while holding [m].
   double hold_angle_rms = 0.01;     ///< RMS of the orientation error while holding [rad].
   /// Share of the cycles after the grasp in which the controller controlled the
@@ -47,8 +49,12 @@ struct Verdict {
 };
 
 /// The tolerance on the position RMS of the task for @p config's sensing [m]
-/// (before VerdictOptions::scale): noisy, else tactile, else exact.
+/// (before VerdictOptions::scale): the largest of those that apply (exact,
+/// tactile, camera, contact noise).
 double positionTolerance(const ExperimentOptions& config, const VerdictOptions& options = {});
+/// The tolerance on the rotation RMS of the task [rad] (before the scale):
+/// with the camera camera_rotate_rms, else rotate_rms.
+double rotationTolerance(const ExperimentOptions& config, const VerdictOptions& options = {});
 
 /// Judges @p result of a run of @p config. A run that the simulator stopped
 /// or that was not grasped fails the later checks too (nothing to judge).
