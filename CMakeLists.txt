@@ -23,6 +23,7 @@ else()
 endif()
 
 option(INHAND_BUILD_TESTS "Build the GoogleTest suites" ${INHAND_TOP_LEVEL})
+option(INHAND_HEADER_CHECK "With the tests: compile every public header on its own" ON)
 option(INHAND_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${INHAND_TOP_LEVEL})
 option(INHAND_BUILD_EXAMPLES "Build the example programs" ${INHAND_TOP_LEVEL})
 option(INHAND_BUILD_APPS "Build the applications: the paper's experiment and the campaign (need the simulator)" ${INHAND_TOP_LEVEL})

@@ -62,16 +62,20 @@ function(inhand_header_check target headers)
   target_link_libraries(${target} PRIVATE inhand_dev_flags ${ARGN})
 endfunction()
 
-inhand_header_check(inhand_header_check "${INHAND_PUBLIC_HEADERS}")
-# Build the header check whenever the tests are built.
-add_dependencies(test_core inhand_header_check)
+if(INHAND_HEADER_CHECK)
+  inhand_header_check(inhand_header_check "${INHAND_PUBLIC_HEADERS}")
+  # Build the header check whenever the tests are built.
+  add_dependencies(test_core inhand_header_check)
+endif()
 
 # --- URDF loading (optional, needs urdfdom): tests and the io header check -------
 if(TARGET inhand_urdf)
   inhand_add_test(test_urdf LABEL unit io/test_urdf.cpp)
   target_link_libraries(test_urdf PRIVATE inhand::urdf)
-  inhand_header_check(inhand_io_header_check "${INHAND_IO_HEADERS}" inhand::urdf)
-  add_dependencies(test_urdf inhand_io_header_check)
+  if(INHAND_HEADER_CHECK)
+    inhand_header_check(inhand_io_header_check "${INHAND_IO_HEADERS}" inhand::urdf)
+    add_dependencies(test_urdf inhand_io_header_check)
+  endif()
 endif()
 
 # --- packaging: install + find_package, pkg-config, add_subdirectory, FetchContent --
