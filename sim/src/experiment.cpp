@@ -694,8 +694,6 @@ Json parametersJson(const ExperimentOptions& c) {
 std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
                    const std::vector<std::string>& command_line) {
   const ExperimentControllerOptions& k = config.controller;
-  const CameraOptions& cam = config.sensing.camera;
-  const FaultOptions& f = config.faults;
   Json o;
   o["inhand_version"] = inhand::kVersionString;
   o["command_line"] = command_line;
@@ -707,18 +705,12 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
                 {"dropout_probability", config.sensing.noise.dropout_probability},
                 {"tactile_array", config.sensing.noise.tactile_array},
                 {"seed", config.sensing.noise.seed}};
-  o["camera"] = {{"enabled", cam.enabled},
-                 {"rate", cam.rate},
-                 {"latency", cam.latency},
-                 {"position_sigma", cam.position_sigma},
-                 {"rotation_sigma", cam.rotation_sigma},
-                 {"occlusion_rate", cam.occlusion_rate},
-                 {"occlusion_gap", {cam.occlusion_min, cam.occlusion_max}},
-                 {"seed", cam.seed},
-                 {"frames", r.camera_frames},
-                 {"occluded_cycles", r.camera_occluded_cycles},
-                 {"position_error_rms", r.camera_position_rms},
-                 {"angle_error_rms", r.camera_angle_rms}};
+  const Json parameters = parametersJson(config);  // every setting; the top-level keys repeat the main ones
+  o["camera"] = parameters["sensing"]["camera"];
+  o["camera"]["frames"] = r.camera_frames;
+  o["camera"]["occluded_cycles"] = r.camera_occluded_cycles;
+  o["camera"]["position_error_rms"] = r.camera_position_rms;
+  o["camera"]["angle_error_rms"] = r.camera_angle_rms;
   o["gains"] = {{"kPp", k.kPp}, {"kPf", k.kPf}, {"kIf", k.kIf}};
   o["planner"] = k.paper_planner ? "paper" : "general";
   o["balance_weight"] = k.balance_weight;
@@ -731,22 +723,13 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["max_speed"] = {k.motion.max_linear_speed, k.motion.max_angular_speed};
   o["coupled"] = config.hand.coupled;
   o["grip_adaptation"] = k.grip_adaptation;
-  o["release_grip"] = {{"scale", k.releaseScale()},
-                       {"relax_delay", k.relax_delay},
-                       {"relax_rate", k.relax_rate},
-                       {"relax_once", k.relax_once}};
-  o["load_compensation"] = {{"enabled", k.load.enabled},
-                            {"stiffness", k.load.stiffness},
-                            {"integral_gain", k.load.integral_gain},
-                            {"max_force", k.load.max_force}};
+  o["release_grip"] = parameters["controller"]["release_grip"];
+  o["load_compensation"] = parameters["controller"]["load_compensation"];
   o["servo"] = {{"kp", config.sim.servo.kp}, {"kd", config.sim.servo.kd}};
   o["contact"] = {{"soft_finger", config.sim.contact.soft_finger},
                   {"transition_velocity", config.sim.contact.transition_velocity}};
-  o["faults"] = {
-      {"stale_start", f.stale_start},   {"stale_cycles", f.stale_cycles},         {"impulse_time", f.impulse_time},
-      {"impulse", vec(f.impulse)},      {"mass_change_time", f.mass_change_time}, {"added_mass", f.added_mass},
-      {"stuck_finger", f.stuck_finger}, {"stuck_start", f.stuck_start},           {"stuck_duration", f.stuck_duration}};
-  o["parameters"] = parametersJson(config);
+  o["faults"] = parameters["faults"];
+  o["parameters"] = parameters;
   o["phase2_start"] = r.phase2_start;
   o["stale_cycles_injected"] = r.stale_cycles_injected;
   o["stale_cycles_reported"] = r.stale_cycles_reported;
