@@ -22,8 +22,9 @@ add_executable(paper_experiment paper_experiment.cpp)
 target_link_libraries(paper_experiment PRIVATE inhand::sim)
 
 # --- campaign: N seeded trials of it (docs/reliability.md) ----------------------
-add_executable(campaign campaign/main.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
-target_link_libraries(campaign PRIVATE inhand::sim)
+add_executable(campaign campaign/main.cpp campaign/options.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
+find_package(CLI11 2.1 CONFIG REQUIRED)  # its command line (campaign/options.cpp)
+target_link_libraries(campaign PRIVATE inhand::sim CLI11::CLI11)
 
 if(NOT INHAND_BUILD_TESTS)
   return()
@@ -48,9 +49,25 @@ foreach(_case
   add_test(NAME app.${_name} COMMAND ${_program} ${_args})
   set_tests_properties(app.${_name} PROPERTIES LABELS app WILL_FAIL TRUE)
 endforeach()
-add_test(NAME app.campaign_bad_setup COMMAND campaign --setup paper)
-set_tests_properties(app.campaign_bad_setup PROPERTIES LABELS app
-                     PASS_REGULAR_EXPRESSION "--setup needs rated or demo")
+# The campaign's own options (campaign/options.cpp): exit 2 and a message
+# naming the option, the value and the range.
+foreach(_case
+    "bad_setup|--setup paper|--setup: 'paper' is not one of rated, demo"
+    "refuses_non_integer_trials|--trials 1.5|--trials: '1.5' is not an integer"
+    "refuses_huge_seed|--seed 1e30|--seed: '1e30' is not an integer"
+    "refuses_seed_out_of_range|--seed 90000000000|--seed: S = 90000000000 is outside"
+    "refuses_twice_listed_object|--objects box,box|--objects: 'box' is listed twice"
+    "refuses_unknown_camera|--camera maybe|--camera: 'maybe' is not one of off, on"
+    "refuses_zero_grip|--grip 0|--grip: F = 0 is outside \\(0, 20\\] N"
+    "refuses_replay_in_demo_args|--demo-args '--from-summary x.json'|--from-summary is read by paper_experiment itself")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _args)
+  list(GET _parts 2 _pattern)
+  add_test(NAME app.campaign_${_name}
+           COMMAND bash -c "out=$($<TARGET_FILE:campaign> ${_args} --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_${_name}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -qE -e \"${_pattern}\"")
+  set_tests_properties(app.campaign_${_name} PROPERTIES LABELS app)
+endforeach()
 
 # Values no real rig has, integers that are not, options of another shape or
 # task: exit 2 and a message naming the option, the value and the range.
@@ -74,22 +91,27 @@ endforeach()
 add_test(NAME app.options_doc_is_current
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --help-markdown | diff -u '${PROJECT_SOURCE_DIR}/docs/options.md' -")
 set_tests_properties(app.options_doc_is_current PROPERTIES LABELS app)
+# docs/campaign_options.md likewise (build/apps/campaign --help-markdown > docs/campaign_options.md).
+add_test(NAME app.campaign_options_doc_is_current
+         COMMAND bash -c "$<TARGET_FILE:campaign> --help-markdown | diff -u '${PROJECT_SOURCE_DIR}/docs/campaign_options.md' -")
+set_tests_properties(app.campaign_options_doc_is_current PROPERTIES LABELS app)
 
 # Physics the simulator cannot resolve (--allow-extreme lifts the rig ranges):
 # the run ends within a bounded time with exit 3, its summary written, and one
 # message that says why (a 1e7 N m/rad servo trips the integrator-work
 # watchdog; a 1 µg box makes the integrator fail), not a hang, an abort or a
-# flood of integrator messages.
+# flood of integrator messages (repeated ones are counted: StderrFilter).
 foreach(_case
-    "extreme_servo|--servo 1e7,0 --object sphere --allow-extreme|watchdog: [0-9]+ integrator steps"
-    "extreme_light_object|--mass 1e-9 --object box --allow-extreme|simulator error at t = ")
+    "extreme_servo|--servo 1e7,0 --object sphere --allow-extreme|watchdog: [0-9]+ integrator steps|[0-9]+ more stderr lines like this one not shown"
+    "extreme_light_object|--mass 1e-9 --object box --allow-extreme|simulator error at t = |.")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _args)
   list(GET _parts 2 _pattern)
+  list(GET _parts 3 _counted)
   set(_dir "${CMAKE_CURRENT_BINARY_DIR}/demo_${_name}")
   add_test(NAME app.paper_experiment_${_name}
-           COMMAND bash -c "$<TARGET_FILE:paper_experiment> ${_args} --task hold --duration 0.5 --out '${_dir}' >/dev/null 2>'${_dir}.err'; rc=$?; cat '${_dir}.err'; test $rc -eq 3 && grep -qE '${_pattern}' '${_dir}.err' && test $(wc -l < '${_dir}.err') -lt 60 && grep -q '\"ok\": false' '${_dir}/summary.json'")
+           COMMAND bash -c "$<TARGET_FILE:paper_experiment> ${_args} --task hold --duration 0.5 --out '${_dir}' >/dev/null 2>'${_dir}.err'; rc=$?; cat '${_dir}.err'; test $rc -eq 3 && grep -qE '${_pattern}' '${_dir}.err' && grep -qE '${_counted}' '${_dir}.err' && test $(wc -l < '${_dir}.err') -lt 12 && grep -q '\"ok\": false' '${_dir}/summary.json'")
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
 

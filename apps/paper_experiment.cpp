@@ -21,6 +21,7 @@
 #include <string>
 
 #include "inhand_sim/cli.hpp"
+#include "inhand_sim/stderr_filter.hpp"
 #include "inhand_sim/summary.hpp"
 #include "inhand_sim/verdict.hpp"
 
@@ -87,7 +88,10 @@ int main(int argc, char** argv) {
         "object pose from a camera: %.0f Hz, %.0f ms late, noise %.1f mm / %.3f rad, occlusion gaps %.2f per s; "
         "the latest frame held between frames\n",
         camera.rate, 1e3 * camera.latency, 1e3 * camera.position_sigma, camera.rotation_sigma, camera.occlusion_rate);
+  // The integrator's repeated messages (one per failed step) are counted, not printed.
+  inhand_sim::StderrFilter filter("paper_experiment: ");
   const auto r = inhand_sim::runExperiment(model, config);
+  filter.finish();
   if (r.plan.ok)
     std::printf(
         "grasp frame: y_r = (%.2f, %.2f, %.2f) in the palm frame (theta %.2f rad); gravity along -z_r; "

@@ -5,12 +5,13 @@
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
   src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp
-  src/verdict.cpp src/summary.cpp src/cli.cpp)
+  src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)  # summary.json (Debian nlohmann-json3-dev)
-target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES})
+find_package(Threads REQUIRED)  # src/stderr_filter.cpp's reader thread
+target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES} Threads::Threads)
 target_link_libraries(inhand_sim PRIVATE nlohmann_json::nlohmann_json)
 # The command line (src/cli.cpp): CLI11, header-only (Debian libcli11-dev).
 find_package(CLI11 2.1 CONFIG REQUIRED)

@@ -21,6 +21,7 @@ struct Options {
   std::vector<std::string> noise{"0", "1", "2"};
   std::vector<std::string> faults{"none", "stale", "impulse", "mass", "stuck"};
   std::vector<std::string> tactile{"off", "on"}, dropouts{"off", "on"};
+  std::vector<std::string> camera{"off"};  ///< --camera: the object pose exact (off) or from the camera model (on)
   std::string out = "campaign";
   bool require_success = false;
   std::string setup = "rated";         ///< --setup: rated | demo
@@ -38,6 +39,7 @@ struct Trial {
   std::string object, task, fault;
   int noise = 0;
   bool tactile = false, dropouts = false;
+  bool camera = false;   ///< The object pose from the camera model (paper_experiment --camera).
   int stale_cycles = 0;  ///< for the detection check
   std::vector<std::string> args;
 };
@@ -52,6 +54,22 @@ struct Row {
   int stale_injected = 0, stale_reported = 0, hidden_contacts = 0, bad_outputs = 0;
   bool contact_lost = false;
 };
+
+// --- options.cpp ------------------------------------------------------------
+/// Outcome of parseCampaignArgs().
+struct CampaignArgs {
+  bool ok = false;        ///< Every argument was understood and is in range.
+  bool help = false;      ///< --help was given.
+  bool markdown = false;  ///< --help-markdown was given.
+  std::string error;      ///< What was wrong: the option, the value and the range.
+};
+/// Applies the options in @p args (without the program name) to @p o, in
+/// their order; stops at the first bad one. Never throws.
+CampaignArgs parseCampaignArgs(const std::vector<std::string>& args, Options& o);
+/// The campaign's --help text.
+std::string campaignUsage();
+/// The options as a Markdown reference (docs/campaign_options.md; --help-markdown).
+std::string campaignOptionsMarkdown();
 
 // --- draw.cpp ---------------------------------------------------------------
 /// @p v printed with the printf format @p f.
@@ -79,7 +97,7 @@ std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std
 /// The header of trials.csv.
 extern const char* const kHeader;
 /// The number of its columns (the command line, args, last).
-constexpr int kColumns = 29;
+constexpr int kColumns = 30;
 /// Reads the rows of rows_dir, writes out/trials.csv (a crashed trial gets a
 /// row with every column) and returns the rows.
 std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector<int>& exit_code,

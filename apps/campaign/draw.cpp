@@ -124,6 +124,8 @@ Trial drawTrial(const Options& o, int index) {
     add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") + "," +
                        fmt(uni(0.2, 1.0), "%.3f"));
   }
+  t.camera = pick(o.camera) == "on";  // drawn last: the draws before it do not depend on --camera
+  if (t.camera) a.push_back("--camera");
   return t;
 }
 

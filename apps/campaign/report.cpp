@@ -16,7 +16,8 @@ namespace inhand_campaign {
 const char* const kHeader =
     "trial,seed,object,task,noise,tactile,dropouts,fault,success,reason,dropped,metric,bound,max_position_mm,"
     "max_angle_rad,stale_injected,stale_reported,hidden_contacts,contact_lost_flag,bad_outputs,worst_status,"
-    "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,palm_shift_mm,release_speed,wall_s,args";
+    "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,palm_shift_mm,release_speed,wall_s,camera,"
+    "args";
 
 /// A tracking failure whose object was already this far off its held pose at
 /// the end of the stabilisation (it moved at the release and was not brought
@@ -90,8 +91,8 @@ std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector
       r.reason = "crashed (exit " + std::to_string(exit_code[i]) + ")";
       csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task << ","
           << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
-          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 10, ',') << "\"" << quoted(trials[i].args)
-          << "\"\n";
+          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 11, ',') << int(trials[i].camera) << ",\""
+          << quoted(trials[i].args) << "\"\n";
     }
     rows.push_back(r);
   }
@@ -190,6 +191,10 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   table("Success by fault and noise level", by_fault, o.faults, by_noise, noise_levels);
   table("Success by object and fault", by_object, o.objects, by_fault, o.faults);
   table("Success by task and object", by_task, o.tasks, by_object, o.objects);
+  if (o.camera != std::vector<std::string>{"off"}) {
+    const auto by_camera = [](const Row& r) { return std::string(r.trial.camera ? "on" : "off"); };
+    table("Success by object pose (camera) and noise level", by_camera, o.camera, by_noise, noise_levels);
+  }
   md << "### Tracking error (RMS over phase 2) percentiles, trials that kept the object\n\n";
   md << "Units: translate mm, rotate rad, waypoints the larger of position and orientation RMS as a fraction "
         "of "

@@ -13,6 +13,7 @@
 
 #include "campaign.hpp"
 #include "inhand_sim/cli.hpp"
+#include "inhand_sim/stderr_filter.hpp"
 #include "inhand_sim/verdict.hpp"
 
 namespace inhand_campaign {
@@ -84,7 +85,7 @@ std::string runTrial(const Trial& t) {
       << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status << ","
       << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
       << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f")
-      << ",\"" << args << "\"";
+      << "," << int(t.camera) << ",\"" << args << "\"";
   return row.str();
 }
 
@@ -97,7 +98,11 @@ std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std
       const pid_t pid = fork();
       if (pid < 0) return {};
       if (pid == 0) {
-        const std::string row = runTrial(trials[next]);
+        std::string row;
+        {  // the integrator's repeated messages are counted, not printed
+          inhand_sim::StderrFilter filter("campaign: trial " + std::to_string(trials[next].index) + ": ");
+          row = runTrial(trials[next]);
+        }
         std::ofstream f(rows_dir + "/" + std::to_string(trials[next].index) + ".csv");
         f << row << "\n";
         f.close();

@@ -762,6 +762,19 @@ std::vector<OptionSpec> buildTable() {
   out.apply = [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; };
   out.show = [](const C&) { return ParsedArgs{}.out_dir; };
   t.push_back(out);
+  OptionSpec replay;
+  replay.name = "--from-summary";
+  replay.group = kOutput;
+  replay.metavar = "FILE";
+  replay.help =
+      "replay the run a summary.json records: its command line first, then the other options given (they win); "
+      "read by paper_experiment before the other options, so not inside a summary or a campaign's --demo-args";
+  replay.kind = Kind::kText;
+  replay.apply = [](C&, ParsedArgs&, const V&) {};
+  replay.applies = "paper_experiment's own command line";
+  replay.condition = [](const C&) { return std::string("is read by paper_experiment itself, before the others"); };
+  replay.show = [](const C&) { return std::string("off"); };
+  t.push_back(replay);
   t.push_back(flagOption(
       "--visualize", kOutput,
       "show the run in Simbody's visualizer (needs a display; without one the run goes on without "
