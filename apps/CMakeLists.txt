@@ -76,7 +76,9 @@ foreach(_case
     "refuses_light_object|--mass 1e-9 --object box|--mass: M = 1e-9 is outside \\[0.001, 2\\] kg"
     "refuses_non_integer_seed|--seed 1.5|--seed: '1.5' is not an integer"
     "refuses_box_on_sphere|--box 0.1,0.1,0.1 --object sphere|--box does not apply to --object sphere"
-    "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate")
+    "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate"
+    "refuses_tactile_only_with_camera|--tactile-only --camera|--tactile-only excludes the camera"
+    "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _args)
@@ -135,6 +137,10 @@ set_tests_properties(app.paper_experiment_replay_from_summary PROPERTIES LABELS 
 add_test(NAME app.paper_experiment_hold_and_plots
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
 set_tests_properties(app.paper_experiment_hold_and_plots PROPERTIES LABELS app)
+# scripts/plot_estimate.py on a short run with the camera: true, estimated and camera pose.
+add_test(NAME app.plot_estimate_camera_run
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --camera --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' >/dev/null && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_estimate.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' && test $(stat -c %s '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot/estimate.png') -gt 20000")
+set_tests_properties(app.plot_estimate_camera_run PROPERTIES LABELS app)
 # --visualize without a display: the run goes on and says why nothing is shown.
 add_test(NAME app.paper_experiment_visualize_without_display
          COMMAND bash -c "set -o pipefail; env -u DISPLAY $<TARGET_FILE:paper_experiment> --visualize --object sphere --task hold --duration 0.2 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_visualize_none' | tee /dev/stderr | grep 'visualizer: not shown (no display' >/dev/null")

@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
         "object pose from a camera: %.0f Hz, %.0f ms late, noise %.1f mm / %.3f rad, occlusion gaps %.2f per s; "
         "the latest frame held between frames\n",
         camera.rate, 1e3 * camera.latency, 1e3 * camera.position_sigma, camera.rotation_sigma, camera.occlusion_rate);
+  if (config.sensing.tactile_only)
+    std::printf("object pose: tactile-only, the exact pose at the hand-over, then the contacts' motion alone\n");
   // The integrator's repeated messages (one per failed step) are counted, not printed.
   inhand_sim::StderrFilter filter("paper_experiment: ");
   const auto r = inhand_sim::runExperiment(model, config);
@@ -144,6 +146,12 @@ int main(int argc, char** argv) {
         "camera after the grasp: %ld frames, %ld cycles occluded; the controller's object estimate off by %.3f mm "
         "/ %.4f rad RMS\n",
         r.camera_frames, r.camera_occluded_cycles, 1e3 * r.camera_position_rms, r.camera_angle_rms);
+  if (config.sensing.tactile_only)
+    std::printf(
+        "tactile-only after the grasp: the controller's object estimate off by %.3f mm / %.4f rad RMS, at most "
+        "%.3f mm / %.4f rad, %.3f mm / %.4f rad at the end\n",
+        1e3 * r.camera_position_rms, r.camera_angle_rms, 1e3 * r.estimate_max_position, r.estimate_max_angle,
+        1e3 * r.estimate_final_position, r.estimate_final_angle);
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);

@@ -491,7 +491,26 @@ std::vector<OptionSpec> buildTable() {
       },
       [](const C& c) { return c.sensing.camera.enabled ? Groups{{c.sensing.camera.occlusion_rate}} : Groups{}; }));
   t.back().show = [](const C& c) { return num(c.sensing.camera.occlusion_rate); };
+  t.push_back(flagOption(
+      "--tactile-only", kSensing,
+      "no object pose after the hand-over: the controller's estimator carries the first cycle's exact pose by the "
+      "contacts' motion alone (the drift is summary.json's estimate block)",
+      [](C& c) { c.sensing.tactile_only = true; }, [](const C& c) { return c.sensing.tactile_only; }));
+  t.back().condition = [](const C& c) {
+    return c.sensing.camera.enabled ? std::string("excludes the camera (--camera, --camera-noise, --occlusion)")
+                                    : std::string();
+  };
   // controller
+  t.push_back(numberOption(
+      "--estimator-gain", kController, "G",
+      "object estimator: the share of a camera frame's correction taken at its stamp (1: the frame replaces the "
+      "estimate)",
+      {{"G", 0.001, 1, ""}}, [](C& c, const V& v) { c.controller.estimator_gain = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.estimator_gain}}; }));
+  t.back().applies = "--camera";
+  t.back().condition = [](const C& c) {
+    return c.sensing.camera.enabled && !c.sensing.tactile_only ? std::string() : std::string("needs --camera");
+  };
   t.push_back(numberOption(
       "--kpp", kController, "K", "composite controller position gain (1 follows the micro-step in one cycle)",
       {{"K", 0, 1, ""}}, [](C& c, const V& v) { c.controller.kPp = v.numbers()[0]; },
@@ -978,6 +997,8 @@ std::vector<std::string> validate(const ExperimentOptions& config, OptionBounds 
   }
   if (config.task.kind == Task::kWaypoints && config.task.waypoints.empty())
     problems.push_back("--waypoints: the waypoints task needs at least one waypoint");
+  if (config.sensing.tactile_only && config.sensing.camera.enabled)
+    problems.push_back("--tactile-only: excludes the camera (--camera)");
   if (config.task.waypoints.size() > kMaxWaypoints)
     problems.push_back("--waypoints: at most " + std::to_string(kMaxWaypoints) + " waypoints");
   return problems;

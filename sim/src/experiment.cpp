@@ -206,6 +206,8 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
       for (const char* c :
            {"cam_x", "cam_y", "cam_z", "cam_rx", "cam_ry", "cam_rz", "cam_stamp", "cam_new", "cam_occluded"})
         extra.push_back(c);
+    if (config.sensing.estimated())  // the controller's estimate of it
+      for (const char* c : {"est_x", "est_y", "est_z", "est_rx", "est_ry", "est_rz"}) extra.push_back(c);
     log = std::make_unique<CsvLog>(config.csv_path, model.numFingers(), model.nq(), extra);
     if (!log->ok()) {
       result.message = "cannot write " + config.csv_path;
@@ -267,6 +269,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   cc.motion = config.controller.motion;
   cc.velocity_feedforward = config.controller.velocity_feedforward;
   cc.load = config.controller.load;
+  cc.estimation.gain = config.controller.estimator_gain;
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
   if (!config.controller.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
@@ -285,8 +288,10 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   // controller with its capture time, which fuses it into its object estimate
   // (propagated by the contacts' motion in between); cycles without a frame
   // give no pose. The first cycle gives the exact pose at the hand-over (the
-  // object is frozen where the grasp was planned).
-  const bool use_camera = config.sensing.camera.enabled;
+  // object is frozen where the grasp was planned). Tactile-only: that first
+  // pose and no frame after it.
+  const bool use_camera = config.sensing.estimated();
+  const bool camera_frames = config.sensing.camera.enabled && !config.sensing.tactile_only;
   bool camera_started = false;
   CameraModel camera(config.sensing.camera);
   CameraFrame held;
@@ -312,7 +317,8 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     in.sensor_time = c.time;  // stamped: the controller checks their age
     in.object_pose = c.object_pose;
     if (use_camera) {
-      const std::optional<CameraFrame> frame = camera.poll(c.time, c.object_pose);
+      const std::optional<CameraFrame> frame =
+          camera_frames ? camera.poll(c.time, c.object_pose) : std::optional<CameraFrame>();
       frame_new = frame.has_value();
       if (frame_new) {
         held = *frame;
@@ -365,9 +371,15 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     const inhand::ControllerStatus s = controller.step(stale ? stale_in : in, out);
     if (use_camera && c.phase > 0) {  // the pose the controller used: its estimate
       const inhand::Pose<double>& e = out.estimated_pose;
-      camera_sum_pos += (e.translation - c.object_pose.translation).squaredNorm();
-      camera_sum_angle += inhand::logSO3<double>(e.rotation * c.object_pose.rotation.transpose()).squaredNorm();
+      const double position = (e.translation - c.object_pose.translation).norm();
+      const double angle = inhand::logSO3<double>(e.rotation * c.object_pose.rotation.transpose()).norm();
+      camera_sum_pos += position * position;
+      camera_sum_angle += angle * angle;
       ++camera_n;
+      result.estimate_max_position = std::max(result.estimate_max_position, position);
+      result.estimate_max_angle = std::max(result.estimate_max_angle, angle);
+      result.estimate_final_position = position;
+      result.estimate_final_angle = angle;
     }
     c.q_target = out.q_target;
     // A stuck finger: its servos keep the targets they had when it stuck.
@@ -415,13 +427,18 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
       for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].slip_speed);
       c.extra.push_back(out.grip_scale);
       for (int k = 0; k < 3; ++k) c.extra.push_back(out.load_force[k]);
-      if (use_camera) {
+      if (camera_frames) {
         const Eigen::Vector3d rc = inhand::logSO3<double>(held.pose.rotation);
         for (int k = 0; k < 3; ++k) c.extra.push_back(held.pose.translation[k]);
         for (int k = 0; k < 3; ++k) c.extra.push_back(rc[k]);
         c.extra.push_back(held.stamp);
         c.extra.push_back(frame_new ? 1.0 : 0.0);
         c.extra.push_back(camera.occluded() ? 1.0 : 0.0);
+      }
+      if (use_camera) {
+        const Eigen::Vector3d re = inhand::logSO3<double>(out.estimated_pose.rotation);
+        for (int k = 0; k < 3; ++k) c.extra.push_back(out.estimated_pose.translation[k]);
+        for (int k = 0; k < 3; ++k) c.extra.push_back(re[k]);
       }
     }
     int contacts = 0;
@@ -632,7 +649,8 @@ Json parametersJson(const ExperimentOptions& c) {
                   {"rotation_sigma", cam.rotation_sigma},
                   {"occlusion_rate", cam.occlusion_rate},
                   {"occlusion_gap", {cam.occlusion_min, cam.occlusion_max}},
-                  {"seed", cam.seed}}}}},
+                  {"seed", cam.seed}}},
+                {"tactile_only", c.sensing.tactile_only}}},
               {"grasp",
                {{"grip_force", g.grip_force},
                 {"close_speed", g.close_speed},
@@ -676,6 +694,7 @@ Json parametersJson(const ExperimentOptions& c) {
                   {"stiffness", k.load.stiffness},
                   {"integral_gain", k.load.integral_gain},
                   {"max_force", k.load.max_force}}},
+                {"estimator_gain", k.estimator_gain},
                 {"cold_start", k.cold_start}}},
               {"faults",
                {{"stale_start", f.stale_start},
@@ -711,6 +730,14 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["camera"]["occluded_cycles"] = r.camera_occluded_cycles;
   o["camera"]["position_error_rms"] = r.camera_position_rms;
   o["camera"]["angle_error_rms"] = r.camera_angle_rms;
+  o["estimate"] = {{"used", config.sensing.estimated()},
+                   {"tactile_only", config.sensing.tactile_only},
+                   {"position_error_rms", r.camera_position_rms},
+                   {"angle_error_rms", r.camera_angle_rms},
+                   {"position_error_max", r.estimate_max_position},
+                   {"angle_error_max", r.estimate_max_angle},
+                   {"position_error_final", r.estimate_final_position},
+                   {"angle_error_final", r.estimate_final_angle}};
   o["gains"] = {{"kPp", k.kPp}, {"kPf", k.kPf}, {"kIf", k.kIf}};
   o["planner"] = k.paper_planner ? "paper" : "general";
   o["balance_weight"] = k.balance_weight;

@@ -66,12 +66,16 @@ double positionTolerance(const ExperimentOptions& config, const VerdictOptions& 
   double tol = options.translate_rms;
   if (n.tactile_array) tol = std::max(tol, options.tactile_rms);
   if (config.sensing.camera.enabled) tol = std::max(tol, options.camera_rms);
+  if (config.sensing.tactile_only) tol = std::max(tol, options.tactile_only_rms);
   if (n.position_sigma > 0 || n.force_sigma > 0) tol = std::max(tol, options.noisy_rms);
   return tol;
 }
 
 double rotationTolerance(const ExperimentOptions& config, const VerdictOptions& options) {
-  return config.sensing.camera.enabled ? std::max(options.rotate_rms, options.camera_rotate_rms) : options.rotate_rms;
+  double tol = options.rotate_rms;
+  if (config.sensing.camera.enabled) tol = std::max(tol, options.camera_rotate_rms);
+  if (config.sensing.tactile_only) tol = std::max(tol, options.tactile_only_rotate_rms);
+  return tol;
 }
 
 Verdict judgeRun(const ExperimentOptions& config, const ExperimentResult& r, const VerdictOptions& o) {

@@ -107,6 +107,12 @@ struct SensingOptions {
   /// On, the controller gets the latest delivered frame, held until the next
   /// one (the true pose until the first arrives); the log records both.
   CameraOptions camera;
+  /// Tactile-only (excludes camera): after the hand-over, no object pose at
+  /// all; the controller's estimator carries the exact pose of the first
+  /// cycle by the contacts' motion alone (inhand::ObjectEstimationOptions).
+  bool tactile_only = false;
+  /// The controller estimates the object pose (the camera or tactile-only).
+  bool estimated() const { return camera.enabled || tactile_only; }
 };
 
 /// Phase 0: the grasp routine and where the object is when it closes
@@ -176,6 +182,9 @@ struct ExperimentControllerOptions {
   /// Load compensation (inhand::LoadCompensationOptions; off by default): the
   /// planner's resultant from a PI law on the object's position error.
   inhand::LoadCompensationOptions<double> load = libraryControllerDefaults().load;
+  /// The object estimator with the camera (inhand::ObjectEstimationOptions::
+  /// gain): the share of a frame's correction taken at its stamp.
+  double estimator_gain = libraryControllerDefaults().estimation.gain;
   /// Start the controller from the measured joint angles instead of the
   /// squeeze's servo targets (HierarchicalController::setStartCommand), which
   /// drops the grip's preload at the hand-over.
@@ -251,13 +260,16 @@ struct ExperimentResult {
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
-  /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded,
-  /// and the RMS error of the controller's object estimate (ControllerOutput::
-  /// estimated_pose, which fuses the frames) against
-  /// the true pose [m, rad].
+  /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded.
   long camera_frames = 0;
   long camera_occluded_cycles = 0;
+  /// SensingOptions::estimated() (the camera or tactile-only), after phase 0:
+  /// the error of the controller's object estimate (ControllerOutput::
+  /// estimated_pose) against the true pose, RMS, largest and at the end of the
+  /// run [m, rad]. Tactile-only, the largest and the last are its drift.
   double camera_position_rms = 0, camera_angle_rms = 0;
+  double estimate_max_position = 0, estimate_max_angle = 0;
+  double estimate_final_position = 0, estimate_final_angle = 0;
   double phase2_start = -1;  ///< When phase 2 began [s].
   /// SimOptions::visualize: HandSimulation::visualizerStatus() at the end
   /// (empty when not asked for) and the frames shown.

@@ -22,8 +22,12 @@ struct VerdictOptions {
   double camera_rms = 1e-3;         ///< ... with the camera (SensingOptions::camera) [m].
   double rotate_rms = 0.01;         ///< RMS of the angle error about x_r of a rotation [rad].
   double camera_rotate_rms = 0.02;  ///< ... with the camera [rad].
-  double hold_position_rms = 1e-3;  ///< RMS of the position error while holding [m].
-  double hold_angle_rms = 0.01;     ///< RMS of the orientation error while holding [rad].
+  /// Tactile-only (SensingOptions::tactile_only): the estimator's drift is
+  /// the task's error, up to 2 mm and 0.03 rad (docs/results.md) [m, rad].
+  double tactile_only_rms = 2e-3;
+  double tactile_only_rotate_rms = 0.03;  ///< See tactile_only_rms [rad].
+  double hold_position_rms = 1e-3;        ///< RMS of the position error while holding [m].
+  double hold_angle_rms = 0.01;           ///< RMS of the orientation error while holding [rad].
   /// Share of the cycles after the grasp in which the controller controlled the
   /// grasp (a usable status other than kNoGrasp and kStaleInput).
   double min_controlled_share = 0.9;
@@ -50,10 +54,11 @@ struct Verdict {
 
 /// The tolerance on the position RMS of the task for @p config's sensing [m]
 /// (before VerdictOptions::scale): the largest of those that apply (exact,
-/// tactile, camera, contact noise).
+/// tactile, camera, tactile-only, contact noise).
 double positionTolerance(const ExperimentOptions& config, const VerdictOptions& options = {});
 /// The tolerance on the rotation RMS of the task [rad] (before the scale):
-/// with the camera camera_rotate_rms, else rotate_rms.
+/// with the camera camera_rotate_rms, tactile-only tactile_only_rotate_rms,
+/// else rotate_rms.
 double rotationTolerance(const ExperimentOptions& config, const VerdictOptions& options = {});
 
 /// Judges @p result of a run of @p config. A run that the simulator stopped
