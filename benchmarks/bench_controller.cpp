@@ -3,6 +3,8 @@
 //    inputs (bench_support.hpp) for the Shadow hand (4 and 5 contacts) and
 //    the Allegro hand, double and float, compile-time and run-time sized
 //    (generated hands of 2-5 fingers and 3-6 joints: bench_scaling);
+//  - Step/shadow_5_camera/...: the same with the object pose as a 30 Hz
+//    camera's frames, 50 ms late (the object estimator fuses them);
 //  - Step/shadow_4_spring/...: inputs recorded from a closed loop (the tests'
 //    spring grasp), as in the unit tests;
 //  - StepLatency/shadow_5/double/fixed: 200 000 consecutive step() calls, each
@@ -27,10 +29,13 @@ using inhand::Dynamic;
 template <typename Model>
 using ControllerOf = inhand::HierarchicalController<typename Model::Scalar, Model::kFingers, Model::kMaxJoints>;
 
-/// Times step() over a replayed input stream (time keeps increasing).
+/// Times step() over a replayed input stream (time keeps increasing). With
+/// @p frame_every > 0 the object pose is a camera frame every frame_every
+/// cycles, stamped 50 ms before the cycle, and no pose in the others (the
+/// object estimator propagates every cycle and fuses each frame).
 template <typename Controller>
 void runSteps(benchmark::State& state, const typename Controller::Model& model,
-              std::vector<typename Controller::Input> inputs) {
+              std::vector<typename Controller::Input> inputs, int frame_every = 0) {
   using S = typename Controller::Model::Scalar;
   Controller controller(model, typename Controller::Options(model));
   typename Controller::Output out(model);
@@ -41,6 +46,10 @@ void runSteps(benchmark::State& state, const typename Controller::Model& model,
   for (auto _ : state) {
     auto& in = inputs[k % n];
     in.time = S(0.001) * S(k);
+    if (frame_every > 0) {
+      in.object_pose_valid = k % std::size_t(frame_every) == 0;
+      in.object_pose_time = in.time - S(0.05);
+    }
     ++k;
     failures += inhand::isFailure(controller.step(in, out)) ? 1 : 0;
     benchmark::DoNotOptimize(out.q_target.data());
@@ -50,14 +59,18 @@ void runSteps(benchmark::State& state, const typename Controller::Model& model,
   if (failures > 0) state.SkipWithError("step() failed on the benchmark inputs");
 }
 
+/// Step/<hand>_<contacts>: the exact pose every cycle; with @p camera
+/// (Step/<hand>_<contacts>_camera) a 30 Hz camera's frames, 50 ms late.
 template <typename Model>
-void registerStep(const std::string& hand, const Model& model, int contacts) {
-  const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + inhand_bench::suffix<Model>();
-  benchmark::RegisterBenchmark(name.c_str(), [model, contacts](benchmark::State& state) {
+void registerStep(const std::string& hand, const Model& model, int contacts, bool camera = false) {
+  const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + (camera ? "_camera" : "") +
+                           inhand_bench::suffix<Model>();
+  benchmark::RegisterBenchmark(name.c_str(), [model, contacts, camera](benchmark::State& state) {
     using Controller = ControllerOf<Model>;
     runSteps<Controller>(
         state, model,
-        inhand_bench::graspInputs<Controller>(model, inhand_bench::contactFingers(model.numFingers(), contacts), 1000));
+        inhand_bench::graspInputs<Controller>(model, inhand_bench::contactFingers(model.numFingers(), contacts), 1000),
+        camera ? 33 : 0);
   });
 }
 
@@ -148,6 +161,7 @@ void registerHands() {
   const auto shadow = inhand::shadowHand<Scalar>();
   const auto allegro = inhand::allegroHand<Scalar>();
   registerStep("shadow", shadow, 5);
+  registerStep("shadow", shadow, 5, true);
   registerStep("shadow", shadow, 4);
   registerStep("shadow", shadow.template resized<Dynamic, Dynamic>(), 5);
   registerStep("allegro", allegro, 4);
