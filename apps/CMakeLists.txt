@@ -25,6 +25,8 @@ target_link_libraries(paper_experiment PRIVATE inhand::sim)
 add_executable(campaign campaign/main.cpp campaign/options.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # its command line (campaign/options.cpp)
 target_link_libraries(campaign PRIVATE inhand::sim CLI11::CLI11)
+# The renderer of failed trials' keyframes (campaign/run.cpp, renderFailures()).
+target_compile_definitions(campaign PRIVATE INHAND_RENDER_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/render_run.py")
 
 if(NOT INHAND_BUILD_TESTS)
   return()
@@ -137,6 +139,17 @@ set_tests_properties(app.paper_experiment_replay_from_summary PROPERTIES LABELS 
 add_test(NAME app.paper_experiment_hold_and_plots
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
 set_tests_properties(app.paper_experiment_hold_and_plots PROPERTIES LABELS app)
+# scripts/render_run.py on a short run: keyframes and the animation exist
+# and are pictures, not blank canvases (hundreds of colours).
+set(_render "${CMAKE_CURRENT_BINARY_DIR}/demo_render")
+add_test(NAME app.render_run_pictures
+         COMMAND bash -c "set -e; $<TARGET_FILE:paper_experiment> --object box --task hold --duration 0.3 --geometry-every 20 --out '${_render}' >/dev/null; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render_run.py' '${_render}'; for f in '${_render}'/keyframe_*.png '${_render}'/animation.gif; do /usr/bin/python3 -c \"import sys; from PIL import Image; im = Image.open(sys.argv[1]); n = len(set(im.convert('RGB').getdata())); print(sys.argv[1], im.size, getattr(im, 'n_frames', 1), n); sys.exit(0 if im.size[0] >= 300 and n >= 50 else 1)\" \"$f\"; done; test $(ls '${_render}'/keyframe_*.png | wc -l) -ge 4")
+set_tests_properties(app.render_run_pictures PROPERTIES LABELS app)
+# A campaign's failed trial comes with its keyframes, linked from summary.md
+# (1 m of contact noise: the controller never controls the grasp).
+add_test(NAME app.campaign_renders_failures
+         COMMAND bash -c "out='${CMAKE_CURRENT_BINARY_DIR}/campaign_failure'; rm -rf \"$out\"; $<TARGET_FILE:campaign> --trials 1 --tasks translate --faults none --noise 0 --tactile off --dropouts off --demo-args '--noise 1,0 --allow-extreme' --jobs 1 --out \"$out\"; grep -q 'keyframes](failures/trial_0/)' \"$out/summary.md\" && ls \"$out\"/failures/trial_0/keyframe_*.png")
+set_tests_properties(app.campaign_renders_failures PROPERTIES LABELS "app;sim" TIMEOUT 300)
 # scripts/plot_estimate.py on a short run with the camera: true, estimated and camera pose.
 add_test(NAME app.plot_estimate_camera_run
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --camera --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' >/dev/null && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_estimate.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' && test $(stat -c %s '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot/estimate.png') -gt 20000")

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   struct stat st {};
   if (stat(out_dir.c_str(), &st) != 0 && mkdir(out_dir.c_str(), 0755) != 0) return fail("cannot create " + out_dir);
   config.csv_path = out_dir + "/log.csv";
+  if (config.geometry_every > 0) config.geometry_dir = out_dir;
 
   const auto model = inhand::shadowHand<double>();
   std::printf("inhand: the paper's experiment — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
@@ -165,7 +166,8 @@ int main(int argc, char** argv) {
     json << inhand_sim::toJson(config, r, inhand_sim::withoutOutputOptions(run_args));
     if (!json) return fail("cannot write " + out_dir + "/summary.json");
   }
-  std::printf("wrote %s/log.csv and %s/summary.json\n", out_dir.c_str(), out_dir.c_str());
+  std::printf("wrote %s/log.csv%s and %s/summary.json\n", out_dir.c_str(),
+              config.geometry_dir.empty() ? "" : (", " + out_dir + "/geometry.csv").c_str(), out_dir.c_str());
   if (!r.ok) std::fprintf(stderr, "paper_experiment: %s\n", r.message.c_str());
   if (!r.simulator_error.empty()) return 3;  // the simulator stopped the run
   if (!verdict.pass) std::fprintf(stderr, "paper_experiment: %s\n", verdict.summary().c_str());

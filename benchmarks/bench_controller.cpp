@@ -63,8 +63,8 @@ void runSteps(benchmark::State& state, const typename Controller::Model& model,
 /// (Step/<hand>_<contacts>_camera) a 30 Hz camera's frames, 50 ms late.
 template <typename Model>
 void registerStep(const std::string& hand, const Model& model, int contacts, bool camera = false) {
-  const std::string name = "Step/" + hand + "_" + std::to_string(contacts) + (camera ? "_camera" : "") +
-                           inhand_bench::suffix<Model>();
+  const std::string name =
+      "Step/" + hand + "_" + std::to_string(contacts) + (camera ? "_camera" : "") + inhand_bench::suffix<Model>();
   benchmark::RegisterBenchmark(name.c_str(), [model, contacts, camera](benchmark::State& state) {
     using Controller = ControllerOf<Model>;
     runSteps<Controller>(

@@ -5,7 +5,7 @@
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
   src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp
-  src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp)
+  src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -30,6 +30,7 @@ struct Options {
   std::string grip;                    ///< --grip F for every trial (empty: the setup's)
   double oracle_margin = 0;            ///< --oracle-grip M (0: off)
   std::vector<std::string> demo_args;  ///< --demo-args: appended to every trial's command line
+  int render_failures = 20;            ///< --render-failures: keyframes of at most this many failed trials
 };
 
 /// One trial: what was drawn, and the command line that runs it.
@@ -53,6 +54,7 @@ struct Row {
   double settled_position = 0, settled_angle = 0;  ///< [m, rad]
   int stale_injected = 0, stale_reported = 0, hidden_contacts = 0, bad_outputs = 0;
   bool contact_lost = false;
+  std::string pictures;  ///< Folder of its keyframes, relative to the campaign's (renderFailures()), or empty.
 };
 
 // --- options.cpp ------------------------------------------------------------
@@ -92,6 +94,12 @@ std::string runTrial(const Trial& t);
 /// rows_dir/<index>.csv; returns each trial's exit code (0: its row is
 /// written; 128 + signal for a crash), or an empty vector when fork() fails.
 std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std::string& rows_dir);
+
+/// Replays up to @p max_count failed (not crashed) trials of @p rows with the
+/// geometry log into out/failures/trial_<index>/ and renders their keyframes
+/// there (scripts/render_run.py, Debian's /usr/bin/python3); sets each
+/// one's Row::pictures. @return what could not be done (empty: all done).
+std::string renderFailures(std::vector<Row>& rows, const std::string& out, int max_count);
 
 // --- report.cpp -------------------------------------------------------------
 /// The header of trials.csv.

@@ -84,7 +84,9 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   // Report.
-  const std::vector<Row> rows = collectRows(trials, exit_code, rows_dir, o.out);
+  std::vector<Row> rows = collectRows(trials, exit_code, rows_dir, o.out);
+  const std::string pictures = renderFailures(rows, o.out, o.render_failures);
+  if (!pictures.empty()) std::printf("campaign: %s\n", pictures.c_str());
   const Summary s = summarize(o, rows, commandLine(argc, argv), wall);
   std::ofstream(o.out + "/summary.md") << s.markdown;
   std::printf("%s", s.markdown.c_str());

@@ -268,6 +268,12 @@ std::vector<CampaignOption> buildTable() {
       "--jobs", kRun, "J", "parallel processes (0: the number of cores)", 0, 256,
       [](Options& o, long long n) { o.jobs = int(n); },
       [](const Options&) { return std::string("0 (the number of cores)"); }));
+  t.push_back(integer(
+      "--render-failures", kRun, "N",
+      "replay at most N failed trials with the geometry log and render their keyframes into DIR/failures/trial_<k>/ "
+      "(scripts/render_run.py), linked from summary.md; 0: none",
+      0, 10000, [](Options& o, long long n) { o.render_failures = int(n); },
+      [](const Options& o) { return std::to_string(o.render_failures); }));
   t.push_back(flag("--require-success", kRun, "exit 1 unless every trial succeeds (regression tests)",
                    &Options::require_success));
   {

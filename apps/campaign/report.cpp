@@ -218,7 +218,8 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   for (const auto& r : rows)
     if (!r.success)
       md << "- trial " << r.trial.index << " (" << r.trial.object << ", " << r.trial.task << ", noise " << r.trial.noise
-         << "x, fault " << r.trial.fault << "): " << r.reason << " — `" << quoted(r.trial.args) << "`\n";
+         << "x, fault " << r.trial.fault << "): " << r.reason << " — `" << quoted(r.trial.args) << "`"
+         << (r.pictures.empty() ? "" : " — [keyframes](" + r.pictures + "/)") << "\n";
   s.markdown = md.str();
   return s;
 }

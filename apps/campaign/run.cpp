@@ -2,11 +2,13 @@
 //
 // The campaign's run: one trial in a child process each (a crash loses one
 // trial, not the campaign), judged against the campaign's bounds into a CSV row.
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -87,6 +89,68 @@ std::string runTrial(const Trial& t) {
       << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f")
       << "," << int(t.camera) << ",\"" << args << "\"";
   return row.str();
+}
+
+namespace {
+
+/// Replays trial @p t with the geometry log into @p dir (writing its
+/// summary.json there too), in this process; true when both are written.
+bool replayWithGeometry(const Trial& t, const std::string& dir) {
+  inhand_sim::ExperimentOptions config;
+  if (!inhand_sim::parseExperimentArgs(t.args, config).ok) return false;
+  config.geometry_dir = dir;
+  if (config.geometry_every <= 0) config.geometry_every = 10;
+  const auto model = inhand::shadowHand<double>();
+  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);
+  std::ofstream json(dir + "/summary.json");
+  json << inhand_sim::toJson(config, r, t.args);
+  return bool(json) && r.message.find("cannot write") == std::string::npos;
+}
+
+}  // namespace
+
+std::string renderFailures(std::vector<Row>& rows, const std::string& out, int max_count) {
+  if (max_count <= 0) return {};
+  const std::string script = INHAND_RENDER_SCRIPT;
+  struct stat st {};
+  if (stat(script.c_str(), &st) != 0) return "no pictures: " + script + " is not there";
+  const std::string base = out + "/failures";
+  if (stat(base.c_str(), &st) != 0 && mkdir(base.c_str(), 0755) != 0) return "no pictures: cannot create " + base;
+  int rendered = 0;
+  std::string problems;
+  for (Row& r : rows) {
+    if (r.success || r.crashed) continue;
+    if (rendered >= max_count) {
+      problems = "keyframes of the first " + std::to_string(max_count) + " failed trials only (--render-failures)";
+      break;
+    }
+    const std::string rel = "failures/trial_" + std::to_string(r.trial.index);
+    const std::string dir = out + "/" + rel;
+    if (stat(dir.c_str(), &st) != 0 && mkdir(dir.c_str(), 0755) != 0) continue;
+    // The replay in a child process, as the trials run (a crash loses the pictures only).
+    std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid < 0) return "no pictures: fork failed";
+    if (pid == 0) {
+      bool ok = false;
+      {
+        inhand_sim::StderrFilter filter("campaign: replay of trial " + std::to_string(r.trial.index) + ": ");
+        ok = replayWithGeometry(r.trial, dir);
+      }
+      _exit(ok ? 0 : 1);
+    }
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) continue;
+    const std::string command =
+        "/usr/bin/python3 '" + script + "' '" + dir + "' --no-animation > '" + dir + "/render.log' 2>&1";
+    if (std::system(command.c_str()) == 0) {
+      r.pictures = rel;
+      ++rendered;
+    } else if (problems.empty()) {
+      problems = "rendering failed for trial " + std::to_string(r.trial.index) + " (" + dir + "/render.log)";
+    }
+  }
+  return problems;
 }
 
 std::vector<int> runTrials(const std::vector<Trial>& trials, int jobs, const std::string& rows_dir) {

@@ -781,6 +781,12 @@ std::vector<OptionSpec> buildTable() {
   out.apply = [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; };
   out.show = [](const C&) { return ParsedArgs{}.out_dir; };
   t.push_back(out);
+  t.push_back(numberOption(
+      "--geometry-every", kOutput, "K",
+      "write DIR/geometry.csv (the hand's link frames, the object, the contacts) every K cycles and "
+      "DIR/geometry.json, for scripts/render_run.py; 0: not",
+      {{"K", 0, 10000, "cycles", true, true}}, [](C& c, const V& v) { c.geometry_every = int(v.numbers()[0]); },
+      [](const C& c) { return Groups{{double(c.geometry_every)}}; }));
   OptionSpec replay;
   replay.name = "--from-summary";
   replay.group = kOutput;

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/control_loop.hpp"
 
+#include "inhand_sim/geometry_log.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -73,6 +75,8 @@ int ControlLoop::runUntil(double t_end, const Controller& controller, int phase,
     cycle_.phase = phase;
     cycle_.q_target = cycle_.q;
     cycle_.actuator_target.resize(0);
+    cycle_.estimated_pose.reset();
+    cycle_.desired_pose.reset();
     controller(cycle_);
     if (cycle_.actuator_target.size() > 0) {
       sim_.setActuatorTargets(cycle_.actuator_target);
@@ -80,6 +84,7 @@ int ControlLoop::runUntil(double t_end, const Controller& controller, int phase,
       sim_.setJointTargets(cycle_.q_target);
     }
     if (log) log->write(cycle_);
+    if (geometry_) geometry_->write(cycle_);
     const double next = (std::floor(sim_.time() / period_ + 1e-6) + 1) * period_;
     const bool advanced = sim_.advanceTo(next);
     simulated_ += period_;

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/experiment.hpp"
 
+#include "inhand_sim/geometry_log.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -192,6 +194,15 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   result.visualizer = sim.visualizerStatus();
   SensorModel sensors(model, config.sensing.noise);
   ControlLoop loop(sim, sensors, config.controller.period);
+  std::unique_ptr<GeometryLog> geometry;
+  if (!config.geometry_dir.empty()) {
+    geometry = std::make_unique<GeometryLog>(config.geometry_dir, model, sim_config, config.geometry_every);
+    if (!geometry->ok()) {
+      result.message = geometry->error();
+      return result;
+    }
+    loop.setGeometryLog(geometry.get());
+  }
   std::unique_ptr<CsvLog> log;
   if (!config.csv_path.empty()) {
     std::vector<std::string> extra;
@@ -413,6 +424,8 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
         s != inhand::ControllerStatus::kVelocityLimited)
       worst = int(s);
     const inhand::Pose<double> desired = trajectory.evaluate(c.time).pose;
+    c.desired_pose = desired;
+    if (use_camera) c.estimated_pose = out.estimated_pose;
     if (acc) acc->add(c.object_pose, desired, c, out);
     if (log) {  // the controller's side of the log row
       c.extra.clear();

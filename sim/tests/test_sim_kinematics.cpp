@@ -2,9 +2,16 @@
 // hand built in Simbody from the same model data must give the same link
 // frames and contact Jacobians as inhand.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "inhand_sim/geometry_log.hpp"
 #include "inhand_sim/simulation.hpp"
 #include "test_support.hpp"
 
@@ -55,6 +62,68 @@ TEST(SimbodyKinematics, LinkFramesAndStationJacobiansEqualInhands) {
 // The coupled hand (SimOptions::coupled_joints): a CoordinateCoupler per J0
 // keeps J1 = J2 while the servos move the fingers, and the actuator's servo
 // reaches its target a = J1 + J2 (gravity off: no load on the servos).
+// The geometry log's link frames (the library's forward kinematics of the
+// measured angles) are where the simulated hand's links are: what the
+// pictures of a run show is the hand that ran.
+TEST(GeometryLog, LoggedLinkFramesAreTheSimulatedHands) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::SimOptions config;
+  config.with_object = false;
+  inhand_sim::HandSimulation sim(model, config);
+  char dir[] = "/tmp/inhand_geometry_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  std::mt19937 rng(7);
+  std::vector<Eigen::VectorXd> angles;
+  {
+    inhand_sim::GeometryLog log(dir, model, config, 1);
+    ASSERT_TRUE(log.ok()) << log.error();
+    for (int k = 0; k < 5; ++k) {
+      inhand_sim::Cycle c;
+      c.time = 0.001 * k;
+      c.q = randomConfiguration(model, rng);
+      angles.push_back(c.q);
+      log.write(c);
+    }
+    EXPECT_EQ(log.rows(), 5);
+  }
+  std::ifstream csv(std::string(dir) + "/geometry.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  double worst = 0;
+  for (const Eigen::VectorXd& q : angles) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<double> row;
+    for (std::stringstream ss(line); std::getline(ss, line, ',');) row.push_back(std::strtod(line.c_str(), nullptr));
+    ASSERT_EQ(row.size(), header.size());
+    const auto column = [&](const std::string& name) {
+      for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return row[i];
+      ADD_FAILURE() << "no column " << name;
+      return 0.0;
+    };
+    sim.setJointAngles(q);
+    for (int f = 0; f < model.numFingers(); ++f) {
+      const int n = model.fingers[std::size_t(f)].numJoints();
+      for (int j = 0; j <= n + 1; ++j) {
+        const std::string p = "f" + std::to_string(f) + "_p" + std::to_string(j) + "_";
+        const Eigen::Vector3d logged(column(p + "x"), column(p + "y"), column(p + "z"));
+        const inhand::Pose<double> distal = sim.linkPose(f, n - 1);
+        const auto& tip = model.fingers[std::size_t(f)];
+        const Eigen::Vector3d simulated = j < n    ? sim.linkPose(f, j).translation
+                                          : j == n ? distal.act(tip.tip.translation)
+                                                   : distal.act(tip.fingertip.center);
+        worst = std::max(worst, (logged - simulated).norm());
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-6) << "largest distance of a logged frame from the simulated link's [m]";
+  std::remove((std::string(dir) + "/geometry.csv").c_str());
+  std::remove((std::string(dir) + "/geometry.json").c_str());
+  rmdir(dir);
+}
+
 TEST(SimbodyCoupledHand, CouplingConstraintHoldsAndActuatorTargetsAreReached) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::SimOptions config;

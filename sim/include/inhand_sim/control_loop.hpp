@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,12 @@ struct Cycle {
   /// it still logs); reset to empty every cycle.
   Eigen::VectorXd actuator_target;
   std::vector<double> extra;  ///< The controller's own columns for the log (CsvLog's extra_columns).
+  /// The controller's estimate of the object pose and the pose it is asked to
+  /// hold, when the controller sets them (the geometry log records them).
+  std::optional<inhand::Pose<double>> estimated_pose, desired_pose;
 };
+
+class GeometryLog;
 
 /// Writes one CSV row per cycle (header first). Columns: time, phase, object
 /// pose (x y z, rotation vector rx ry rz), per finger f: measured valid, point,
@@ -73,6 +79,8 @@ class ControlLoop {
   const Cycle& last() const { return cycle_; }
   /// Control period [s].
   double period() const { return period_; }
+  /// Every cycle also goes to @p log (nullptr: none; it must outlive the runs).
+  void setGeometryLog(GeometryLog* log) { geometry_ = log; }
   /// Wall-clock seconds spent in runUntil() so far, and simulated seconds: their
   /// ratio is the real-time factor.
   double wallSeconds() const { return wall_; }
@@ -84,6 +92,7 @@ class ControlLoop {
   SensorModel& sensors_;
   double period_;
   Cycle cycle_;
+  GeometryLog* geometry_ = nullptr;
   double wall_ = 0, simulated_ = 0;
 };
 

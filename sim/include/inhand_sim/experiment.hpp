@@ -202,6 +202,10 @@ struct ExperimentOptions {
   ExperimentControllerOptions controller;  ///< The inhand controller.
   FaultOptions faults;                     ///< Faults injected in phase 2.
   std::string csv_path;                    ///< Per-cycle CSV log (empty: none).
+  /// The geometry log (GeometryLog: geometry.csv and geometry.json in this
+  /// folder, for scripts/render_run.py; empty: none) and its cycles between rows.
+  std::string geometry_dir;
+  int geometry_every = 10;
 };
 
 /// The paper's position law (inhand::ControllerOptions::paper()): its kPp,
