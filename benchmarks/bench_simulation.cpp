@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "inhand_sim/experiment.hpp"
+#include "inhand_sim/simulation.hpp"
 
 namespace {
 

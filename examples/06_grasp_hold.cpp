@@ -16,6 +16,7 @@
 #include <string>
 
 #include "inhand_sim/grasp.hpp"
+#include "inhand_sim/simulation.hpp"
 
 namespace {
 

@@ -51,7 +51,7 @@ void CsvLog::write(const Cycle& c) {
   ++rows_;
 }
 
-ControlLoop::ControlLoop(HandSimulation& sim, SensorModel& sensors, double period)
+ControlLoop::ControlLoop(Engine& sim, SensorModel& sensors, double period)
     : sim_(sim), sensors_(sensors), period_(period) {}
 
 void ControlLoop::sense() {

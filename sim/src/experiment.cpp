@@ -2,6 +2,7 @@
 #include "inhand_sim/experiment.hpp"
 
 #include "inhand_sim/geometry_log.hpp"
+#include "inhand_sim/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -558,7 +558,7 @@ GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectOpt
   return planGraspImpl(model, object, strict, &plan);
 }
 
-GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,
+GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,
                      const GraspOptions& options, CsvLog* log) {
   GraspResult result;
   const int nf = model.numFingers();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "inhand_sim/grasp.hpp"
+#include "inhand_sim/simulation.hpp"
 #include "test_support.hpp"
 
 namespace {

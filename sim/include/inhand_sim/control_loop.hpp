@@ -62,16 +62,16 @@ class CsvLog {
   long rows_ = 0;
 };
 
-/// Fixed-period loop around a HandSimulation and a SensorModel.
+/// Fixed-period loop around an Engine and a SensorModel.
 class ControlLoop {
  public:
   /// The controller: reads the cycle (all but q_target) and writes q_target.
   using Controller = std::function<void(Cycle&)>;
 
-  ControlLoop(HandSimulation& sim, SensorModel& sensors, double period = 1e-3);
+  ControlLoop(Engine& sim, SensorModel& sensors, double period = 1e-3);
   /// Runs whole periods until time >= @p t_end [s] (at least one cycle if
   /// t_end > now), until @p done (if given) returns true after a cycle, or
-  /// until the simulation fails (HandSimulation::error() says why).
+  /// until the simulation fails (Engine::error() says why).
   /// @return the number of cycles run.
   int runUntil(double t_end, const Controller& controller, int phase, CsvLog* log = nullptr,
                const std::function<bool(const Cycle&)>& done = {});
@@ -88,7 +88,7 @@ class ControlLoop {
 
  private:
   void sense();
-  HandSimulation& sim_;
+  Engine& sim_;
   SensorModel& sensors_;
   double period_;
   Cycle cycle_;

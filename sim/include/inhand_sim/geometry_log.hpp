@@ -11,7 +11,7 @@
 
 #include "inhand/kinematics/hand_data.hpp"
 #include "inhand_sim/control_loop.hpp"
-#include "inhand_sim/simulation.hpp"
+#include "inhand_sim/engine.hpp"
 
 namespace inhand_sim {
 
@@ -29,7 +29,7 @@ namespace inhand_sim {
 /// simulated (f<f>_t_contact, point, normal, the force vector on the object).
 class GeometryLog {
  public:
-  using Model = HandSimulation::Model;
+  using Model = Engine::Model;
 
   /// Opens @p dir/geometry.csv and writes @p dir/geometry.json; @p every > 0
   /// cycles between rows (the first cycle, the first of each phase and then

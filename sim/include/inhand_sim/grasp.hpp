@@ -212,9 +212,9 @@ struct GraspResult {
 /// normals until every finger's measured normal force reaches its share —
 /// grip_force for the fingers, the force that balances them (in the sense of
 /// the planned normals) for the thumb. The object is frozen at the plan's pose
-/// and stays frozen; release it with HandSimulation::unfreezeObject(). Runs on
+/// and stays frozen; release it with Engine::unfreezeObject(). Runs on
 /// @p loop (phase 0, logged to @p log if given).
-GraspResult runGrasp(HandSimulation& sim, ControlLoop& loop, const inhand::ShadowHandModel<double>& model,
+GraspResult runGrasp(Engine& sim, ControlLoop& loop, const inhand::ShadowHandModel<double>& model,
                      const GraspPlan& plan, const GraspOptions& options = GraspOptions(), CsvLog* log = nullptr);
 
 }  // namespace inhand_sim

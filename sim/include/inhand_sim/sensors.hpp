@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "inhand_sim/simulation.hpp"
+#include "inhand_sim/engine.hpp"
 
 namespace inhand_sim {
 

@@ -2,209 +2,60 @@
 /// @file
 /// The Simbody harness: the Shadow hand built from the same inhand model data,
 /// an object, compliant contact with friction, joint position servos,
-/// freeze/unfreeze of the object and contact sensing. Example/test code only:
-/// the inhand headers never depend on Simbody.
+/// freeze/unfreeze of the object and contact sensing (an Engine). Example/test
+/// code only: the inhand headers never depend on Simbody.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include <inhand/inhand.hpp>
+#include "inhand_sim/engine.hpp"
 
 namespace inhand_sim {
-
-/// Object shapes of the paper (sphere, cylinder, box) plus an ellipsoid.
-enum class ObjectShape { kSphere, kCylinder, kBox, kEllipsoid };
-
-/// Name of a shape ("sphere", "cylinder", "box", "ellipsoid").
-const char* toString(ObjectShape s);
-
-/// The object. Defaults are the paper's: sphere r = 2.5 cm; cylinder r = 1.4 cm,
-/// h = 9 cm; box 6 x 4 x 21 cm; ellipsoid semi-axes 2.0 x 2.5 x 3.5 cm (ours).
-struct ObjectOptions {
-  ObjectShape shape = ObjectShape::kCylinder;
-  double radius = -1;                              ///< Sphere/cylinder radius [m]; < 0: the shape's default.
-  double height = 0.09;                            ///< Cylinder height [m] (axis along z of the object).
-  Eigen::Vector3d box_size{0.06, 0.04, 0.21};      ///< Box edge lengths [m].
-  Eigen::Vector3d semi_axes{0.020, 0.025, 0.035};  ///< Ellipsoid semi-axes [m].
-  double mass = 0.05;                              ///< [kg].
-  double mesh_edge = 0.002;                        ///< Largest mean face edge of meshed shapes (cylinder, box) [m].
-  inhand::Pose<double> pose;                       ///< Initial pose in the palm frame.
-  /// Effective radius of the shape's default (for sphere/cylinder).
-  double effectiveRadius() const;
-};
-
-/// Compliant contact (Hunt-Crossley / elastic foundation) with Stribeck-like
-/// smoothed friction.
-struct ContactOptions {
-  double stiffness = 1e6;             ///< Contact material stiffness [Pa] (Hertz / elastic foundation).
-  double dissipation = 0.5;           ///< Hunt-Crossley dissipation [s/m].
-  double static_friction = 1.0;       ///< mu_s.
-  double dynamic_friction = 0.8;      ///< mu_d.
-  double viscous_friction = 0.0;      ///< mu_v [s/m].
-  double transition_velocity = 1e-3;  ///< Below this slip speed friction is smoothed [m/s].
-  double mesh_layer = 0.002;          ///< Elastic-foundation layer thickness of meshed objects [m].
-  /// Soft-finger torsional friction at the fingertips, as a fraction of a
-  /// Hertz patch's: each fingertip contact resists the object's spin about
-  /// its normal with a moment of up to soft_finger * (3 pi / 16) mu_d a f_n,
-  /// a the Hertz radius of the fingertip against a plane at the normal force
-  /// f_n (Simbody's Hertz modulus; the object's curvature is left out),
-  /// smoothed over the spin rate w_t = transition_velocity / a: the moment
-  /// is M w / sqrt(w^2 + w_t^2). 0: point contacts, no torsion (the default).
-  /// Applied to the exact shapes (sphere, ellipsoid) only: the meshed ones'
-  /// elastic foundation resists the spin by itself, about as much (see
-  /// docs/simulation.md). The sensed contacts do not report the moment.
-  double soft_finger = 0.0;
-};
-
-/// Joint position servos: a spring-damper per joint toward its target.
-struct ServoOptions {
-  double kp = 2.0;   ///< [N m / rad].
-  double kd = 0.03;  ///< [N m s / rad].
-  /// Joint limit stops (Force::MobilityLinearStop at the model's limits): a
-  /// linear spring past the limit, Hunt-Crossley-like dissipation. 0: no stops
-  /// (a servo can then be pushed past a limit, e.g. an idle finger by gravity).
-  double stop_stiffness = 50.0;   ///< [N m / rad].
-  double stop_dissipation = 1.0;  ///< [s / rad].
-};
-
-/// Simbody integrators the harness can use.
-enum class IntegratorKind {
-  kCPodesBdf,           ///< CPodesIntegrator(BDF, Newton), implicit, variable order (default).
-  kRungeKuttaMerson,    ///< RungeKuttaMersonIntegrator, explicit, error controlled.
-  kSemiExplicitEuler2,  ///< SemiExplicitEuler2Integrator, explicit, error controlled.
-};
-
-/// Everything the harness needs.
-struct SimOptions {
-  ObjectOptions object;
-  ContactOptions contact;
-  ServoOptions servo;
-  bool gravity = true;                          ///< Gravity on/off.
-  Eigen::Vector3d gravity_vector{0, 0, -9.81};  ///< In the palm frame [m/s^2] (fingers point +z).
-  /// Integrator. The default, CPodes BDF with Newton iterations, is the one
-  /// shared/reference/simbody_notes.md measured ~10x faster on these stiff
-  /// contacts than the explicit ones, which are offered for comparison.
-  IntegratorKind integrator = IntegratorKind::kCPodesBdf;
-  double accuracy = 1e-2;   ///< Integrator accuracy (relative error tolerance).
-  double max_step = 1e-3;   ///< Largest integrator step [s].
-  bool with_object = true;  ///< Build the object (off: the hand alone).
-  /// Collision of the object with the palm's front face (a half-space at
-  /// y = palm_face_y, palm frame): a slipping object lands on the palm instead
-  /// of passing through it. Fingertip spheres are the only other contact geometry.
-  bool palm_collision = true;
-  double palm_face_y = -0.011;  ///< [m]: the knuckles' radius in front of the joint axes.
-  /// Drive the model's couplings (Shadow J0 = J1 + J2) as one actuator each,
-  /// with the rigid split model: a Simbody CoordinateCoupler keeps the coupled
-  /// joints in their split ratio (J1 = J2), and the servo springs of a
-  /// coupling's joints pull toward the split of the actuator's target, i.e. a
-  /// spring kp * sum(split^2) on the actuated coordinate (kp / 2 for J0). Off:
-  /// every joint has its own servo. See docs/simulation.md.
-  bool coupled_joints = false;
-  /// Show the run in Simbody's visualizer (the simbody-visualizer program, a
-  /// window on $DISPLAY): the hand's links and fingertips, the palm face and
-  /// the object, one frame per visualize_interval of simulated time, the
-  /// simulation not slowed down. If the visualizer cannot start (no display,
-  /// the program missing) the simulation runs without it and
-  /// HandSimulation::visualizerStatus() says why.
-  bool visualize = false;
-  double visualize_interval = 1.0 / 30;  ///< [s] of simulated time.
-  /// Watchdog on integrator work: HandSimulation::advanceTo() fails (and the
-  /// simulation stops) when an interval needs more than this many integrator
-  /// steps per simulated second (plus a floor of 2000 steps per call): a
-  /// stiffness or mass the integrator cannot resolve otherwise makes it crawl
-  /// at ever smaller steps. 0: no limit.
-  double max_steps_per_second = 1e6;
-  /// Watchdog on wall time: advanceTo() fails when one call takes longer than
-  /// this [s of wall time]. 0: no limit.
-  double max_wall_per_call = 30;
-};
 
 /// Mean face edge of the mesh the harness builds for @p object [m] (0 for
 /// the sphere and ellipsoid, which are exact surfaces).
 double meshMeanEdge(const ObjectOptions& object);
 
-/// What the simulation knows about one fingertip's contact with the object.
-struct ContactReading {
-  bool in_contact = false;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();             ///< Contact point, palm frame [m].
-  Eigen::Vector3d point_local = Eigen::Vector3d::Zero();       ///< Same, in the distal link frame.
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();            ///< Unit, fingertip into the object.
-  double normal_force = 0;                                     ///< Force on the object along normal [N].
-  Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();  ///< Rest of the force on the object [N].
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();             ///< Total force of the finger on the object [N].
-};
-
-/// The simulated hand and object (pimpl: Simbody stays out of this header).
-class HandSimulation {
+/// The simulated hand and object in Simbody (pimpl: Simbody stays out of
+/// this header): the reference Engine. See Engine for the methods.
+class HandSimulation final : public Engine {
  public:
-  using Model = inhand::ShadowHandModel<double>;
-
   /// Builds the system; @p model must outlive the simulation.
   HandSimulation(const Model& model, const SimOptions& config);
-  ~HandSimulation();
+  ~HandSimulation() override;
   HandSimulation(const HandSimulation&) = delete;
   HandSimulation& operator=(const HandSimulation&) = delete;
 
-  /// Sets the joint angles (and zero velocities) directly, and the servo
-  /// targets to them (coupled joints: put into the split ratio first).
-  void setJointAngles(const Eigen::VectorXd& q);
-  /// Sets the servo targets (q order) [rad]. With SimOptions::coupled_joints
-  /// the targets of coupled joints are first put into the split ratio (their
-  /// actuator's target is A q_target).
-  void setJointTargets(const Eigen::VectorXd& q_target);
-  /// Sets the servo targets per actuator (inhand::Actuation order: 18 for the
-  /// hand without wrist) [rad]; each joint's servo gets its split.
-  void setActuatorTargets(const Eigen::VectorXd& a_target);
-  /// A constant external force [N] and torque [N m] on the object (palm frame,
-  /// at its origin) until changed; zero to remove it.
-  void setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque = Eigen::Vector3d::Zero());
-  /// Whether the couplings are driven as actuators (SimOptions::coupled_joints).
-  bool coupled() const;
-  /// The model's joint-to-actuator map.
-  const inhand::Actuation<double, 5, 5>& actuation() const;
-  /// Freezes the object at its current pose (it does not move under contact forces).
-  void freezeObject();
-  /// Releases a frozen object.
-  void unfreezeObject();
-  /// Whether the object is frozen.
-  bool objectFrozen() const;
-  /// Integrates to absolute time @p t [s]. Never throws: when the integrator
-  /// fails (a simulator exception) or a watchdog of SimOptions ends the call,
-  /// it returns false, error() says why, and every later call returns false
-  /// at once (the state stays where it stopped).
-  [[nodiscard]] bool advanceTo(double t);
-  /// Why the simulation stopped (empty while it runs).
-  const std::string& error() const;
-  /// Integrator steps taken so far.
-  long integratorSteps() const;
-  /// Current time [s].
-  double time() const;
-
-  /// Joint angles [rad] and velocities [rad/s], q order.
-  Eigen::VectorXd jointAngles() const;
-  Eigen::VectorXd jointVelocities() const;
-  /// Object pose in the palm frame, and its twist (linear velocity of its origin, angular velocity).
-  inhand::Pose<double> objectPose() const;
-  Eigen::Matrix<double, 6, 1> objectTwist() const;
-  /// Per-finger contact readings (true values, no noise).
-  std::vector<ContactReading> contacts() const;
-  /// Summed force of all fingertips on the object [N], palm frame.
-  Eigen::Vector3d totalContactForce() const;
-
-  /// What happened to the visualizer: empty when it was not asked for,
-  /// "visualizer: running" or why it is not shown.
-  const std::string& visualizerStatus() const;
-  /// Frames sent to the visualizer so far.
-  long visualizerFrames() const;
-
-  /// Number of joints of finger @p finger.
-  int numJoints(int finger) const;
-  /// Pose of the child link of joint @p joint of finger @p finger (Simbody's body transform).
-  inhand::Pose<double> linkPose(int finger, int joint) const;
+  const char* name() const override { return "simbody"; }
+  void setJointAngles(const Eigen::VectorXd& q) override;
+  void setJointTargets(const Eigen::VectorXd& q_target) override;
+  void setActuatorTargets(const Eigen::VectorXd& a_target) override;
+  void setObjectExternalForce(const Eigen::Vector3d& force,
+                              const Eigen::Vector3d& torque = Eigen::Vector3d::Zero()) override;
+  bool coupled() const override;
+  const inhand::Actuation<double, 5, 5>& actuation() const override;
+  void freezeObject() override;
+  void unfreezeObject() override;
+  bool objectFrozen() const override;
+  /// See Engine::advanceTo(): a simulator exception (e.g. CPodes failing) or
+  /// a watchdog of SimOptions ends the run.
+  [[nodiscard]] bool advanceTo(double t) override;
+  const std::string& error() const override;
+  long integratorSteps() const override;
+  double time() const override;
+  Eigen::VectorXd jointAngles() const override;
+  Eigen::VectorXd jointVelocities() const override;
+  inhand::Pose<double> objectPose() const override;
+  Eigen::Matrix<double, 6, 1> objectTwist() const override;
+  std::vector<ContactReading> contacts() const override;
+  Eigen::Vector3d totalContactForce() const override;
+  const std::string& visualizerStatus() const override;
+  long visualizerFrames() const override;
+  int numJoints(int finger) const override;
+  /// Simbody's body transform of the child link of joint @p joint of @p finger.
+  inhand::Pose<double> linkPose(int finger, int joint) const override;
   /// Simbody's station Jacobian (3 x nq, hand joints only) of a point fixed on the
   /// distal link of @p finger, given in that link's frame.
   Eigen::MatrixXd stationJacobian(int finger, const Eigen::Vector3d& point_local) const;
