@@ -62,12 +62,14 @@ int main(int argc, char** argv) {
   if (stat(out_dir.c_str(), &st) != 0 && mkdir(out_dir.c_str(), 0755) != 0) return fail("cannot create " + out_dir);
   config.csv_path = out_dir + "/log.csv";
   if (config.geometry_every > 0) config.geometry_dir = out_dir;
+  if (config.sim.engine == inhand_sim::EngineKind::kMujoco) config.mjcf_path = out_dir + "/mujoco_model.xml";
 
   const auto model = inhand::shadowHand<double>();
-  std::printf("inhand: the paper's experiment — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
-              inhand_sim::toString(config.sim.object.shape), 1e3 * config.sim.object.mass,
-              inhand_sim::toString(config.task.kind), 1e3 * config.sensing.noise.position_sigma,
-              config.sensing.noise.force_sigma, config.sensing.noise.tactile_array ? ", tactile array" : "",
+  std::printf("inhand: the paper's experiment (%s) — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
+              inhand_sim::toString(config.sim.engine), inhand_sim::toString(config.sim.object.shape),
+              1e3 * config.sim.object.mass, inhand_sim::toString(config.task.kind),
+              1e3 * config.sensing.noise.position_sigma, config.sensing.noise.force_sigma,
+              config.sensing.noise.tactile_array ? ", tactile array" : "",
               config.controller.paper_planner ? "paper" : "general");
   if (config.hand.coupled)
     std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");

@@ -19,6 +19,7 @@ packages=(
   libsimbody-dev         # simulation harness (examples, end-to-end tests)
   liborocos-kdl-dev      # cross-checks and benchmarks against KDL
   python3-matplotlib     # the demo's plots (scripts/plot_results.py, run by Debian's /usr/bin/python3)
+  libmujoco-dev          # the second physics engine (sim/src/mujoco_engine.cpp, --engine mujoco)
   python3-pil            # the run's animation (scripts/render_run.py writes a GIF)
   liburdfdom-dev         # the optional URDF loader (inhand/io) and its tests
   libcli11-dev           # the applications' command lines (apps/, sim/)

@@ -5,7 +5,8 @@
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
   src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp
-  src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp)
+  src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp
+  src/engine.cpp src/mujoco_engine.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
@@ -16,6 +17,13 @@ target_link_libraries(inhand_sim PRIVATE nlohmann_json::nlohmann_json)
 # The command line (src/cli.cpp): CLI11, header-only (Debian libcli11-dev).
 find_package(CLI11 2.1 CONFIG REQUIRED)
 target_link_libraries(inhand_sim PRIVATE CLI11::CLI11)
+# The second engine (src/mujoco_engine.cpp): MuJoCo's C API (Debian
+# libmujoco-dev). Its CMake package asks for qhull headers the C API does not
+# need, so the header and the library are found directly.
+find_path(INHAND_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(INHAND_MUJOCO_LIBRARY mujoco REQUIRED)
+target_include_directories(inhand_sim SYSTEM PRIVATE ${INHAND_MUJOCO_INCLUDE_DIR})
+target_link_libraries(inhand_sim PRIVATE ${INHAND_MUJOCO_LIBRARY})
 
 if(INHAND_BUILD_TESTS)
   add_subdirectory(tests)

@@ -25,6 +25,7 @@ struct Options {
   std::string out = "campaign";
   bool require_success = false;
   std::string setup = "rated";         ///< --setup: rated | demo
+  std::string engine = "simbody";      ///< --engine: simbody | mujoco (every trial's --engine)
   bool grip_adapt = false;             ///< --grip-adapt for every trial
   bool cold_start = false;             ///< --cold-start for every trial
   std::string grip;                    ///< --grip F for every trial (empty: the setup's)

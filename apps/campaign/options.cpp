@@ -199,6 +199,21 @@ std::vector<CampaignOption> buildTable() {
     c.show = [](const Options& o) { return o.setup; };
     t.push_back(c);
   }
+  {
+    CampaignOption c;
+    c.name = "--engine";
+    c.group = kTrials;
+    c.metavar = "NAME";
+    c.help = "the physics engine of every trial (paper_experiment --engine): simbody, the reference, or mujoco";
+    c.kind = Kind::kWord;
+    c.words = {"simbody", "mujoco"};
+    c.apply = [](Options& o, const std::string& v) {
+      o.engine = v;
+      return std::string();
+    };
+    c.show = [](const Options& o) { return o.engine; };
+    t.push_back(c);
+  }
   t.push_back(flag("--grip-adapt", kTrials, "every trial with paper_experiment --grip-adapt (grip adaptation)",
                    &Options::grip_adapt));
   t.push_back(flag("--cold-start", kTrials,

@@ -687,6 +687,12 @@ std::vector<OptionSpec> buildTable() {
       "--period", kController, "T", "control period", {{"T", 1e-4, 0.02, "s", false, true}},
       [](C& c, const V& v) { c.controller.period = v.numbers()[0]; },
       [](const C& c) { return Groups{{c.controller.period}}; }));
+  t.push_back(wordOption(
+      "--engine", kController, "NAME",
+      "the physics engine: simbody (the reference) or mujoco (the same rig generated as MJCF, faster)",
+      {"simbody", "mujoco"},
+      [](C& c, const V& v) { c.sim.engine = v.word == "mujoco" ? EngineKind::kMujoco : EngineKind::kSimbody; },
+      [](const C& c) { return std::string(toString(c.sim.engine)); }));
   t.push_back(numberOption(
       "--servo", kController, "KP,KD", "the simulated hand's joint servos: stiffness and damping",
       {{"KP", 0.05, 50, "N m/rad"}, {"KD", 0, 1, "N m s/rad"}},

@@ -2,11 +2,13 @@
 #include "inhand_sim/experiment.hpp"
 
 #include "inhand_sim/geometry_log.hpp"
+#include "inhand_sim/mujoco_engine.hpp"
 #include "inhand_sim/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -191,8 +193,17 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   result.palm_shift =
       placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.hand.coupled;
-  HandSimulation sim(model, sim_config);
+  const std::unique_ptr<Engine> engine = makeEngine(model, sim_config);
+  Engine& sim = *engine;
+  if (const auto* mujoco = dynamic_cast<const MujocoSimulation*>(engine.get()); mujoco && !config.mjcf_path.empty()) {
+    std::ofstream mjcf(config.mjcf_path);
+    mjcf << mujoco->xml();
+  }
   result.visualizer = sim.visualizerStatus();
+  if (!sim.error().empty()) {
+    result.simulator_error = result.message = sim.error();
+    return result;
+  }
   SensorModel sensors(model, config.sensing.noise);
   ControlLoop loop(sim, sensors, config.controller.period);
   std::unique_ptr<GeometryLog> geometry;
@@ -635,7 +646,12 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"stop_stiffness", sv.stop_stiffness},
                 {"stop_dissipation", sv.stop_dissipation}}},
               {"rig",
-               {{"gravity", c.sim.gravity},
+               {{"engine", toString(c.sim.engine)},
+                {"mujoco",
+                 {{"timestep", c.sim.mujoco_timestep},
+                  {"contact_time", c.sim.mujoco_contact_time},
+                  {"armature", c.sim.mujoco_armature}}},
+                {"gravity", c.sim.gravity},
                 {"gravity_vector", vec(c.sim.gravity_vector)},
                 {"integrator", integratorName(c.sim.integrator)},
                 {"accuracy", c.sim.accuracy},
@@ -730,6 +746,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   Json o;
   o["inhand_version"] = inhand::kVersionString;
   o["command_line"] = command_line;
+  o["engine"] = toString(config.sim.engine);
   o["object"] = toString(config.sim.object.shape);
   o["mass"] = config.sim.object.mass;
   o["task"] = toString(config.task.kind);

@@ -4,5 +4,5 @@
 inhand_add_test(test_sim test_sim_kinematics.cpp test_sim_contact.cpp test_sensors.cpp test_camera.cpp
                 test_verdict.cpp test_cli.cpp test_stderr_filter.cpp)
 target_link_libraries(test_sim PRIVATE inhand::sim)
-inhand_add_test(test_sim_grasp LABEL sim test_grasp.cpp test_experiment.cpp)
+inhand_add_test(test_sim_grasp LABEL sim test_grasp.cpp test_experiment.cpp test_mujoco.cpp)
 target_link_libraries(test_sim_grasp PRIVATE inhand::sim)

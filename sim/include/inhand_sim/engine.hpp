@@ -77,8 +77,18 @@ enum class IntegratorKind {
   kSemiExplicitEuler2,  ///< SemiExplicitEuler2Integrator, explicit, error controlled.
 };
 
+/// The physics engines of the harness.
+enum class EngineKind {
+  kSimbody,  ///< HandSimulation (simulation.hpp): the reference, the default.
+  kMujoco,   ///< MujocoSimulation (mujoco_engine.hpp).
+};
+
+/// Name of an engine ("simbody", "mujoco").
+const char* toString(EngineKind e);
+
 /// Everything the harness needs.
 struct SimOptions {
+  EngineKind engine = EngineKind::kSimbody;  ///< Which engine makeEngine() builds.
   ObjectOptions object;
   ContactOptions contact;
   ServoOptions servo;
@@ -120,6 +130,14 @@ struct SimOptions {
   /// Watchdog on wall time: advanceTo() fails when one call takes longer than
   /// this [s of wall time]. 0: no limit.
   double max_wall_per_call = 30;
+  /// The mujoco engine: its time step [s], the time constant of its contacts
+  /// (solref) [s] and the armature of every joint [kg m^2].
+  double mujoco_timestep = 5e-4;
+  double mujoco_contact_time = 0.004;  ///< See mujoco_timestep.
+  double mujoco_armature = 1e-5;       ///< See mujoco_timestep.
+  /// The mujoco engine's impratio: the stiffness of friction over that of
+  /// the normal (MuJoCo's soft contacts let a contact creep; more is firmer).
+  double mujoco_impratio = 10;
 };
 
 /// What the simulation knows about one fingertip's contact with the object.
@@ -203,5 +221,10 @@ class Engine {
   /// Pose of the child link of joint @p joint of finger @p finger (palm frame).
   virtual inhand::Pose<double> linkPose(int finger, int joint) const = 0;
 };
+
+/// The engine @p options.engine names, for @p model (which must outlive it).
+/// Check its error() before running: an engine that could not build its
+/// model says why there.
+std::unique_ptr<Engine> makeEngine(const Engine::Model& model, const SimOptions& options);
 
 }  // namespace inhand_sim

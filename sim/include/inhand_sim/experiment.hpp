@@ -206,6 +206,8 @@ struct ExperimentOptions {
   /// folder, for scripts/render_run.py; empty: none) and its cycles between rows.
   std::string geometry_dir;
   int geometry_every = 10;
+  /// With SimOptions::engine mujoco: the generated MJCF is written here (empty: not).
+  std::string mjcf_path;
 };
 
 /// The paper's position law (inhand::ControllerOptions::paper()): its kPp,
