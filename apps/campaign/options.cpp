@@ -285,7 +285,8 @@ std::vector<CampaignOption> buildTable() {
       [](const Options&) { return std::string("0 (the number of cores)"); }));
   t.push_back(integer(
       "--render-failures", kRun, "N",
-      "replay at most N failed trials with the geometry log and render their keyframes into DIR/failures/trial_K/ (K the trial's index) "
+      "replay at most N failed trials with the geometry log and render their keyframes into DIR/failures/trial_K/ (K "
+      "the trial's index) "
       "(scripts/render_run.py), linked from summary.md; 0: none",
       0, 10000, [](Options& o, long long n) { o.render_failures = int(n); },
       [](const Options& o) { return std::to_string(o.render_failures); }));
