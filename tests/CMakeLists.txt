@@ -4,11 +4,19 @@ inhand_add_test(test_core core/test_pose.cpp core/test_bounded_array.cpp core/te
 inhand_add_test(test_math math/test_ldlt.cpp math/test_eigen3x3.cpp math/test_svd.cpp math/test_box_qp.cpp)
 inhand_add_test(test_kinematics kinematics/test_kinematics.cpp kinematics/test_hand_model.cpp kinematics/test_actuation.cpp)
 inhand_add_test(test_ik ik/test_wdls.cpp ik/test_hand_ik.cpp)
+# control/test_instantiation.cpp instantiates every member of every stage for
+# each scalar and sizing: a compile-time check, and the slowest TU to build
+# under the sanitizers (~200 s of the sanitize build's ~19 CPU minutes), so
+# the sanitize build leaves it out.
+set(_instantiation control/test_instantiation.cpp)
+if(INHAND_SANITIZE)
+  set(_instantiation)
+endif()
 inhand_add_test(test_control control/test_control_parts.cpp control/test_controller.cpp
   control/test_measurement_validation.cpp control/test_slip_estimation.cpp control/test_grip_adaptation.cpp
   control/test_load_compensation.cpp control/test_rigid_motion_rejection.cpp control/test_command_limits.cpp
   control/test_grasp_forces.cpp control/test_contact_velocities.cpp control/test_hand_monitor.cpp
-  control/test_instantiation.cpp control/test_controller_ownership.cpp control/test_controller_defaults.cpp
+  ${_instantiation} control/test_controller_ownership.cpp control/test_controller_defaults.cpp
   control/test_object_estimation.cpp)
 
 # Cross-check against KDL (test-only dependency, Debian liborocos-kdl-dev).
