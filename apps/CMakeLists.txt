@@ -51,9 +51,26 @@ foreach(_case
   add_test(NAME app.${_name} COMMAND ${_program} ${_args})
   set_tests_properties(app.${_name} PROPERTIES LABELS app WILL_FAIL TRUE)
 endforeach()
-# The campaign's own options (campaign/options.cpp): exit 2 and a message
-# naming the option, the value and the range.
-foreach(_case
+# Refusals: PROGRAM run with each case's arguments (and --out) exits 2 with a
+# message matching the case's pattern. A case is "NAME|ARGUMENTS|PATTERN"; the
+# test is app.PREFIXNAME.
+# (ARGV<i>, not ARGN: a list would split a case at a ';' inside a pattern's [].)
+function(inhand_refusal_tests program prefix)
+  math(EXPR _last "${ARGC} - 1")
+  foreach(_i RANGE 2 ${_last})
+    set(_case "${ARGV${_i}}")
+    string(REPLACE "|" ";" _parts "${_case}")
+    list(GET _parts 0 _name)
+    list(GET _parts 1 _args)
+    list(GET _parts 2 _pattern)
+    add_test(NAME app.${prefix}${_name}
+             COMMAND bash -c "out=$($<TARGET_FILE:${program}> ${_args} --out '${CMAKE_CURRENT_BINARY_DIR}/${prefix}${_name}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -qE -e \"${_pattern}\"")
+    set_tests_properties(app.${prefix}${_name} PROPERTIES LABELS app)
+  endforeach()
+endfunction()
+
+# The campaign's own options (campaign/options.cpp): the option, the value and the range.
+inhand_refusal_tests(campaign campaign_
     "bad_setup|--setup paper|--setup: 'paper' is not one of rated, demo"
     "refuses_non_integer_trials|--trials 1.5|--trials: '1.5' is not an integer"
     "refuses_huge_seed|--seed 1e30|--seed: '1e30' is not an integer"
@@ -62,18 +79,10 @@ foreach(_case
     "refuses_unknown_camera|--camera maybe|--camera: 'maybe' is not one of off, on"
     "refuses_zero_grip|--grip 0|--grip: F = 0 is outside \\(0, 20\\] N"
     "refuses_replay_in_demo_args|--demo-args '--from-summary x.json'|--from-summary is read by paper_experiment itself")
-  string(REPLACE "|" ";" _parts "${_case}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _args)
-  list(GET _parts 2 _pattern)
-  add_test(NAME app.campaign_${_name}
-           COMMAND bash -c "out=$($<TARGET_FILE:campaign> ${_args} --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_${_name}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -qE -e \"${_pattern}\"")
-  set_tests_properties(app.campaign_${_name} PROPERTIES LABELS app)
-endforeach()
 
 # Values no real rig has, integers that are not, options of another shape or
-# task: exit 2 and a message naming the option, the value and the range.
-foreach(_case
+# task: the option, the value and the range.
+inhand_refusal_tests(paper_experiment paper_experiment_
     "refuses_extreme_servo|--servo 1e7,0|--servo: KP = 1e7 is outside \\[0.05, 50\\] N m/rad"
     "refuses_light_object|--mass 1e-9 --object box|--mass: M = 1e-9 is outside \\[0.001, 2\\] kg"
     "refuses_non_integer_seed|--seed 1.5|--seed: '1.5' is not an integer"
@@ -81,14 +90,6 @@ foreach(_case
     "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate"
     "refuses_tactile_only_with_camera|--tactile-only --camera|--tactile-only excludes the camera"
     "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera")
-  string(REPLACE "|" ";" _parts "${_case}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _args)
-  list(GET _parts 2 _pattern)
-  add_test(NAME app.paper_experiment_${_name}
-           COMMAND bash -c "out=$($<TARGET_FILE:paper_experiment> ${_args} --out '${CMAKE_CURRENT_BINARY_DIR}/demo_${_name}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -qE -e \"${_pattern}\"")
-  set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS app)
-endforeach()
 
 # docs/options.md is the option table as --help-markdown prints it (regenerate:
 # build/apps/paper_experiment --help-markdown > docs/options.md).

@@ -23,27 +23,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from poses import angle_between  # noqa: E402
+
 AXES = ["x", "y", "z"]
-
-
-def rotation(r):
-    """The rotation matrix of rotation vector r."""
-    theta = math.sqrt(sum(c * c for c in r))
-    if theta < 1e-12:
-        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    k = [c / theta for c in r]
-    c, s, v = math.cos(theta), math.sin(theta), 1 - math.cos(theta)
-    x, y, z = k
-    return [[c + x * x * v, x * y * v - z * s, x * z * v + y * s],
-            [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
-            [z * x * v - y * s, z * y * v + x * s, c + z * z * v]]
-
-
-def angle_between(a, b):
-    """The angle of the rotation from rotation vector b to rotation vector a."""
-    ra, rb = rotation(a), rotation(b)
-    trace = sum(ra[i][j] * rb[i][j] for i in range(3) for j in range(3))  # tr(Ra Rb^T)
-    return math.acos(max(-1.0, min(1.0, (trace - 1) / 2)))
 
 
 def main():

@@ -13,7 +13,6 @@ Needs Debian's python3-matplotlib.
 """
 import csv
 import json
-import math
 import os
 import sys
 
@@ -23,18 +22,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import mat_mul, rodrigues, transpose  # noqa: E402  (the same rotation helpers)
+from poses import log_so3, mat_mul, rodrigues, transpose  # noqa: E402
 
 FINGERS = ["FF", "MF", "RF", "LF", "TH"]
-
-
-def log_so3(m):
-    c = max(-1.0, min(1.0, (m[0][0] + m[1][1] + m[2][2] - 1) / 2))
-    t = math.acos(c)
-    if t < 1e-9:
-        return [0.0, 0.0, 0.0]
-    s = 2 * math.sin(t)
-    return [t * (m[2][1] - m[1][2]) / s, t * (m[0][2] - m[2][0]) / s, t * (m[1][0] - m[0][1]) / s]
 
 
 def main(argv):

@@ -21,8 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_failure import log_so3  # noqa: E402
-from plot_results import mat_mul, rodrigues, transpose  # noqa: E402
+from poses import log_so3, mat_mul, rodrigues, transpose  # noqa: E402
 
 
 def about_x(rows, ref, key, r0):

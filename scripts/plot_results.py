@@ -24,31 +24,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from poses import mat_mul, mat_vec, rodrigues, transpose  # noqa: E402
+
 FINGERS = ["FF", "MF", "RF", "LF", "TH"]
-
-
-def rodrigues(r):
-    theta = math.sqrt(sum(c * c for c in r))
-    if theta < 1e-12:
-        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    k = [c / theta for c in r]
-    c, s, v = math.cos(theta), math.sin(theta), 1 - math.cos(theta)
-    x, y, z = k
-    return [[c + x * x * v, x * y * v - z * s, x * z * v + y * s],
-            [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
-            [z * x * v - y * s, z * y * v + x * s, c + z * z * v]]
-
-
-def mat_mul(a, b):
-    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def transpose(a):
-    return [[a[j][i] for j in range(3)] for i in range(3)]
-
-
-def mat_vec(a, v):
-    return [sum(a[i][k] * v[k] for k in range(3)) for i in range(3)]
 
 
 def euler_xyz(r):

@@ -36,20 +36,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from poses import rodrigues  # noqa: E402
+
 COLOURS = ["tab:red", "tab:orange", "tab:green", "tab:purple", "tab:blue", "tab:brown", "tab:pink"]
 FORCE_SCALE = 0.02  # m per N
 VIEWS = [(22, 50), (4, -4)]  # (elevation, azimuth) of the two keyframe viewpoints [deg]
-
-
-def rotation(r):
-    """The rotation matrix of rotation vector r."""
-    r = np.asarray(r, dtype=float)
-    theta = np.linalg.norm(r)
-    if not np.isfinite(theta) or theta < 1e-12:
-        return np.eye(3)
-    k = r / theta
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(theta) * K + (1 - math.cos(theta)) * K @ K
 
 
 def load(run_dir):
@@ -77,7 +69,7 @@ def pose(row, prefix):
     r = np.array([row[prefix + "r" + a] for a in "xyz"])
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(r))):
         return None
-    return p, rotation(r)
+    return p, np.array(rodrigues(r))
 
 
 def object_surface(obj, n=18):

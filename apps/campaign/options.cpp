@@ -17,6 +17,9 @@ namespace inhand_campaign {
 
 namespace {
 
+using inhand_sim::cli::join;
+using inhand_sim::cli::num;
+
 enum class Kind {
   kFlag,     ///< No value.
   kInteger,  ///< A whole number in [lo, hi].
@@ -38,18 +41,6 @@ struct CampaignOption {
   /// Its default, from a default Options.
   std::function<std::string(const Options&)> show;
 };
-
-std::string join(const std::vector<std::string>& items, const std::string& sep = ",") {
-  std::string out;
-  for (const auto& i : items) out += (out.empty() ? "" : sep) + i;
-  return out;
-}
-
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 std::string rangeText(const CampaignOption& c) {
   const std::string unit = c.unit.empty() ? "" : " " + c.unit;
@@ -153,6 +144,56 @@ CampaignOption list(const char* name, const char* metavar, const char* help, std
   return c;
 }
 
+CampaignOption word(const char* name, const char* help, std::vector<std::string> words, std::string Options::*member) {
+  CampaignOption c;
+  c.name = name;
+  c.group = kTrials;
+  c.metavar = "NAME";
+  c.help = help;
+  c.kind = Kind::kWord;
+  c.words = std::move(words);
+  c.apply = [member](Options& o, const std::string& v) {
+    o.*member = v;
+    return std::string();
+  };
+  c.show = [member](const Options& o) { return o.*member; };
+  return c;
+}
+
+CampaignOption real(const char* name, const char* metavar, const char* unit, const char* help, double hi,
+                    std::function<void(Options&, const std::string&)> set,
+                    std::function<std::string(const Options&)> show) {
+  CampaignOption c;
+  c.name = name;
+  c.group = kTrials;
+  c.metavar = metavar;
+  c.unit = unit;
+  c.help = help;
+  c.kind = Kind::kReal;
+  c.lo = 0;
+  c.hi = hi;
+  c.apply = [set](Options& o, const std::string& v) {
+    set(o, v);
+    return std::string();
+  };
+  c.show = std::move(show);
+  return c;
+}
+
+CampaignOption text(const char* name, const char* group, const char* metavar, const char* help,
+                    std::function<std::string(Options&, const std::string&)> apply,
+                    std::function<std::string(const Options&)> show) {
+  CampaignOption c;
+  c.name = name;
+  c.group = group;
+  c.metavar = metavar;
+  c.help = help;
+  c.kind = Kind::kText;
+  c.apply = std::move(apply);
+  c.show = std::move(show);
+  return c;
+}
+
 std::vector<CampaignOption> buildTable() {
   std::vector<CampaignOption> t;
   t.push_back(integer(
@@ -180,105 +221,48 @@ std::vector<CampaignOption> buildTable() {
                    "the object pose drawn from: off, exact every cycle; on, the demo's --camera (30 Hz, 50 ms late, "
                    "1 mm and 0.02 rad of noise) through the controller's object estimator",
                    {"off", "on"}, &Options::camera));
-  {
-    CampaignOption c;
-    c.name = "--setup";
-    c.group = kTrials;
-    c.metavar = "NAME";
-    c.help =
-        "the hand and grip of every trial (before the options below, which win): rated, --servo 8,0.06 --grip 2.5 "
-        "(servos four times stiffer and twice as damped as the harness's, and a grip rated for the drawn loads: a "
-        "friction margin mu 6 F / (m g) of 2 at their corner, 300 g and mu 0.4); demo, paper_experiment's defaults "
-        "(servos of 2 N m/rad, the paper's 1 N)";
-    c.kind = Kind::kWord;
-    c.words = {"rated", "demo"};
-    c.apply = [](Options& o, const std::string& v) {
-      o.setup = v;
-      return std::string();
-    };
-    c.show = [](const Options& o) { return o.setup; };
-    t.push_back(c);
-  }
-  {
-    CampaignOption c;
-    c.name = "--engine";
-    c.group = kTrials;
-    c.metavar = "NAME";
-    c.help = "the physics engine of every trial (paper_experiment --engine): simbody, the reference, or mujoco";
-    c.kind = Kind::kWord;
-    c.words = {"simbody", "mujoco"};
-    c.apply = [](Options& o, const std::string& v) {
-      o.engine = v;
-      return std::string();
-    };
-    c.show = [](const Options& o) { return o.engine; };
-    t.push_back(c);
-  }
+  t.push_back(word("--setup",
+                   "the hand and grip of every trial (before the options below, which win): rated, --servo 8,0.06 "
+                   "--grip 2.5 (servos four times stiffer and twice as damped as the harness's, and a grip rated for "
+                   "the drawn loads: a friction margin mu 6 F / (m g) of 2 at their corner, 300 g and mu 0.4); demo, "
+                   "paper_experiment's defaults (servos of 2 N m/rad, the paper's 1 N)",
+                   {"rated", "demo"}, &Options::setup));
+  t.push_back(word("--engine",
+                   "the physics engine of every trial (paper_experiment --engine): simbody, the reference, or mujoco",
+                   {"simbody", "mujoco"}, &Options::engine));
   t.push_back(flag("--grip-adapt", kTrials, "every trial with paper_experiment --grip-adapt (grip adaptation)",
                    &Options::grip_adapt));
   t.push_back(flag("--cold-start", kTrials,
                    "every trial with paper_experiment --cold-start (the controller starts from the measured angles)",
                    &Options::cold_start));
-  {
-    CampaignOption c;
-    c.name = "--grip";
-    c.group = kTrials;
-    c.metavar = "F";
-    c.unit = "N";
-    c.help = "every trial with paper_experiment --grip F (desired normal force per finger)";
-    c.kind = Kind::kReal;
-    c.lo = 0;
-    c.hi = 20;
-    c.apply = [](Options& o, const std::string& v) {
-      o.grip = v;
-      return std::string();
-    };
-    c.show = [](const Options& o) { return o.grip.empty() ? std::string("the setup's") : o.grip; };
-    t.push_back(c);
-  }
-  {
-    CampaignOption c;
-    c.name = "--oracle-grip";
-    c.group = kTrials;
-    c.metavar = "M";
-    c.help =
-        "a diagnostic, not a controller: each trial's --grip from its drawn mass m and friction mu, max(1, M m g / "
-        "(6 mu)) N, for a friction margin mu 6 F / (m g) of at least M (overrides --grip and the setup's grip; a "
-        "--grip in --demo-args comes later and wins; the weight a mass fault adds is not counted)";
-    c.kind = Kind::kReal;
-    c.lo = 0;
-    c.hi = 10;
-    c.apply = [](Options& o, const std::string& v) {
-      o.oracle_margin = std::strtod(v.c_str(), nullptr);
-      return std::string();
-    };
-    c.show = [](const Options& o) { return o.oracle_margin > 0 ? num(o.oracle_margin) : std::string("off"); };
-    t.push_back(c);
-  }
-  {
-    CampaignOption c;
-    c.name = "--demo-args";
-    c.group = kTrials;
-    c.metavar = "'A B'";
-    c.help =
-        "more paper_experiment options for every trial, e.g. '--load-comp' (checked by the demo's parser first; "
-        "the draws do not change; --out, --from-summary and the help options are the campaign's or the demo's own)";
-    c.kind = Kind::kText;
-    c.apply = [](Options& o, const std::string& v) {
-      std::stringstream ss(v);
-      std::string word;
-      o.demo_args.clear();
-      while (ss >> word) o.demo_args.push_back(word);
-      inhand_sim::ExperimentOptions probe;
-      const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, probe);
-      const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
-      if (parsed.help || parsed.markdown || own)
-        return std::string("--help, --help-markdown and --out are the campaign's");
-      return parsed.ok ? std::string() : parsed.error;
-    };
-    c.show = [](const Options&) { return std::string("none"); };
-    t.push_back(c);
-  }
+  t.push_back(real(
+      "--grip", "F", "N", "every trial with paper_experiment --grip F (desired normal force per finger)", 20,
+      [](Options& o, const std::string& v) { o.grip = v; },
+      [](const Options& o) { return o.grip.empty() ? std::string("the setup's") : o.grip; }));
+  t.push_back(real(
+      "--oracle-grip", "M", "",
+      "a diagnostic, not a controller: each trial's --grip from its drawn mass m and friction mu, max(1, M m g / "
+      "(6 mu)) N, for a friction margin mu 6 F / (m g) of at least M (overrides --grip and the setup's grip; a "
+      "--grip in --demo-args comes later and wins; the weight a mass fault adds is not counted)",
+      10, [](Options& o, const std::string& v) { o.oracle_margin = std::strtod(v.c_str(), nullptr); },
+      [](const Options& o) { return o.oracle_margin > 0 ? num(o.oracle_margin) : std::string("off"); }));
+  t.push_back(text(
+      "--demo-args", kTrials, "'A B'",
+      "more paper_experiment options for every trial, e.g. '--load-comp' (checked by the demo's parser first; "
+      "the draws do not change; --out, --from-summary and the help options are the campaign's or the demo's own)",
+      [](Options& o, const std::string& v) {
+        std::stringstream ss(v);
+        std::string item;
+        o.demo_args.clear();
+        while (ss >> item) o.demo_args.push_back(item);
+        inhand_sim::ExperimentOptions probe;
+        const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(o.demo_args, probe);
+        const bool own = std::find(o.demo_args.begin(), o.demo_args.end(), "--out") != o.demo_args.end();
+        if (parsed.help || parsed.markdown || own)
+          return std::string("--help, --help-markdown and --out are the campaign's");
+        return parsed.ok ? std::string() : parsed.error;
+      },
+      [](const Options&) { return std::string("none"); }));
   t.push_back(integer(
       "--jobs", kRun, "J", "parallel processes (0: the number of cores)", 0, 256,
       [](Options& o, long long n) { o.jobs = int(n); },
@@ -292,20 +276,13 @@ std::vector<CampaignOption> buildTable() {
       [](const Options& o) { return std::to_string(o.render_failures); }));
   t.push_back(flag("--require-success", kRun, "exit 1 unless every trial succeeds (regression tests)",
                    &Options::require_success));
-  {
-    CampaignOption c;
-    c.name = "--out";
-    c.group = kOutput;
-    c.metavar = "DIR";
-    c.help = "write DIR/trials.csv and DIR/summary.md (and each trial's row in DIR/rows)";
-    c.kind = Kind::kText;
-    c.apply = [](Options& o, const std::string& v) {
-      o.out = v;
-      return std::string();
-    };
-    c.show = [](const Options& o) { return o.out; };
-    t.push_back(c);
-  }
+  t.push_back(text(
+      "--out", kOutput, "DIR", "write DIR/trials.csv and DIR/summary.md (and each trial's row in DIR/rows)",
+      [](Options& o, const std::string& v) {
+        o.out = v;
+        return std::string();
+      },
+      [](const Options& o) { return o.out; }));
   CampaignOption markdown;  // read before the parser (parseCampaignArgs)
   markdown.name = "--help-markdown";
   markdown.group = kOutput;
@@ -372,36 +349,25 @@ void registerOptions(CLI::App& app, ParseState& state) {
   app.set_help_flag("-h,--help", "print this help and exit")->group(kOutput);
 }
 
-bool contains(const std::vector<std::string>& args, const char* word) {
-  return std::find(args.begin(), args.end(), word) != args.end();
-}
-
 }  // namespace
 
 CampaignArgs parseCampaignArgs(const std::vector<std::string>& args, Options& o) {
   CampaignArgs r;
-  if (contains(args, "--help") || contains(args, "-h")) {
+  if (inhand_sim::cli::has(args, "--help") || inhand_sim::cli::has(args, "-h")) {
     r.help = true;
     return r;
   }
-  if (contains(args, "--help-markdown")) {
+  if (inhand_sim::cli::has(args, "--help-markdown")) {
     r.markdown = true;
     return r;
   }
   ParseState state;
   state.options = &o;
-  try {
+  {
     CLI::App app;
     registerOptions(app, state);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes the arguments last first
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    r.error = e.what();
-    if (r.error.empty()) r.error = "bad command line";
-    return r;
-  } catch (const std::exception& e) {
-    r.error = std::string("bad command line: ") + e.what();
-    return r;
+    r.error = inhand_sim::cli::parseInOrder(app, args);
+    if (!r.error.empty()) return r;
   }
   if (double(o.first) + double(o.trials) > 1000003.0)
     r.error = "--first K + --trials N is at most 1000003 (trial k's seed is S * 1000003 + k)";
@@ -420,11 +386,7 @@ std::string campaignUsage() {
 
 std::string campaignOptionsMarkdown() {
   static const Options defaults;
-  const auto cell = [](const std::string& text) {
-    std::string out;
-    for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    return out;
-  };
+  const auto cell = inhand_sim::cli::markdownCell;
   std::ostringstream md;
   md << "# campaign's options\n\n"
      << "<!-- Generated by `build/apps/campaign --help-markdown` from the option table in apps/campaign/options.cpp; "

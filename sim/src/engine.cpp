@@ -8,6 +8,19 @@ namespace inhand_sim {
 
 const char* toString(EngineKind e) { return e == EngineKind::kMujoco ? "mujoco" : "simbody"; }
 
+void completeContactReading(ContactReading& r, const inhand::Pose<double>& distal, const Eigen::Vector3d& tip_centre) {
+  r.point_local = distal.actInverse(r.point);
+  r.normal = (r.point - distal.act(tip_centre)).normalized();
+  r.normal_force = r.force.dot(r.normal);
+  r.tangential_force = r.force - r.normal_force * r.normal;
+}
+
+Eigen::Vector3d Engine::totalContactForce() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& c : contacts()) sum += c.force;
+  return sum;
+}
+
 std::unique_ptr<Engine> makeEngine(const Engine::Model& model, const SimOptions& options) {
   if (options.engine == EngineKind::kMujoco) return std::make_unique<MujocoSimulation>(model, options);
   return std::make_unique<HandSimulation>(model, options);

@@ -130,7 +130,7 @@ struct MujocoSimulation::Impl {
   std::vector<int> qpos_adr, dof_adr;     // per model joint
   std::vector<std::vector<int>> body_id;  // per finger, per joint
   std::vector<int> tip_geom;              // per finger
-  int object_body = -1, object_geom = -1, object_qpos = -1, object_dof = -1;
+  int object_body = -1, object_geom = -1;
   int freeze_eq = -1;
   bool frozen = false;
   long steps = 0;
@@ -184,9 +184,6 @@ struct MujocoSimulation::Impl {
     if (config.with_object) {
       object_body = mj_name2id(m, mjOBJ_BODY, "object");
       object_geom = mj_name2id(m, mjOBJ_GEOM, "object");
-      const int jid = mj_name2id(m, mjOBJ_JOINT, "object");
-      object_qpos = m->jnt_qposadr[jid];
-      object_dof = m->jnt_dofadr[jid];
       freeze_eq = mj_name2id(m, mjOBJ_EQUALITY, "freeze");
     }
     mj_forward(m, d);
@@ -268,8 +265,10 @@ bool MujocoSimulation::advanceTo(double t) {
     mj_step(s.m, s.d);
     ++s.steps;
     ++calls;
+    // A non-finite state stays non-finite: checking every 64th step (and the last) finds it.
     bool finite = true;
-    for (int i = 0; i < s.m->nq && finite; ++i) finite = std::isfinite(s.d->qpos[i]);
+    if (calls % 64 == 0 || s.d->time >= t - 1e-12)
+      for (int i = 0; i < s.m->nq && finite; ++i) finite = std::isfinite(s.d->qpos[i]);
     if (!finite) {
       char b[200];
       std::snprintf(b, sizeof b, "MuJoCo's state became non-finite at t = %.6f s", s.d->time);
@@ -354,25 +353,11 @@ std::vector<ContactReading> MujocoSimulation::contacts() const {
       r.point = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
     }
   }
-  for (std::size_t f = 0; f < out.size(); ++f) {
-    ContactReading& r = out[f];
-    if (!r.in_contact) continue;
-    const auto& chain = s.model.fingers[f];
-    const inhand::Pose<double> distal = linkPose(int(f), chain.numJoints() - 1);
-    r.point_local = distal.actInverse(r.point);
-    // Normal: from the fingertip sphere centre through the contact point (as the Simbody rig's).
-    const Eigen::Vector3d centre = distal.act(chain.fingertip.center);
-    r.normal = (r.point - centre).normalized();
-    r.normal_force = r.force.dot(r.normal);
-    r.tangential_force = r.force - r.normal_force * r.normal;
-  }
+  for (std::size_t f = 0; f < out.size(); ++f)
+    if (out[f].in_contact)
+      completeContactReading(out[f], linkPose(int(f), s.model.fingers[f].numJoints() - 1),
+                             s.model.fingers[f].fingertip.center);  // the normal as the Simbody rig's
   return out;
-}
-
-Eigen::Vector3d MujocoSimulation::totalContactForce() const {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& c : contacts()) sum += c.force;
-  return sum;
 }
 
 const std::string& MujocoSimulation::visualizerStatus() const { return impl_->viz_status; }

@@ -593,25 +593,11 @@ std::vector<ContactReading> HandSimulation::contacts() const {
     r.force += toEigen(on_object);
     r.point = toEigen(point);  // one contact per fingertip-object pair
   });
-  for (std::size_t f = 0; f < out.size(); ++f) {
-    ContactReading& r = out[f];
-    if (!r.in_contact) continue;
-    const auto& chain = impl_->model.fingers[f];
-    const Transform x = impl_->distal(f).getBodyTransform(s);
-    r.point_local = toEigen(~x * toVec3(r.point));
-    // Normal: from the fingertip sphere centre through the contact point.
-    const Eigen::Vector3d centre = toEigen(x * toVec3(chain.fingertip.center));
-    r.normal = (r.point - centre).normalized();
-    r.normal_force = r.force.dot(r.normal);
-    r.tangential_force = r.force - r.normal_force * r.normal;
-  }
+  for (std::size_t f = 0; f < out.size(); ++f)
+    if (out[f].in_contact)
+      completeContactReading(out[f], toPose(impl_->distal(f).getBodyTransform(s)),
+                             impl_->model.fingers[f].fingertip.center);
   return out;
-}
-
-Eigen::Vector3d HandSimulation::totalContactForce() const {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& c : contacts()) sum += c.force;
-  return sum;
 }
 
 int HandSimulation::numJoints(int finger) const { return int(impl_->finger_joint[std::size_t(finger)].size()); }

@@ -17,6 +17,10 @@
 
 #include "inhand_sim/experiment.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace inhand_sim {
 
 /// Outcome of parseExperimentArgs().
@@ -54,5 +58,22 @@ enum class OptionBounds {
 /// "--mass: M = 1e-09 is outside [0.001, 2] kg". For configurations built in
 /// code: the command line's checks for library users of inhand::sim.
 std::vector<std::string> validate(const ExperimentOptions& config, OptionBounds bounds = OptionBounds::kRig);
+
+/// Building blocks of the command lines (the demo's here, the campaign's in
+/// apps/campaign/options.cpp).
+namespace cli {
+/// Whether @p args holds @p word.
+bool has(const std::vector<std::string>& args, const char* word);
+/// @p items joined by @p sep.
+std::string join(const std::vector<std::string>& items, const std::string& sep = ",");
+/// @p x as an iostream prints it (6 significant digits: "0.5", "1e+06").
+std::string num(double x);
+/// @p text with '|' escaped, for a cell of a Markdown table.
+std::string markdownCell(const std::string& text);
+/// Parses @p args (in their order: CLI11 takes them last first) with @p app,
+/// whose callbacks throw CLI::ValidationError on a bad value. Returns the
+/// error, naming the option (empty: parsed). Never throws.
+std::string parseInOrder(CLI::App& app, const std::vector<std::string>& args);
+}  // namespace cli
 
 }  // namespace inhand_sim

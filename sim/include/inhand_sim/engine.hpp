@@ -151,6 +151,13 @@ struct ContactReading {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();             ///< Total force of the finger on the object [N].
 };
 
+/// Completes a reading whose point and force an engine has set: the point in
+/// the distal link frame (pose @p distal), the normal from the fingertip
+/// sphere's centre (@p tip_centre, distal frame) through the point, and the
+/// force split into its normal and tangential parts.
+void completeContactReading(ContactReading& reading, const inhand::Pose<double>& distal,
+                            const Eigen::Vector3d& tip_centre);
+
 /// A simulated hand holding an object: the interface the experiment, the
 /// grasp routine (runGrasp()), the sensors and the control loop use. Time
 /// starts at 0; the object pose and the contacts are in the palm frame.
@@ -207,8 +214,8 @@ class Engine {
   virtual Eigen::Matrix<double, 6, 1> objectTwist() const = 0;  ///< See objectPose().
   /// Per-finger contact readings (true values, no noise).
   virtual std::vector<ContactReading> contacts() const = 0;
-  /// Summed force of all fingertips on the object [N], palm frame.
-  virtual Eigen::Vector3d totalContactForce() const = 0;
+  /// Summed force of all fingertips on the object [N], palm frame (the sum of contacts()).
+  Eigen::Vector3d totalContactForce() const;
 
   /// What happened to the visualizer: empty when it was not asked for,
   /// "visualizer: running" or why it is not shown.

@@ -56,7 +56,6 @@ class MujocoSimulation final : public Engine {
   inhand::Pose<double> objectPose() const override;
   Eigen::Matrix<double, 6, 1> objectTwist() const override;
   std::vector<ContactReading> contacts() const override;
-  Eigen::Vector3d totalContactForce() const override;
   const std::string& visualizerStatus() const override;
   long visualizerFrames() const override { return 0; }
   int numJoints(int finger) const override;

@@ -50,7 +50,6 @@ class HandSimulation final : public Engine {
   inhand::Pose<double> objectPose() const override;
   Eigen::Matrix<double, 6, 1> objectTwist() const override;
   std::vector<ContactReading> contacts() const override;
-  Eigen::Vector3d totalContactForce() const override;
   const std::string& visualizerStatus() const override;
   long visualizerFrames() const override;
   int numJoints(int finger) const override;
