@@ -158,6 +158,9 @@ int main(int argc, char** argv) {
   std::printf("dropped: %s; real-time factor %.2f; %ld cycles logged\n",
               r.dropped ? ("yes, at t = " + std::to_string(r.drop_time) + " s").c_str() : "no", r.real_time_factor,
               r.cycles);
+  std::printf("real-time factor by phase: grasp %.2f", r.grasp_real_time_factor);
+  for (const auto& p : r.phases) std::printf(", %s %.2f", p.name.c_str(), p.real_time_factor);
+  std::printf("\n");
   if (!r.visualizer.empty()) std::printf("%s; %ld frames shown\n", r.visualizer.c_str(), r.visualizer_frames);
   const inhand_sim::Verdict verdict = inhand_sim::judgeRun(config, r);
   std::printf("verdict: %s\n", verdict.pass ? "pass" : "FAIL");

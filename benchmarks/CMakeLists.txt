@@ -34,7 +34,11 @@ endif()
 if(INHAND_BUILD_TESTS)
   # Smoke test: each benchmark runs once, briefly; no time is asserted.
   foreach(name ${INHAND_BENCHMARKS})
-    add_test(NAME benchmark_smoke.${name} COMMAND bench_${name} --benchmark_min_time=0.001)
+    set(_filter "")
+    if(name STREQUAL "simulation")  # Simbody's whole experiments take ~10 s each: the hold ones only
+      set(_filter "--benchmark_filter=-Experiment.*engine:0/object:[0-9]/task:1")
+    endif()
+    add_test(NAME benchmark_smoke.${name} COMMAND bench_${name} --benchmark_min_time=0.001 ${_filter})
     set_tests_properties(benchmark_smoke.${name} PROPERTIES LABELS benchmark_smoke)
   endforeach()
 endif()

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 //
-// Real-time factor of the Simbody harness: the full Shadow hand (22 joints)
-// holding each object with four contacts (thumb and three fingers) after the
-// grasp, gravity on, 1 ms control cycle, CPodes BDF at accuracy 1e-2.
-// Setup (grasp planning, phase 0) is not timed; each iteration simulates
-// 0.1 s of holding. Counter rtf = simulated seconds per wall second.
+// Real-time factor of the harness, per engine (0 Simbody: CPodes BDF at
+// accuracy 1e-2; 1 MuJoCo: Euler at 1 ms) and object: the Shadow hand holding
+// the object with four contacts (thumb and three fingers) after the grasp,
+// gravity on, 1 ms control cycle. Counter rtf = simulated seconds per wall
+// second of the control loop (engine, sensors and controller; no log).
 //
 //   build/benchmarks/bench_simulation --benchmark_min_time=2
 #include <chrono>
@@ -12,15 +12,29 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <string>
+
+#include "inhand_sim/engine.hpp"
 #include "inhand_sim/experiment.hpp"
-#include "inhand_sim/simulation.hpp"
 
 namespace {
 
+inhand_sim::EngineKind engineArg(const benchmark::State& state) {
+  return state.range(0) == 1 ? inhand_sim::EngineKind::kMujoco : inhand_sim::EngineKind::kSimbody;
+}
+
+std::string label(inhand_sim::EngineKind engine, inhand_sim::ObjectShape shape) {
+  return std::string(inhand_sim::toString(engine)) + " " + inhand_sim::toString(shape);
+}
+
+// Constant joint targets: setup (grasp planning, phase 0) untimed; each
+// iteration simulates 0.1 s of holding, 5 s in all.
 void BM_HoldRealTimeFactor(benchmark::State& state) {
-  const auto shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
+  const auto shape = static_cast<inhand_sim::ObjectShape>(state.range(1));
   const auto model = inhand::shadowHand<double>();
   inhand_sim::SimOptions config;
+  config.engine = engineArg(state);
   config.object.shape = shape;
   const auto plan = inhand_sim::planGrasp(model, config.object);
   if (!plan.ok) {
@@ -28,7 +42,12 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
     return;
   }
   inhand_sim::placeForGrasp(config, plan);
-  inhand_sim::HandSimulation sim(model, config);
+  const auto engine = inhand_sim::makeEngine(model, config);
+  if (!engine->error().empty()) {
+    state.SkipWithError(engine->error().c_str());
+    return;
+  }
+  inhand_sim::Engine& sim = *engine;
   inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   inhand_sim::ControlLoop loop(sim, sensors);
   const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
@@ -45,24 +64,34 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
     loop.runUntil(sim.time() + 0.1, hold, 1);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     simulated += 0.1;
+    if (!sim.error().empty()) {
+      state.SkipWithError(("the engine stopped at t = " + std::to_string(sim.time()) + " s: " + sim.error()).c_str());
+      return;
+    }
   }
   for (const auto& c : sim.contacts()) contacts += c.in_contact ? 1 : 0;
-  state.SetLabel(inhand_sim::toString(shape));
+  state.SetLabel(label(config.engine, shape));
   state.counters["rtf"] = simulated / wall;
   state.counters["contacts"] = contacts;
 }
-BENCHMARK(BM_HoldRealTimeFactor)->ArgName("object")->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HoldRealTimeFactor)
+    ->ArgNames({"engine", "object"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
+    ->Iterations(50)  // 5 s of holding
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
-// The same hold with the inhand controller in the loop (targets change every
-// cycle, so the integrator works harder): one whole experiment (plan, grasp,
-// stabilise 1 s, hold 2 s) per iteration; rtf is its simulated / wall seconds
-// inside the control loop.
-void BM_ControlledHoldRealTimeFactor(benchmark::State& state) {
+// One whole experiment per iteration (runExperiment: plan, grasp, then the
+// controller in the loop), no log: rtf is its control loop's simulated over
+// wall seconds, min_phase_rtf that of its slowest phase (the grasp included).
+// task 0: hold (stabilise 1 s, hold 2 s); 1: the demo's translate and rotate.
+void BM_ExperimentRealTimeFactor(benchmark::State& state) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
-  config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(0));
-  config.task.kind = inhand_sim::Task::kHold;
-  double rtf = 0;
+  config.sim.engine = engineArg(state);
+  config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(1));
+  config.task.kind = state.range(2) == 0 ? inhand_sim::Task::kHold : inhand_sim::Task::kTranslateAndRotate;
+  double rtf = 0, slowest = 0;
   for (auto _ : state) {
     const auto r = inhand_sim::runExperiment(model, config);
     if (!r.ok) {
@@ -70,13 +99,17 @@ void BM_ControlledHoldRealTimeFactor(benchmark::State& state) {
       return;
     }
     rtf = r.real_time_factor;
+    slowest = r.grasp_real_time_factor;
+    for (const auto& p : r.phases) slowest = std::min(slowest, p.real_time_factor);
   }
-  state.SetLabel(inhand_sim::toString(config.sim.object.shape));
+  state.SetLabel(label(config.sim.engine, config.sim.object.shape) +
+                 (state.range(2) == 0 ? " hold" : " translate+rotate"));
   state.counters["rtf"] = rtf;
+  state.counters["min_phase_rtf"] = slowest;
 }
-BENCHMARK(BM_ControlledHoldRealTimeFactor)
-    ->ArgName("object")
-    ->DenseRange(0, 3)
+BENCHMARK(BM_ExperimentRealTimeFactor)
+    ->ArgNames({"engine", "object", "task"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}, {0, 1}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -3,10 +3,31 @@
 
 #include "inhand_sim/geometry_log.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 
 namespace inhand_sim {
+
+namespace {
+
+/// Appends ",x" to @p line with @p digits significant digits (printf's %.<digits>g).
+void appendG(std::string& line, double x, int digits) {
+  char b[40];
+  b[0] = ',';
+  const auto r = std::to_chars(b + 1, b + sizeof b, x, std::chars_format::general, digits);
+  line.append(b, r.ptr);
+}
+
+/// Appends ",n" to @p line.
+void appendInt(std::string& line, int n) {
+  char b[16];
+  b[0] = ',';
+  const auto r = std::to_chars(b + 1, b + sizeof b, n);
+  line.append(b, r.ptr);
+}
+
+}  // namespace
 
 CsvLog::CsvLog(const std::string& path, int fingers, int joints, const std::vector<std::string>& extra_columns)
     : file_(std::fopen(path.c_str(), "w")), fingers_(fingers), joints_(joints), extra_(int(extra_columns.size())) {
@@ -33,21 +54,30 @@ void CsvLog::write(const Cycle& c) {
   if (!file_) return;
   const Eigen::Vector3d r = inhand::logSO3<double>(c.object_pose.rotation);
   const Eigen::Vector3d& p = c.object_pose.translation;
-  std::fprintf(file_, "%.6f,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", c.time, c.phase, p.x(), p.y(), p.z(), r.x(), r.y(),
-               r.z());
+  // std::to_chars with a precision formats as printf does (%.6f, %.9g, %.6g), without its cost.
+  line_.clear();
+  char b[40];
+  line_.append(b, std::to_chars(b, b + sizeof b, c.time, std::chars_format::fixed, 6).ptr);
+  appendInt(line_, c.phase);
+  for (double x : {p.x(), p.y(), p.z(), r.x(), r.y(), r.z()}) appendG(line_, x, 9);
   for (int f = 0; f < fingers_; ++f) {
     const Measurement& m = c.measured[std::size_t(f)];
     const ContactReading& t = c.truth[std::size_t(f)];
-    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g", int(m.valid), m.point.x(), m.point.y(), m.point.z(),
-                 m.normal.x(), m.normal.y(), m.normal.z(), m.force);
-    std::fprintf(file_, ",%d,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g", int(t.in_contact), t.point.x(), t.point.y(),
-                 t.point.z(), t.normal.x(), t.normal.y(), t.normal.z(), t.normal_force, t.tangential_force.norm());
+    appendInt(line_, int(m.valid));
+    for (int k = 0; k < 3; ++k) appendG(line_, m.point[k], 9);
+    for (int k = 0; k < 3; ++k) appendG(line_, m.normal[k], 6);
+    appendG(line_, m.force, 6);
+    appendInt(line_, int(t.in_contact));
+    for (int k = 0; k < 3; ++k) appendG(line_, t.point[k], 9);
+    for (int k = 0; k < 3; ++k) appendG(line_, t.normal[k], 6);
+    appendG(line_, t.normal_force, 6);
+    appendG(line_, t.tangential_force.norm(), 6);
   }
-  for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q[j]);
-  for (int j = 0; j < joints_; ++j) std::fprintf(file_, ",%.9g", c.q_target.size() > j ? c.q_target[j] : 0.0);
-  for (int k = 0; k < extra_; ++k)
-    std::fprintf(file_, ",%.9g", std::size_t(k) < c.extra.size() ? c.extra[std::size_t(k)] : 0.0);
-  std::fprintf(file_, "\n");
+  for (int j = 0; j < joints_; ++j) appendG(line_, c.q[j], 9);
+  for (int j = 0; j < joints_; ++j) appendG(line_, c.q_target.size() > j ? c.q_target[j] : 0.0, 9);
+  for (int k = 0; k < extra_; ++k) appendG(line_, std::size_t(k) < c.extra.size() ? c.extra[std::size_t(k)] : 0.0, 9);
+  line_ += '\n';
+  std::fwrite(line_.data(), 1, line_.size(), file_);
   ++rows_;
 }
 

@@ -28,6 +28,9 @@ using Trajectory = Controller::Trajectory;
 
 enum class Measure { kHold, kTranslate, kRotate };
 
+/// Simulated seconds per wall second (0 when no wall time passed).
+double rate(double simulated, double wall) { return wall > 0 ? simulated / wall : 0.0; }
+
 /// Accumulates one phase's errors.
 struct Accumulator {
   PhaseMetrics m;
@@ -478,6 +481,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   loop.runUntil(sim.time() + 0.1, step, 0, log.get());
   sim.unfreezeObject();
   release_time = sim.time();
+  result.grasp_real_time_factor = rate(loop.simulatedSeconds(), loop.wallSeconds());
 
   std::string refused;  // a phase whose trajectory the controller refused (NaN, negative times)
   const auto run_phase = [&](const std::string& name, const Trajectory& t, Measure measure, int phase) {
@@ -495,10 +499,12 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     a.y_r = y_r;
     acc = &a;
     if (phase == 2 && t2 < 0) t2 = result.phase2_start = sim.time();
+    const double wall0 = loop.wallSeconds(), simulated0 = loop.simulatedSeconds();
     loop.runUntil(t.startTime() + std::max(t.duration(), 1e-3), step, phase, log.get(),
                   [&](const Cycle&) { return result.dropped; });
     acc = nullptr;
     result.phases.push_back(a.finish(sim.time()));
+    result.phases.back().real_time_factor = rate(loop.simulatedSeconds() - simulated0, loop.wallSeconds() - wall0);
   };
   Trajectory hold(p0, sim.time());
   hold.holdFor(config.task.stabilise_time);
@@ -554,7 +560,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     result.camera_position_rms = std::sqrt(camera_sum_pos / double(camera_n));
     result.camera_angle_rms = std::sqrt(camera_sum_angle / double(camera_n));
   }
-  result.real_time_factor = loop.simulatedSeconds() / loop.wallSeconds();
+  result.real_time_factor = rate(loop.simulatedSeconds(), loop.wallSeconds());
   result.visualizer = sim.visualizerStatus();
   result.visualizer_frames = sim.visualizerFrames();
   result.cycles = log ? log->rows() : long(std::lround(loop.simulatedSeconds() / config.controller.period));
@@ -803,6 +809,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["dropped"] = r.dropped;
   o["drop_time"] = r.drop_time;
   o["real_time_factor"] = r.real_time_factor;
+  o["grasp_real_time_factor"] = r.grasp_real_time_factor;
   Json reference = Json::array();
   for (int i = 0; i < 3; ++i)
     reference.push_back({r.plan.reference(i, 0), r.plan.reference(i, 1), r.plan.reference(i, 2)});
@@ -819,6 +826,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   Json phases = Json::array();
   for (const PhaseMetrics& p : r.phases)
     phases.push_back({{"name", p.name},
+                      {"real_time_factor", p.real_time_factor},
                       {"start", p.start},
                       {"end", p.end},
                       {"rms_task", p.rms_task},

@@ -9,11 +9,24 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 namespace inhand_sim {
 
 namespace {
+
+/// MuJoCo's last warning in this thread. Its default handler prints to stdout
+/// and appends to MUJOCO_LOG.TXT in the working directory; advanceTo() turns
+/// a warning into the engine's error instead.
+thread_local std::string last_warning;
+
+void recordWarning(const char* message) { last_warning = message ? message : ""; }
+
+void quietWarnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = recordWarning; });
+}
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -62,7 +75,7 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "  <option timestep=\"" << num(c.mujoco_timestep) << "\" gravity=\""
     << vec(c.gravity ? c.gravity_vector : Eigen::Vector3d::Zero()) << "\" cone=\"elliptic\" impratio=\""
-    << num(c.mujoco_impratio) << "\" integrator=\"implicit\"/>\n"
+    << num(c.mujoco_impratio) << "\" integrator=\"Euler\"/>\n"
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\" solref=\"" << num(c.mujoco_contact_time) << " 1\"/>\n"
     << "    <joint damping=\"" << num(c.servo.kd) << "\" armature=\"" << num(c.mujoco_armature) << "\"/>\n"
@@ -108,9 +121,23 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
       << "    </body>\n";
   }
   x << "  </worldbody>\n";
+  const std::string stiff = num(2 * c.mujoco_timestep > 0.002 ? 2 * c.mujoco_timestep : 0.002) + " 1";
+  x << "  <equality>\n";
   if (c.with_object)  // the phase-0 freeze: the object welded where it starts (off until freezeObject())
-    x << "  <equality>\n    <weld name=\"freeze\" body1=\"object\" active=\"false\" solref=\""
-      << num(2 * c.mujoco_timestep > 0.002 ? 2 * c.mujoco_timestep : 0.002) << " 1\"/>\n  </equality>\n";
+    x << "    <weld name=\"freeze\" body1=\"object\" active=\"false\" solref=\"" << stiff << "\"/>\n";
+  if (c.coupled_joints) {  // the rigid split: consecutive joints a, b of a coupling keep q_a = (s_a / s_b) q_b
+    const inhand::Actuation<double, 5, 5> actuation(model);
+    const auto name = [&](int joint) {
+      const int f = model.fingerOfJoint(joint);
+      return "f" + std::to_string(f) + "_j" + std::to_string(joint - model.fingerOffset(f));
+    };
+    for (const auto& k : model.couplings)
+      for (std::size_t i = 0; i + 1 < k.joints.size(); ++i)
+        x << "    <joint joint1=\"" << name(k.joints[i]) << "\" joint2=\"" << name(k.joints[i + 1])
+          << "\" polycoef=\"0 " << num(actuation.split(k.joints[i]) / actuation.split(k.joints[i + 1]))
+          << " 0 0 0\" solref=\"" << stiff << "\"/>\n";
+  }
+  x << "  </equality>\n";
   x << "  <actuator>\n";
   for (int f = 0; f < model.numFingers(); ++f)
     for (int j = 0; j < model.fingers[std::size_t(f)].numJoints(); ++j)
@@ -134,6 +161,14 @@ struct MujocoSimulation::Impl {
   int freeze_eq = -1;
   bool frozen = false;
   long steps = 0;
+  int warnings = 0;  ///< MuJoCo's warnings counted so far (mjData::warning).
+
+  /// Sum of MuJoCo's warning counters.
+  int warningCount() const {
+    int n = 0;
+    for (int i = 0; i < mjNWARNING; ++i) n += d->warning[i].number;
+    return n;
+  }
 
   Impl(const Model& mo, const SimOptions& c) : model(mo), config(c), actuation(mo) {}
   ~Impl() {
@@ -144,10 +179,6 @@ struct MujocoSimulation::Impl {
   bool build() {
     if (model.numMountJoints() != 0) {
       error = "MujocoSimulation: build the hand without the wrist mount";
-      return false;
-    }
-    if (config.coupled_joints) {
-      error = "MujocoSimulation: coupled joints are not modelled yet (use the simbody engine)";
       return false;
     }
     xml = mujocoXml(model, config);
@@ -170,6 +201,10 @@ struct MujocoSimulation::Impl {
       return false;
     }
     d = mj_makeData(m);
+    if (!d) {
+      error = "MujocoSimulation: MuJoCo could not allocate its data";
+      return false;
+    }
     body_id.resize(std::size_t(model.numFingers()));
     for (int f = 0; f < model.numFingers(); ++f) {
       for (int j = 0; j < model.fingers[std::size_t(f)].numJoints(); ++j) {
@@ -187,8 +222,11 @@ struct MujocoSimulation::Impl {
       freeze_eq = mj_name2id(m, mjOBJ_EQUALITY, "freeze");
     }
     mj_forward(m, d);
+    warnings = warningCount();
     return true;
   }
+
+  bool splitRatio(const Eigen::VectorXd& in, Eigen::VectorXd& q) const;
 
   /// The freeze: the weld to where the object starts on or off.
   void setFrozen(bool on) {
@@ -200,6 +238,7 @@ struct MujocoSimulation::Impl {
 
 MujocoSimulation::MujocoSimulation(const Model& model, const SimOptions& options)
     : impl_(std::make_unique<Impl>(model, options)) {
+  quietWarnings();
   if (!impl_->build()) {
     if (impl_->d) mj_deleteData(impl_->d);
     if (impl_->m) mj_deleteModel(impl_->m);
@@ -214,8 +253,19 @@ MujocoSimulation::~MujocoSimulation() = default;
 
 const std::string& MujocoSimulation::xml() const { return impl_->xml; }
 
-void MujocoSimulation::setJointAngles(const Eigen::VectorXd& q) {
-  if (!impl_->d || q.size() != Eigen::Index(impl_->qpos_adr.size())) return;
+/// @p q with its coupled joints in the split ratio when the engine drives
+/// the couplings; false for a vector of the wrong size.
+bool MujocoSimulation::Impl::splitRatio(const Eigen::VectorXd& in, Eigen::VectorXd& q) const {
+  if (in.size() != Eigen::Index(qpos_adr.size())) return false;
+  inhand::Actuation<double, 5, 5>::JointVector v = in;
+  if (config.coupled_joints && !actuation.project(v)) return false;
+  q = v;
+  return true;
+}
+
+void MujocoSimulation::setJointAngles(const Eigen::VectorXd& q_in) {
+  Eigen::VectorXd q;
+  if (!impl_->d || !impl_->splitRatio(q_in, q)) return;
   for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) {
     impl_->d->qpos[impl_->qpos_adr[i]] = q[Eigen::Index(i)];
     impl_->d->qvel[impl_->dof_adr[i]] = 0;
@@ -224,14 +274,16 @@ void MujocoSimulation::setJointAngles(const Eigen::VectorXd& q) {
   mj_forward(impl_->m, impl_->d);
 }
 
-void MujocoSimulation::setJointTargets(const Eigen::VectorXd& q_target) {
-  if (!impl_->d || q_target.size() != Eigen::Index(impl_->qpos_adr.size())) return;
+void MujocoSimulation::setJointTargets(const Eigen::VectorXd& q_in) {
+  Eigen::VectorXd q_target;
+  if (!impl_->d || !impl_->splitRatio(q_in, q_target)) return;
   for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) impl_->d->ctrl[i] = q_target[Eigen::Index(i)];
 }
 
 void MujocoSimulation::setActuatorTargets(const Eigen::VectorXd& a_target) {
   inhand::Actuation<double, 5, 5>::JointVector q;
-  if (impl_->actuation.split(a_target, q)) setJointTargets(q);
+  if (!impl_->d || !impl_->actuation.split(a_target, q)) return;
+  for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) impl_->d->ctrl[i] = q[Eigen::Index(i)];
 }
 
 void MujocoSimulation::setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
@@ -242,6 +294,8 @@ void MujocoSimulation::setObjectExternalForce(const Eigen::Vector3d& force, cons
     x[3 + k] = torque[k];
   }
 }
+
+bool MujocoSimulation::coupled() const { return impl_->config.coupled_joints; }
 
 const inhand::Actuation<double, 5, 5>& MujocoSimulation::actuation() const { return impl_->actuation; }
 
@@ -265,6 +319,13 @@ bool MujocoSimulation::advanceTo(double t) {
     mj_step(s.m, s.d);
     ++s.steps;
     ++calls;
+    if (s.warningCount() > s.warnings) {
+      // MuJoCo resets an unstable state to the model's initial one and goes on: stop here instead.
+      char b[200];
+      std::snprintf(b, sizeof b, "MuJoCo warned at t = %.6f s: ", s.d->time);
+      s.error = b + (last_warning.empty() ? std::string("(no message)") : last_warning);
+      return false;
+    }
     // A non-finite state stays non-finite: checking every 64th step (and the last) finds it.
     bool finite = true;
     if (calls % 64 == 0 || s.d->time >= t - 1e-12)

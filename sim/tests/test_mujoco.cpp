@@ -6,6 +6,8 @@
 // are translated and rotated within the experiments' targets.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "inhand_sim/experiment.hpp"
@@ -40,6 +42,57 @@ TEST(MujocoEngine, LinkFramesEqualTheLibrarysForwardKinematics) {
   EXPECT_LT(worst_r, 1e-9);
 }
 
+// Both engines: a free 2.5 cm sphere (no gravity) pushed with 1 N onto the
+// first finger's pad, always along the line from its centre to the pad
+// sphere's (a fixed direction would roll it off), the finger held by stiff
+// servos. The sensed normal force is the push in each (the sphere's statics)
+// and the two agree within 5 %, the normals within 0.05 rad: the contact
+// force, its frame and its sign come out of both engines alike.
+TEST(BothEngines, ASpherePushedOntoAFingertipFeelsTheSameNormalForce) {
+  const auto model = inhand::shadowHand<double>();
+  inhand::HandData<double, 5, 5> data(model);
+  ASSERT_EQ(inhand::forwardKinematics(model, data, model.neutralConfiguration()), inhand::Status::kOk);
+  const auto& tip = model.fingers[0].fingertip;
+  const Eigen::Vector3d centre = data.finger[0].link.back().act(tip.center);
+  inhand_sim::SimOptions options;
+  options.gravity = false;
+  options.palm_collision = false;
+  options.servo.kp = 50;
+  options.servo.kd = 0.5;
+  options.object.shape = inhand_sim::ObjectShape::kSphere;
+  options.object.pose.translation = centre - Eigen::Vector3d::UnitY() * (tip.radius + 0.025 - 0.2e-3);
+  const double push = 1.0;  // [N]
+  double force[2] = {0, 0};
+  Eigen::Vector3d normal[2];
+  for (int e = 0; e < 2; ++e) {
+    options.engine = e == 0 ? inhand_sim::EngineKind::kSimbody : inhand_sim::EngineKind::kMujoco;
+    const auto sim = inhand_sim::makeEngine(model, options);
+    ASSERT_TRUE(sim->error().empty()) << sim->error();
+    sim->setJointAngles(model.neutralConfiguration());
+    int samples = 0;  // the mean over the last 0.1 s
+    normal[e].setZero();
+    for (int k = 1; k <= 500; ++k) {
+      const Eigen::Vector3d pad = sim->linkPose(0, model.fingers[0].numJoints() - 1).act(tip.center);
+      sim->setObjectExternalForce(push * (pad - sim->objectPose().translation).normalized());
+      ASSERT_TRUE(sim->advanceTo(1e-3 * k)) << sim->name() << ": " << sim->error();
+      if (k <= 400 || k % 10 != 0) continue;
+      const auto contacts = sim->contacts();
+      ASSERT_TRUE(contacts[0].in_contact) << sim->name() << " at t = " << sim->time();
+      for (int f = 1; f < 5; ++f) EXPECT_FALSE(contacts[std::size_t(f)].in_contact) << sim->name() << " " << f;
+      force[e] += contacts[0].normal_force;
+      normal[e] += contacts[0].normal;
+      ++samples;
+    }
+    force[e] /= samples;
+    normal[e].normalize();
+    EXPECT_NEAR(force[e], push, 0.05 * push) << sim->name();
+    std::printf("%s: normal force %.4f N\n", sim->name(), force[e]);
+    EXPECT_LT((normal[e] + Eigen::Vector3d::UnitY()).norm(), 0.05) << sim->name();
+  }
+  EXPECT_NEAR(force[1], force[0], 0.05 * force[0]) << "MuJoCo against Simbody [N]";
+  EXPECT_LT(std::acos(std::min(1.0, normal[0].dot(normal[1]))), 0.05) << "[rad]";
+}
+
 // The paper's default task (translate, then rotate) on each object with
 // MuJoCo: the experiments' exact-sensing targets (translate y RMS <= 0.5 mm,
 // rotate RMS <= 0.01 rad) and the object kept (docs/simulation.md, "Two
@@ -67,6 +120,31 @@ std::string shapeName(const ::testing::TestParamInfo<inhand_sim::ObjectShape>& i
 INSTANTIATE_TEST_SUITE_P(Objects, MujocoExperiment,
                          ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kCylinder,
                                            inhand_sim::ObjectShape::kBox, inhand_sim::ObjectShape::kEllipsoid),
+                         shapeName);
+
+// The same with the coupled hand (J0 = J1 + J2 as one actuator, an equality
+// constraint J1 = J2), on the objects where the Simbody rig meets the targets
+// coupled (the coupled cylinder misses the rotation on both engines:
+// docs/results.md, docs/simulation.md).
+class MujocoCoupledExperiment : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
+
+TEST_P(MujocoCoupledExperiment, MeetsTheTrackingTargets) {
+  const auto model = inhand::shadowHand<double>();
+  inhand_sim::ExperimentOptions config;
+  config.sim.engine = inhand_sim::EngineKind::kMujoco;
+  config.sim.object.shape = GetParam();
+  config.hand.coupled = true;
+  const auto r = inhand_sim::runExperiment(model, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_FALSE(r.dropped);
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_LE(r.phases[1].rms_task, 0.5e-3);
+  EXPECT_LE(r.phases[2].rms_task, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, MujocoCoupledExperiment,
+                         ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kBox,
+                                           inhand_sim::ObjectShape::kEllipsoid),
                          shapeName);
 
 }  // namespace

@@ -60,6 +60,7 @@ class CsvLog {
   std::FILE* file_ = nullptr;
   int fingers_ = 0, joints_ = 0, extra_ = 0;
   long rows_ = 0;
+  std::string line_;  ///< The row being written.
 };
 
 /// Fixed-period loop around an Engine and a SensorModel.

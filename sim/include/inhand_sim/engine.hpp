@@ -132,7 +132,7 @@ struct SimOptions {
   double max_wall_per_call = 30;
   /// The mujoco engine: its time step [s], the time constant of its contacts
   /// (solref) [s] and the armature of every joint [kg m^2].
-  double mujoco_timestep = 5e-4;
+  double mujoco_timestep = 1e-3;
   double mujoco_contact_time = 0.004;  ///< See mujoco_timestep.
   double mujoco_armature = 1e-5;       ///< See mujoco_timestep.
   /// The mujoco engine's impratio: the stiffness of friction over that of

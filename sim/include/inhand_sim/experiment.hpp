@@ -224,6 +224,9 @@ struct PhaseMetrics {
   double rms_angle = 0, max_angle = 0;        ///< Orientation error (other angles for rotate) [rad].
   std::vector<double> rms_force_error;  ///< Per finger, true force vs the planner's target [N] (0: not in contact).
   double final_position = 0, final_angle = 0;  ///< Error at the end [m, rad].
+  /// Simulated seconds per wall second of the control loop in this phase
+  /// (engine, sensors, controller and logs).
+  double real_time_factor = 0;
 };
 
 /// The time after the release that ExperimentResult::release_speed covers [s].
@@ -257,11 +260,13 @@ struct ExperimentResult {
   bool dropped = false;              ///< Fewer than two contacts, or the object 2 cm off target.
   double drop_time = -1;             ///< When [s].
   double real_time_factor = 0;       ///< Simulated seconds per wall second, whole run.
-  long cycles = 0;                   ///< Control cycles run.
-  int worst_status = 0;              ///< Worst controller status after phase 0 (inhand::ControllerStatus as int).
-  std::uint32_t flags_seen = 0;      ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
-  int stale_cycles_injected = 0;     ///< Cycles that got stale data (FaultOptions::stale_cycles, unless dropped first).
-  int stale_cycles_reported = 0;     ///< Cycles in which step() returned kStaleInput.
+  /// The same for phase 0: the closing, the squeeze and the hand-over on the frozen object.
+  double grasp_real_time_factor = 0;
+  long cycles = 0;                ///< Control cycles run.
+  int worst_status = 0;           ///< Worst controller status after phase 0 (inhand::ControllerStatus as int).
+  std::uint32_t flags_seen = 0;   ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).
+  int stale_cycles_injected = 0;  ///< Cycles that got stale data (FaultOptions::stale_cycles, unless dropped first).
+  int stale_cycles_reported = 0;  ///< Cycles in which step() returned kStaleInput.
   /// Finger-cycles after phase 0 in which a true contact was not reported (dropouts).
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).

@@ -42,7 +42,7 @@ class MujocoSimulation final : public Engine {
   void setActuatorTargets(const Eigen::VectorXd& a_target) override;
   void setObjectExternalForce(const Eigen::Vector3d& force,
                               const Eigen::Vector3d& torque = Eigen::Vector3d::Zero()) override;
-  bool coupled() const override { return false; }
+  bool coupled() const override;
   const inhand::Actuation<double, 5, 5>& actuation() const override;
   void freezeObject() override;
   void unfreezeObject() override;
