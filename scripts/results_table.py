@@ -3,6 +3,7 @@
 
 usage: /usr/bin/python3 scripts/results_table.py DIR...
        /usr/bin/python3 scripts/results_table.py --pose DIR...
+       /usr/bin/python3 scripts/results_table.py --engines DIR...
 
 Each DIR holds a summary.json written by apps/paper_experiment. For the
 default translate+rotate task it prints one Markdown row per DIR: translate y
@@ -19,6 +20,11 @@ With --pose (the hold and waypoints tasks, tracked as a whole pose): object,
 sensing, task; position error RMS / max [mm]; orientation error RMS / max
 [rad]; force RMS over the fingers in contact [N]; settle [mm]; drop; real-time
 factor.
+
+With --engines (docs/simulation.md, the default task): object, engine,
+sensing; translate y RMS / max [mm]; rotate RMS / max [rad]; force RMS during
+the translation [N]; drop; wall time of the whole run [s]; real-time factor
+of the run and of its slowest phase (the grasp included).
 """
 import json
 import math
@@ -98,12 +104,27 @@ def row(directory):
     return finish(s, ph.get("stabilise"), cells)
 
 
+def engine_row(directory):
+    s = load(directory)
+    ph = {p["name"]: p for p in s["phases"]}
+    tr, ro = ph.get("translate"), ph.get("rotate")
+    cells = [s["object"], s.get("engine", "simbody"), sensing(s)]
+    cells.append("%.3f / %.3f" % (1e3 * tr["rms_task"], 1e3 * tr["max_task"]) if tr else "—")
+    cells.append("%.4f / %.4f" % (ro["rms_task"], ro["max_task"]) if ro else "—")
+    cells.append(force_rms(tr))
+    cells.append("yes" if s["dropped"] else "no")
+    cells.append("%.2f" % s["wall_seconds"])
+    slowest = min([s["grasp_real_time_factor"]] + [p["real_time_factor"] for p in s["phases"]])
+    cells.append("%.1f / %.1f" % (s["real_time_factor"], slowest))
+    return "| " + " | ".join(cells) + " |"
+
+
 def main(argv):
     if len(argv) < 2:
         sys.stderr.write(__doc__)
         return 2
-    mode = argv[1] if argv[1] in ("--pose", "--settle") else None
-    make = {"--pose": pose_row, "--settle": settle_row, None: row}[mode]
+    mode = argv[1] if argv[1] in ("--pose", "--settle", "--engines") else None
+    make = {"--pose": pose_row, "--settle": settle_row, "--engines": engine_row, None: row}[mode]
     for d in argv[2:] if mode else argv[1:]:
         print(make(d))
     return 0

@@ -6,6 +6,7 @@
 #include "inhand_sim/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -576,14 +577,17 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
 }  // namespace
 
 ExperimentResult runExperiment(const Model& model, const ExperimentOptions& config) {
+  const auto start = std::chrono::steady_clock::now();
+  ExperimentResult result;
   try {
-    return runExperimentUnguarded(model, config);
+    result = runExperimentUnguarded(model, config);
   } catch (const std::exception& e) {  // building the simulated system (the integrator's are caught in advanceTo())
-    ExperimentResult result;
+    result = ExperimentResult();
     result.simulator_error = e.what();
     result.message = std::string("simulator: ") + e.what();
-    return result;
   }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 namespace {
@@ -810,6 +814,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["drop_time"] = r.drop_time;
   o["real_time_factor"] = r.real_time_factor;
   o["grasp_real_time_factor"] = r.grasp_real_time_factor;
+  o["wall_seconds"] = r.wall_seconds;
   Json reference = Json::array();
   for (int i = 0; i < 3; ++i)
     reference.push_back({r.plan.reference(i, 0), r.plan.reference(i, 1), r.plan.reference(i, 2)});

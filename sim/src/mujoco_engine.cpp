@@ -70,7 +70,14 @@ std::string objectGeom(const ObjectOptions& o) {
 std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
   std::ostringstream x;
   const double mu = c.contact.static_friction;
-  const bool torsion = c.contact.soft_finger > 0;
+  // Torsional friction [m]: a moment of up to (3 pi / 16) mu_d a f_n about the
+  // normal, a = 2.6 mm the Hertz radius of a fingertip against a plane at 1 N
+  // (docs/simulation.md). The Simbody rig's meshed objects (cylinder, box)
+  // resist the spin so through their elastic foundation; its exact shapes
+  // (sphere, ellipsoid) only with the soft finger, soft_finger times that.
+  const bool meshed = c.object.shape == ObjectShape::kCylinder || c.object.shape == ObjectShape::kBox;
+  const double spin = (3 * M_PI / 16) * c.contact.dynamic_friction * 2.6e-3 * (meshed ? 1.0 : c.contact.soft_finger);
+  const bool torsion = spin > 0;
   x << "<mujoco model=\"inhand_" << model.name << "\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "  <option timestep=\"" << num(c.mujoco_timestep) << "\" gravity=\""
@@ -101,8 +108,7 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
       if (j + 1 == chain.numJoints())
         x << indent << "  <geom name=\"f" << f << "_tip\" type=\"sphere\" size=\"" << num(chain.fingertip.radius)
           << "\" pos=\"" << vec(chain.fingertip.center) << "\" contype=\"1\" conaffinity=\"2\" condim=\""
-          << (torsion ? 4 : 3) << "\" friction=\"" << num(mu) << " " << num(torsion ? 0.005 * c.contact.soft_finger : 0)
-          << " 0\" mass=\"0\"/>\n";
+          << (torsion ? 4 : 3) << "\" friction=\"" << num(mu) << " " << num(spin) << " 0\" mass=\"0\"/>\n";
       indent += "  ";
     }
     for (int j = chain.numJoints() - 1; j >= 0; --j) {
@@ -117,7 +123,7 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
       << "      <freejoint name=\"object\"/>\n"
       << "      <geom name=\"object\" " << objectGeom(o) << " mass=\"" << num(o.mass)
       << "\" contype=\"2\" conaffinity=\"1\" condim=\"" << (torsion ? 4 : 3) << "\" friction=\"" << num(mu) << " "
-      << num(torsion ? 0.005 * c.contact.soft_finger : 0) << " 0\"/>\n"
+      << num(spin) << " 0\"/>\n"
       << "    </body>\n";
   }
   x << "  </worldbody>\n";

@@ -130,14 +130,15 @@ struct SimOptions {
   /// Watchdog on wall time: advanceTo() fails when one call takes longer than
   /// this [s of wall time]. 0: no limit.
   double max_wall_per_call = 30;
-  /// The mujoco engine: its time step [s], the time constant of its contacts
-  /// (solref) [s] and the armature of every joint [kg m^2].
+  /// The mujoco engine: its (Euler) time step [s], the time constant of its
+  /// contacts (solref) [s] and the armature of every joint [kg m^2].
   double mujoco_timestep = 1e-3;
   double mujoco_contact_time = 0.004;  ///< See mujoco_timestep.
   double mujoco_armature = 1e-5;       ///< See mujoco_timestep.
   /// The mujoco engine's impratio: the stiffness of friction over that of
-  /// the normal (MuJoCo's soft contacts let a contact creep; more is firmer).
-  double mujoco_impratio = 10;
+  /// the normal (MuJoCo's soft contacts let a loaded contact creep; more is
+  /// firmer; at 10 heavy cylinders turned out of the grasp, docs/simulation.md).
+  double mujoco_impratio = 30;
 };
 
 /// What the simulation knows about one fingertip's contact with the object.

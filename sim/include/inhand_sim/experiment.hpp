@@ -262,6 +262,8 @@ struct ExperimentResult {
   double real_time_factor = 0;       ///< Simulated seconds per wall second, whole run.
   /// The same for phase 0: the closing, the squeeze and the hand-over on the frozen object.
   double grasp_real_time_factor = 0;
+  /// Wall time of runExperiment() [s]: the grasp planning, the engine's build and the run.
+  double wall_seconds = 0;
   long cycles = 0;                ///< Control cycles run.
   int worst_status = 0;           ///< Worst controller status after phase 0 (inhand::ControllerStatus as int).
   std::uint32_t flags_seen = 0;   ///< OR of the controller's flags after phase 0 (inhand::ControllerFlag).

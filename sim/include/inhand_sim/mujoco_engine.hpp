@@ -19,7 +19,9 @@ namespace inhand_sim {
 /// the fingertip spheres and the palm's front face (a plane at palm_face_y)
 /// as the only geometry that touches the object, the object as a primitive
 /// on a free joint (sphere, cylinder, box, ellipsoid), friction mu_s with
-/// elliptic cones (and torsional friction with soft_finger > 0), gravity.
+/// elliptic cones and torsional friction (the meshed objects' of the Simbody
+/// rig on the cylinder and box, the soft finger's on the others), a joint
+/// equality per coupling with coupled_joints, gravity, Euler integration.
 /// Bodies are named f<f>_l<j>, joints f<f>_j<j>, fingertip geoms f<f>_tip;
 /// the object is "object".
 std::string mujocoXml(const Engine::Model& model, const SimOptions& options);
@@ -27,7 +29,8 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& options);
 /// The hand and object in MuJoCo: see Engine for the methods. The phase-0
 /// freeze welds the object to where it starts (freezeObject() holds it
 /// there, not where it is then). If the model cannot be built, error() says
-/// why and advanceTo() returns false.
+/// why and advanceTo() returns false; so after any MuJoCo warning (an
+/// unstable state, which MuJoCo itself would reset and go on from).
 class MujocoSimulation final : public Engine {
  public:
   /// Builds the model; @p model must outlive the simulation.
