@@ -120,6 +120,13 @@ foreach(_case
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
 
+# --out creates the folder with its missing parents (MuJoCo, a short hold),
+# and a folder that cannot be made (a file in the way) is refused: exit 2.
+set(_nested "${CMAKE_CURRENT_BINARY_DIR}/demo_nested")
+add_test(NAME app.paper_experiment_creates_nested_out
+         COMMAND bash -c "rm -rf '${_nested}' && $<TARGET_FILE:paper_experiment> --engine mujoco --object sphere --task hold --duration 0.05 --out '${_nested}/a/b' >/dev/null && test -s '${_nested}/a/b/summary.json' && touch '${_nested}/file' && out=$($<TARGET_FILE:paper_experiment> --out '${_nested}/file/c' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'cannot create .*file/c'")
+set_tests_properties(app.paper_experiment_creates_nested_out PROPERTIES LABELS "app;sim" TIMEOUT 120)
+
 # A run judges itself: with 1 m of contact-position noise (--allow-extreme: far
 # past the rig's 2 cm) the controller rejects
 # every contact and never controls the grasp, and though the object stays in

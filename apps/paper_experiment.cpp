@@ -12,7 +12,6 @@
 //   paper_experiment                       # the paper's default: cylinder, translate then rotate
 //   paper_experiment --object box --task rotate --noise paper --out results/box
 //   paper_experiment --help
-#include <sys/stat.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -57,9 +56,9 @@ int main(int argc, char** argv) {
   }
   if (!args.ok) return fail(args.error);
   const std::string& out_dir = args.out_dir;
-  // Output folder (one level is created; its parent must exist).
-  struct stat st {};
-  if (stat(out_dir.c_str(), &st) != 0 && mkdir(out_dir.c_str(), 0755) != 0) return fail("cannot create " + out_dir);
+  // Output folder, with its missing parents.
+  const std::string made = inhand_sim::makeDirectories(out_dir);
+  if (!made.empty()) return fail(made);
   config.csv_path = out_dir + "/log.csv";
   if (config.geometry_every > 0) config.geometry_dir = out_dir;
   if (config.sim.engine == inhand_sim::EngineKind::kMujoco) config.mjcf_path = out_dir + "/mujoco_model.xml";

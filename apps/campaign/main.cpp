@@ -18,7 +18,6 @@
 //
 // The parts: options.cpp (the command line), draw.cpp (a trial from its seed), run.cpp (trials in child
 // processes, each judged into a CSV row), report.cpp (trials.csv, summary.md).
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -30,6 +29,7 @@
 #include <vector>
 
 #include "campaign.hpp"
+#include "inhand_sim/summary.hpp"
 
 namespace {
 
@@ -65,10 +65,9 @@ int main(int argc, char** argv) {
   }
   if (!args.ok) return fail(args.error);
   if (o.jobs == 0) o.jobs = std::max(1, int(std::thread::hardware_concurrency()));
-  struct stat st {};
-  if (stat(o.out.c_str(), &st) != 0 && mkdir(o.out.c_str(), 0755) != 0) return fail("cannot create " + o.out);
   const std::string rows_dir = o.out + "/rows";
-  if (stat(rows_dir.c_str(), &st) != 0 && mkdir(rows_dir.c_str(), 0755) != 0) return fail("cannot create " + rows_dir);
+  const std::string made = inhand_sim::makeDirectories(rows_dir);  // and DIR itself, with its parents
+  if (!made.empty()) return fail(made);
 
   // Draw.
   std::vector<Trial> trials;

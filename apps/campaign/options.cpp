@@ -277,7 +277,9 @@ std::vector<CampaignOption> buildTable() {
   t.push_back(flag("--require-success", kRun, "exit 1 unless every trial succeeds (regression tests)",
                    &Options::require_success));
   t.push_back(text(
-      "--out", kOutput, "DIR", "write DIR/trials.csv and DIR/summary.md (and each trial's row in DIR/rows)",
+      "--out", kOutput, "DIR",
+      "write DIR/trials.csv and DIR/summary.md (and each trial's row in DIR/rows; DIR and its missing parents are "
+      "created)",
       [](Options& o, const std::string& v) {
         o.out = v;
         return std::string();

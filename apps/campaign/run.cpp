@@ -16,6 +16,7 @@
 #include "campaign.hpp"
 #include "inhand_sim/cli.hpp"
 #include "inhand_sim/stderr_filter.hpp"
+#include "inhand_sim/summary.hpp"
 #include "inhand_sim/verdict.hpp"
 
 namespace inhand_campaign {
@@ -115,7 +116,7 @@ std::string renderFailures(std::vector<Row>& rows, const std::string& out, int m
   struct stat st {};
   if (stat(script.c_str(), &st) != 0) return "no pictures: " + script + " is not there";
   const std::string base = out + "/failures";
-  if (stat(base.c_str(), &st) != 0 && mkdir(base.c_str(), 0755) != 0) return "no pictures: cannot create " + base;
+  if (const std::string made = inhand_sim::makeDirectories(base); !made.empty()) return "no pictures: " + made;
   int rendered = 0;
   std::string problems;
   for (Row& r : rows) {
@@ -126,7 +127,7 @@ std::string renderFailures(std::vector<Row>& rows, const std::string& out, int m
     }
     const std::string rel = "failures/trial_" + std::to_string(r.trial.index);
     const std::string dir = out + "/" + rel;
-    if (stat(dir.c_str(), &st) != 0 && mkdir(dir.c_str(), 0755) != 0) continue;
+    if (!inhand_sim::makeDirectories(dir).empty()) continue;
     // The replay in a child process, as the trials run (a crash loses the pictures only).
     std::fflush(stdout);
     const pid_t pid = fork();

@@ -812,7 +812,7 @@ std::vector<OptionSpec> buildTable() {
   out.name = "--out";
   out.group = kOutput;
   out.metavar = "DIR";
-  out.help = "write DIR/log.csv (every cycle) and DIR/summary.json";
+  out.help = "write DIR/log.csv (every cycle) and DIR/summary.json (DIR and its missing parents are created)";
   out.kind = Kind::kText;
   out.apply = [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; };
   out.show = [](const C&) { return ParsedArgs{}.out_dir; };

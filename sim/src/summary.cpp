@@ -1,7 +1,9 @@
 // Copyright (c) 2026 the inhand authors. SPDX-License-Identifier: BSD-3-Clause
 #include "inhand_sim/summary.hpp"
 
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -45,6 +47,13 @@ std::vector<std::string> withoutOutputOptions(const std::vector<std::string>& ar
     out.push_back(args[i]);
   }
   return out;
+}
+
+std::string makeDirectories(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (!ec && std::filesystem::is_directory(path, ec)) return {};
+  return "cannot create " + path + (ec ? ": " + ec.message() : std::string(": not a folder"));
 }
 
 }  // namespace inhand_sim
