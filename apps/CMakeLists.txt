@@ -54,7 +54,8 @@ endforeach()
 # Refusals: PROGRAM run with each case's arguments (and --out) exits 2 with a
 # message matching the case's pattern. A case is "NAME|ARGUMENTS|PATTERN"; the
 # test is app.PREFIXNAME.
-# (ARGV<i>, not ARGN: a list would split a case at a ';' inside a pattern's [].)
+# (Each case is its own argument ARGV<i>: expanding ARGN as a list would
+# re-split a case whose pattern holds an unbalanced '[' or ']'.)
 function(inhand_refusal_tests program prefix)
   math(EXPR _last "${ARGC} - 1")
   foreach(_i RANGE 2 ${_last})
@@ -120,11 +121,12 @@ foreach(_case
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
 
-# --out creates the folder with its missing parents (MuJoCo, a short hold),
-# and a folder that cannot be made (a file in the way) is refused: exit 2.
+# --out creates the folder with its missing parents (MuJoCo, a short hold; its
+# verdict does not matter here, exit 0 or 1), and a folder that cannot be made
+# (a file in the way) is refused: exit 2.
 set(_nested "${CMAKE_CURRENT_BINARY_DIR}/demo_nested")
 add_test(NAME app.paper_experiment_creates_nested_out
-         COMMAND bash -c "rm -rf '${_nested}' && $<TARGET_FILE:paper_experiment> --engine mujoco --object sphere --task hold --duration 0.05 --out '${_nested}/a/b' >/dev/null && test -s '${_nested}/a/b/summary.json' && touch '${_nested}/file' && out=$($<TARGET_FILE:paper_experiment> --out '${_nested}/file/c' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'cannot create .*file/c'")
+         COMMAND bash -c "rm -rf '${_nested}' && $<TARGET_FILE:paper_experiment> --engine mujoco --object sphere --task hold --duration 0.05 --out '${_nested}/a/b'; rc=$?; test $rc -le 1 && test -s '${_nested}/a/b/summary.json' && touch '${_nested}/file' && out=$($<TARGET_FILE:paper_experiment> --out '${_nested}/file/c' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'cannot create .*file/c'")
 set_tests_properties(app.paper_experiment_creates_nested_out PROPERTIES LABELS "app;sim" TIMEOUT 120)
 
 # A run judges itself: with 1 m of contact-position noise (--allow-extreme: far

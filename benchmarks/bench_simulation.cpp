@@ -6,7 +6,7 @@
 // gravity on, 1 ms control cycle. Counter rtf = simulated seconds per wall
 // second of the control loop (engine, sensors and controller; no log).
 //
-//   build/benchmarks/bench_simulation --benchmark_min_time=2
+//   build/benchmarks/bench_simulation
 #include <chrono>
 #include <memory>
 

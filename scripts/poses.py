@@ -8,9 +8,9 @@ import math
 
 
 def rodrigues(r):
-    """The rotation matrix of rotation vector r (identity when r is ~0 or not finite)."""
+    """The rotation matrix of rotation vector r (NaN in, NaN out)."""
     theta = math.sqrt(sum(c * c for c in r))
-    if not math.isfinite(theta) or theta < 1e-12:
+    if theta < 1e-12:
         return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     k = [c / theta for c in r]
     c, s, v = math.cos(theta), math.sin(theta), 1 - math.cos(theta)

@@ -69,7 +69,7 @@ def pose(row, prefix):
     r = np.array([row[prefix + "r" + a] for a in "xyz"])
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(r))):
         return None
-    return p, np.array(rodrigues(r))
+    return p, (np.array(rodrigues(r)) if np.all(np.isfinite(r)) else np.eye(3))  # no pose given: unrotated
 
 
 def object_surface(obj, n=18):

@@ -56,7 +56,7 @@ void CsvLog::write(const Cycle& c) {
   const Eigen::Vector3d& p = c.object_pose.translation;
   // std::to_chars with a precision formats as printf does (%.6f, %.9g, %.6g), without its cost.
   line_.clear();
-  char b[40];
+  char b[400];  // %.6f of the largest double: 309 digits, the point and 6 more
   line_.append(b, std::to_chars(b, b + sizeof b, c.time, std::chars_format::fixed, 6).ptr);
   appendInt(line_, c.phase);
   for (double x : {p.x(), p.y(), p.z(), r.x(), r.y(), r.z()}) appendG(line_, x, 9);

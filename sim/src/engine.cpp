@@ -15,6 +15,19 @@ void completeContactReading(ContactReading& r, const inhand::Pose<double>& dista
   r.tangential_force = r.force - r.normal_force * r.normal;
 }
 
+bool splitRatio(const inhand::Actuation<double, 5, 5>& actuation, bool coupled, const Eigen::VectorXd& in,
+                Eigen::VectorXd& out) {
+  if (in.size() != Eigen::Index(actuation.numJoints())) return false;
+  if (!coupled) {
+    out = in;
+    return true;
+  }
+  inhand::Actuation<double, 5, 5>::JointVector v = in;
+  if (!actuation.project(v)) return false;
+  out = v;
+  return true;
+}
+
 Eigen::Vector3d Engine::totalContactForce() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& c : contacts()) sum += c.force;

@@ -17,11 +17,36 @@ namespace inhand_sim {
 namespace {
 
 /// MuJoCo's last warning in this thread. Its default handler prints to stdout
-/// and appends to MUJOCO_LOG.TXT in the working directory; advanceTo() turns
-/// a warning into the engine's error instead.
+/// and appends to MUJOCO_LOG.TXT in the working directory; this one (set for
+/// the whole process, so for every MuJoCo user in it) only records it, and
+/// advanceTo() turns a warning into the engine's error.
 thread_local std::string last_warning;
 
 void recordWarning(const char* message) { last_warning = message ? message : ""; }
+
+/// The name of MuJoCo's warning @p w.
+const char* warningName(int w) {
+  switch (w) {
+    case mjWARN_INERTIA:
+      return "singular inertia";
+    case mjWARN_CONTACTFULL:
+      return "contact buffer full";
+    case mjWARN_CNSTRFULL:
+      return "constraint buffer full";
+    case mjWARN_VGEOMFULL:
+      return "visual geom buffer full";
+    case mjWARN_BADQPOS:
+      return "bad qpos";
+    case mjWARN_BADQVEL:
+      return "bad qvel";
+    case mjWARN_BADQACC:
+      return "bad qacc: unstable";
+    case mjWARN_BADCTRL:
+      return "bad ctrl";
+    default:
+      return "warning";
+  }
+}
 
 void quietWarnings() {
   static std::once_flag once;
@@ -91,7 +116,7 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
   if (c.palm_collision)  // the palm's front face: the palm fills y > palm_face_y, the plane's normal (its z) is -y
     x << "    <geom name=\"palm\" type=\"plane\" size=\"0 0 1\" pos=\"0 " << num(c.palm_face_y)
       << " 0\" zaxis=\"0 -1 0\" contype=\"1\" conaffinity=\"2\" condim=\"" << (torsion ? 4 : 3) << "\" friction=\""
-      << num(mu) << " 0.005 0.0001\"/>\n";
+      << num(mu) << " " << num(spin) << " 0\"/>\n";
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto& chain = model.fingers[std::size_t(f)];
     std::string indent = "    ";
@@ -131,17 +156,20 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
   x << "  <equality>\n";
   if (c.with_object)  // the phase-0 freeze: the object welded where it starts (off until freezeObject())
     x << "    <weld name=\"freeze\" body1=\"object\" active=\"false\" solref=\"" << stiff << "\"/>\n";
-  if (c.coupled_joints) {  // the rigid split: consecutive joints a, b of a coupling keep q_a = (s_a / s_b) q_b
+  if (c.coupled_joints) {  // the rigid split: consecutive joints a, b of a coupling keep s_b q_a = s_a q_b
     const inhand::Actuation<double, 5, 5> actuation(model);
     const auto name = [&](int joint) {
       const int f = model.fingerOfJoint(joint);
       return "f" + std::to_string(f) + "_j" + std::to_string(joint - model.fingerOffset(f));
     };
     for (const auto& k : model.couplings)
-      for (std::size_t i = 0; i + 1 < k.joints.size(); ++i)
-        x << "    <joint joint1=\"" << name(k.joints[i]) << "\" joint2=\"" << name(k.joints[i + 1])
-          << "\" polycoef=\"0 " << num(actuation.split(k.joints[i]) / actuation.split(k.joints[i + 1]))
-          << " 0 0 0\" solref=\"" << stiff << "\"/>\n";
+      for (std::size_t i = 0; i + 1 < k.joints.size(); ++i) {
+        int a = k.joints[i], b = k.joints[i + 1];
+        if (actuation.split(b) == 0) std::swap(a, b);  // joint2 has the non-zero split
+        if (actuation.split(b) == 0) continue;         // both fixed at 0 by their splits: nothing couples them
+        x << "    <joint joint1=\"" << name(a) << "\" joint2=\"" << name(b) << "\" polycoef=\"0 "
+          << num(actuation.split(a) / actuation.split(b)) << " 0 0 0\" solref=\"" << stiff << "\"/>\n";
+      }
   }
   x << "  </equality>\n";
   x << "  <actuator>\n";
@@ -167,13 +195,27 @@ struct MujocoSimulation::Impl {
   int freeze_eq = -1;
   bool frozen = false;
   long steps = 0;
-  int warnings = 0;  ///< MuJoCo's warnings counted so far (mjData::warning).
+  int warnings[mjNWARNING] = {};               ///< MuJoCo's warning counters after the build (mjData::warning).
+  std::vector<double> saved_qpos, saved_qvel;  ///< The state before the last step.
+  double saved_time = 0;
 
-  /// Sum of MuJoCo's warning counters.
-  int warningCount() const {
-    int n = 0;
-    for (int i = 0; i < mjNWARNING; ++i) n += d->warning[i].number;
-    return n;
+  /// The warning whose counter rose since the build, or -1.
+  int newWarning() const {
+    for (int i = 0; i < mjNWARNING; ++i)
+      if (d->warning[i].number > warnings[i]) return i;
+    return -1;
+  }
+  void save() {
+    std::copy(d->qpos, d->qpos + m->nq, saved_qpos.begin());
+    std::copy(d->qvel, d->qvel + m->nv, saved_qvel.begin());
+    saved_time = d->time;
+  }
+  /// Back to the state before the last step (MuJoCo resets a failed one to the initial state).
+  void restore() {
+    std::copy(saved_qpos.begin(), saved_qpos.end(), d->qpos);
+    std::copy(saved_qvel.begin(), saved_qvel.end(), d->qvel);
+    d->time = saved_time;
+    mj_forward(m, d);
   }
 
   Impl(const Model& mo, const SimOptions& c) : model(mo), config(c), actuation(mo) {}
@@ -228,11 +270,16 @@ struct MujocoSimulation::Impl {
       freeze_eq = mj_name2id(m, mjOBJ_EQUALITY, "freeze");
     }
     mj_forward(m, d);
-    warnings = warningCount();
+    for (int i = 0; i < mjNWARNING; ++i) warnings[i] = d->warning[i].number;
+    saved_qpos.assign(std::size_t(m->nq), 0.0);
+    saved_qvel.assign(std::size_t(m->nv), 0.0);
     return true;
   }
 
-  bool splitRatio(const Eigen::VectorXd& in, Eigen::VectorXd& q) const;
+  /// The servo targets (q order, in the split ratio when coupled).
+  void setTargets(const Eigen::VectorXd& q) {
+    for (std::size_t i = 0; i < qpos_adr.size(); ++i) d->ctrl[i] = q[Eigen::Index(i)];
+  }
 
   /// The freeze: the weld to where the object starts on or off.
   void setFrozen(bool on) {
@@ -259,19 +306,9 @@ MujocoSimulation::~MujocoSimulation() = default;
 
 const std::string& MujocoSimulation::xml() const { return impl_->xml; }
 
-/// @p q with its coupled joints in the split ratio when the engine drives
-/// the couplings; false for a vector of the wrong size.
-bool MujocoSimulation::Impl::splitRatio(const Eigen::VectorXd& in, Eigen::VectorXd& q) const {
-  if (in.size() != Eigen::Index(qpos_adr.size())) return false;
-  inhand::Actuation<double, 5, 5>::JointVector v = in;
-  if (config.coupled_joints && !actuation.project(v)) return false;
-  q = v;
-  return true;
-}
-
 void MujocoSimulation::setJointAngles(const Eigen::VectorXd& q_in) {
   Eigen::VectorXd q;
-  if (!impl_->d || !impl_->splitRatio(q_in, q)) return;
+  if (!impl_->d || !splitRatio(impl_->actuation, impl_->config.coupled_joints, q_in, q)) return;
   for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) {
     impl_->d->qpos[impl_->qpos_adr[i]] = q[Eigen::Index(i)];
     impl_->d->qvel[impl_->dof_adr[i]] = 0;
@@ -282,14 +319,13 @@ void MujocoSimulation::setJointAngles(const Eigen::VectorXd& q_in) {
 
 void MujocoSimulation::setJointTargets(const Eigen::VectorXd& q_in) {
   Eigen::VectorXd q_target;
-  if (!impl_->d || !impl_->splitRatio(q_in, q_target)) return;
-  for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) impl_->d->ctrl[i] = q_target[Eigen::Index(i)];
+  if (!impl_->d || !splitRatio(impl_->actuation, impl_->config.coupled_joints, q_in, q_target)) return;
+  impl_->setTargets(q_target);
 }
 
 void MujocoSimulation::setActuatorTargets(const Eigen::VectorXd& a_target) {
   inhand::Actuation<double, 5, 5>::JointVector q;
-  if (!impl_->d || !impl_->actuation.split(a_target, q)) return;
-  for (std::size_t i = 0; i < impl_->qpos_adr.size(); ++i) impl_->d->ctrl[i] = q[Eigen::Index(i)];
+  if (impl_->d && impl_->actuation.split(a_target, q)) impl_->setTargets(q);
 }
 
 void MujocoSimulation::setObjectExternalForce(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
@@ -322,13 +358,16 @@ bool MujocoSimulation::advanceTo(double t) {
   const auto start = std::chrono::steady_clock::now();
   long calls = 0;
   while (s.d->time < t - 1e-12) {
+    s.save();
+    last_warning.clear();
     mj_step(s.m, s.d);
     ++s.steps;
     ++calls;
-    if (s.warningCount() > s.warnings) {
-      // MuJoCo resets an unstable state to the model's initial one and goes on: stop here instead.
+    if (const int w = s.newWarning(); w >= 0) {
+      // MuJoCo reset the state to the initial one and would go on: stop where the step began instead.
+      s.restore();
       char b[200];
-      std::snprintf(b, sizeof b, "MuJoCo warned at t = %.6f s: ", s.d->time);
+      std::snprintf(b, sizeof b, "MuJoCo warned (%s) in the step from t = %.6f s: ", warningName(w), s.saved_time);
       s.error = b + (last_warning.empty() ? std::string("(no message)") : last_warning);
       return false;
     }

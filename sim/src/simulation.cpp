@@ -430,12 +430,12 @@ HandSimulation::HandSimulation(const Model& model, const SimOptions& config)
 HandSimulation::~HandSimulation() = default;
 
 namespace {
-/// @p q with its coupled joints in the split ratio (when @p coupled).
+/// @p q with its coupled joints in the split ratio (when @p coupled); throws for a vector of the wrong size.
 Eigen::VectorXd splitRatio(const inhand::Actuation<double, 5, 5>& act, bool coupled, const Eigen::VectorXd& q) {
-  if (!coupled) return q;
-  inhand::Actuation<double, 5, 5>::JointVector v = q;
-  if (!act.project(v)) throw std::invalid_argument("HandSimulation: joint vector of the wrong size");
-  return v;
+  Eigen::VectorXd out;
+  if (!inhand_sim::splitRatio(act, coupled, q, out))
+    throw std::invalid_argument("HandSimulation: joint vector of the wrong size");
+  return out;
 }
 }  // namespace
 

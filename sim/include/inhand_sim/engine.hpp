@@ -137,7 +137,8 @@ struct SimOptions {
   double mujoco_armature = 1e-5;       ///< See mujoco_timestep.
   /// The mujoco engine's impratio: the stiffness of friction over that of
   /// the normal (MuJoCo's soft contacts let a loaded contact creep; more is
-  /// firmer; at 10 heavy cylinders turned out of the grasp, docs/simulation.md).
+  /// firmer; lower values let heavy cylinders turn out of the grasp,
+  /// docs/simulation.md).
   double mujoco_impratio = 30;
 };
 
@@ -158,6 +159,12 @@ struct ContactReading {
 /// force split into its normal and tangential parts.
 void completeContactReading(ContactReading& reading, const inhand::Pose<double>& distal,
                             const Eigen::Vector3d& tip_centre);
+
+/// @p in (q order) with its coupled joints put into the split ratio of
+/// @p actuation when @p coupled (SimOptions::coupled_joints), else as it is.
+/// False (and @p out untouched) for a vector of the wrong size.
+bool splitRatio(const inhand::Actuation<double, 5, 5>& actuation, bool coupled, const Eigen::VectorXd& in,
+                Eigen::VectorXd& out);
 
 /// A simulated hand holding an object: the interface the experiment, the
 /// grasp routine (runGrasp()), the sensors and the control loop use. Time
