@@ -96,101 +96,82 @@ const char* kRun = "run";
 const char* kTrials = "every trial";
 const char* kOutput = "output";
 
-CampaignOption flag(const char* name, const char* group, const char* help, bool Options::*member) {
-  CampaignOption c;
-  c.name = name;
-  c.group = group;
-  c.help = help;
-  c.apply = [member](Options& o, const std::string&) {
-    o.*member = true;
-    return std::string();
-  };
-  c.show = [member](const Options& o) { return std::string(o.*member ? "on" : "off"); };
-  return c;
-}
-
-CampaignOption integer(const char* name, const char* group, const char* metavar, const char* help, double lo, double hi,
-                       std::function<void(Options&, long long)> set, std::function<std::string(const Options&)> show) {
+/// The fields every option has; the builders below add their kind's.
+CampaignOption spec(const char* name, const char* group, const char* metavar, const char* help, Kind kind,
+                    std::function<std::string(const Options&)> show) {
   CampaignOption c;
   c.name = name;
   c.group = group;
   c.metavar = metavar;
   c.help = help;
-  c.kind = Kind::kInteger;
+  c.kind = kind;
+  c.show = std::move(show);
+  return c;
+}
+
+CampaignOption flag(const char* name, const char* group, const char* help, bool Options::*member) {
+  CampaignOption c = spec(name, group, "", help, Kind::kFlag,
+                          [member](const Options& o) { return std::string(o.*member ? "on" : "off"); });
+  c.apply = [member](Options& o, const std::string&) {
+    o.*member = true;
+    return std::string();
+  };
+  return c;
+}
+
+CampaignOption integer(const char* name, const char* group, const char* metavar, const char* help, double lo, double hi,
+                       std::function<void(Options&, long long)> set, std::function<std::string(const Options&)> show) {
+  CampaignOption c = spec(name, group, metavar, help, Kind::kInteger, std::move(show));
   c.lo = lo;
   c.hi = hi;
   c.apply = [set](Options& o, const std::string& v) {
     set(o, std::strtoll(v.c_str(), nullptr, 10));
     return std::string();
   };
-  c.show = std::move(show);
   return c;
 }
 
 CampaignOption list(const char* name, const char* metavar, const char* help, std::vector<std::string> words,
                     std::vector<std::string> Options::*member) {
-  CampaignOption c;
-  c.name = name;
-  c.group = kDraw;
-  c.metavar = metavar;
-  c.help = help;
-  c.kind = Kind::kList;
+  CampaignOption c =
+      spec(name, kDraw, metavar, help, Kind::kList, [member](const Options& o) { return join(o.*member); });
   c.words = std::move(words);
   c.apply = [member](Options& o, const std::string& v) {
     o.*member = split(v);
     return std::string();
   };
-  c.show = [member](const Options& o) { return join(o.*member); };
   return c;
 }
 
 CampaignOption word(const char* name, const char* help, std::vector<std::string> words, std::string Options::*member) {
-  CampaignOption c;
-  c.name = name;
-  c.group = kTrials;
-  c.metavar = "NAME";
-  c.help = help;
-  c.kind = Kind::kWord;
+  CampaignOption c = spec(name, kTrials, "NAME", help, Kind::kWord, [member](const Options& o) { return o.*member; });
   c.words = std::move(words);
   c.apply = [member](Options& o, const std::string& v) {
     o.*member = v;
     return std::string();
   };
-  c.show = [member](const Options& o) { return o.*member; };
   return c;
 }
 
 CampaignOption real(const char* name, const char* metavar, const char* unit, const char* help, double hi,
                     std::function<void(Options&, const std::string&)> set,
                     std::function<std::string(const Options&)> show) {
-  CampaignOption c;
-  c.name = name;
-  c.group = kTrials;
-  c.metavar = metavar;
+  CampaignOption c = spec(name, kTrials, metavar, help, Kind::kReal, std::move(show));
   c.unit = unit;
-  c.help = help;
-  c.kind = Kind::kReal;
   c.lo = 0;
   c.hi = hi;
   c.apply = [set](Options& o, const std::string& v) {
     set(o, v);
     return std::string();
   };
-  c.show = std::move(show);
   return c;
 }
 
 CampaignOption text(const char* name, const char* group, const char* metavar, const char* help,
                     std::function<std::string(Options&, const std::string&)> apply,
                     std::function<std::string(const Options&)> show) {
-  CampaignOption c;
-  c.name = name;
-  c.group = group;
-  c.metavar = metavar;
-  c.help = help;
-  c.kind = Kind::kText;
+  CampaignOption c = spec(name, group, metavar, help, Kind::kText, std::move(show));
   c.apply = std::move(apply);
-  c.show = std::move(show);
   return c;
 }
 
@@ -285,12 +266,11 @@ std::vector<CampaignOption> buildTable() {
         return std::string();
       },
       [](const Options& o) { return o.out; }));
-  CampaignOption markdown;  // read before the parser (parseCampaignArgs)
-  markdown.name = "--help-markdown";
-  markdown.group = kOutput;
-  markdown.help = "print the options as Markdown (docs/campaign_options.md) and exit";
+  // Read before the parser (parseCampaignArgs).
+  CampaignOption markdown =
+      spec("--help-markdown", kOutput, "", "print the options as Markdown (docs/campaign_options.md) and exit",
+           Kind::kFlag, [](const Options&) { return std::string("off"); });
   markdown.apply = [](Options&, const std::string&) { return std::string(); };
-  markdown.show = [](const Options&) { return std::string("off"); };
   t.push_back(markdown);
   return t;
 }

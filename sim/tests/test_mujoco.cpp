@@ -12,6 +12,7 @@
 
 #include "inhand_sim/experiment.hpp"
 #include "inhand_sim/mujoco_engine.hpp"
+#include "sphere_on_finger.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -50,17 +51,11 @@ TEST(MujocoEngine, LinkFramesEqualTheLibrarysForwardKinematics) {
 // force, its frame and its sign come out of both engines alike.
 TEST(BothEngines, ASpherePushedOntoAFingertipFeelsTheSameNormalForce) {
   const auto model = inhand::shadowHand<double>();
-  inhand::HandData<double, 5, 5> data(model);
-  ASSERT_EQ(inhand::forwardKinematics(model, data, model.neutralConfiguration()), inhand::Status::kOk);
   const auto& tip = model.fingers[0].fingertip;
-  const Eigen::Vector3d centre = data.finger[0].link.back().act(tip.center);
-  inhand_sim::SimOptions options;
-  options.gravity = false;
+  inhand_sim::SimOptions options = inhand_test::sphereOnFirstFinger(0.2e-3);
   options.palm_collision = false;
   options.servo.kp = 50;
   options.servo.kd = 0.5;
-  options.object.shape = inhand_sim::ObjectShape::kSphere;
-  options.object.pose.translation = centre - Eigen::Vector3d::UnitY() * (tip.radius + 0.025 - 0.2e-3);
   const double push = 1.0;  // [N]
   double force[2] = {0, 0};
   Eigen::Vector3d normal[2];
@@ -99,17 +94,28 @@ TEST(BothEngines, ASpherePushedOntoAFingertipFeelsTheSameNormalForce) {
 // engines").
 class MujocoExperiment : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
 
-TEST_P(MujocoExperiment, MeetsTheTrackingTargets) {
+/// The default experiment on @p shape with MuJoCo, the plain or the coupled hand.
+inhand_sim::ExperimentResult runOnMujoco(inhand_sim::ObjectShape shape, bool coupled) {
   const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.engine = inhand_sim::EngineKind::kMujoco;
-  config.sim.object.shape = GetParam();
-  const auto r = inhand_sim::runExperiment(model, config);
+  config.sim.object.shape = shape;
+  config.hand.coupled = coupled;
+  return inhand_sim::runExperiment(model, config);
+}
+
+/// Kept, and translated and rotated within the exact-sensing targets.
+void expectTrackingTargets(const inhand_sim::ExperimentResult& r) {
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_FALSE(r.dropped);
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_LE(r.phases[1].rms_task, 0.5e-3);
   EXPECT_LE(r.phases[2].rms_task, 0.01);
+}
+
+TEST_P(MujocoExperiment, MeetsTheTrackingTargets) {
+  const auto r = runOnMujoco(GetParam(), false);
+  expectTrackingTargets(r);
   EXPECT_GT(r.grasp.contact_time, 0);
 }
 
@@ -128,19 +134,7 @@ INSTANTIATE_TEST_SUITE_P(Objects, MujocoExperiment,
 // docs/results.md, docs/simulation.md).
 class MujocoCoupledExperiment : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
 
-TEST_P(MujocoCoupledExperiment, MeetsTheTrackingTargets) {
-  const auto model = inhand::shadowHand<double>();
-  inhand_sim::ExperimentOptions config;
-  config.sim.engine = inhand_sim::EngineKind::kMujoco;
-  config.sim.object.shape = GetParam();
-  config.hand.coupled = true;
-  const auto r = inhand_sim::runExperiment(model, config);
-  ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_FALSE(r.dropped);
-  ASSERT_EQ(r.phases.size(), 3u);
-  EXPECT_LE(r.phases[1].rms_task, 0.5e-3);
-  EXPECT_LE(r.phases[2].rms_task, 0.01);
-}
+TEST_P(MujocoCoupledExperiment, MeetsTheTrackingTargets) { expectTrackingTargets(runOnMujoco(GetParam(), true)); }
 
 INSTANTIATE_TEST_SUITE_P(Objects, MujocoCoupledExperiment,
                          ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kBox,

@@ -6,26 +6,12 @@
 
 #include "inhand_sim/control_loop.hpp"
 #include "inhand_sim/simulation.hpp"
+#include "sphere_on_finger.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace inhand_test;
-
-/// Neutral hand (fingers straight up, pads facing -y); a 2.5 cm sphere
-/// touching the FF pad sphere with @p penetration.
-inhand_sim::SimOptions sphereOnFirstFinger(double penetration) {
-  const auto model = inhand::shadowHand<double>();
-  inhand::HandData<double, 5, 5> data(model);
-  EXPECT_EQ(inhand::forwardKinematics(model, data, model.neutralConfiguration()), inhand::Status::kOk);
-  const auto& tip = model.fingers[0].fingertip;
-  const Eigen::Vector3d centre = data.finger[0].link.back().act(tip.center);
-  inhand_sim::SimOptions config;
-  config.gravity = false;
-  config.object.shape = inhand_sim::ObjectShape::kSphere;
-  config.object.pose.translation = centre - Eigen::Vector3d::UnitY() * (tip.radius + 0.025 - penetration);
-  return config;
-}
 
 TEST(SimbodyContact, SensedPointNormalAndForceOfASpherePair) {
   const auto model = inhand::shadowHand<double>();
