@@ -686,6 +686,15 @@ std::vector<OptionSpec> buildTable() {
         return Groups{{c.controller.release_scale, c.controller.relax_delay, c.controller.relax_rate}};
       }));
   t.back().counts = {1, 3};
+  t.push_back(numberOption(
+      "--max-finger-force", kController, "F",
+      "a per-finger maximum of the grip: the squeeze and the grip adaptation never ask more of a finger than F "
+      "(the squeeze's shares scaled down together; the controller's force targets bounded while its grip "
+      "adaptation is on)",
+      {{"F", 0.05, 20, "N"}}, [](C& c, const V& v) { c.controller.max_finger_force = v.numbers()[0]; },
+      [](const C& c) {
+        return std::isfinite(c.controller.max_finger_force) ? Groups{{c.controller.max_finger_force}} : Groups{};
+      }));
   t.push_back(flagOption(
       "--relax-repeat", kController,
       "with --release-grip: relax again after each quiet DELAY (off: a slip once the grip falls "

@@ -253,6 +253,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   const double release_scale = config.controller.releaseScale();
   GraspOptions squeeze = config.grasp.options;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
+  squeeze.max_finger_force = config.controller.max_finger_force;
   result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
   if (!sim.error().empty()) {
     result.simulator_error = sim.error();
@@ -275,7 +276,8 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   for (auto& f : cc.desired_force) f = config.grasp.options.grip_force;
   if (config.grasp.options.balance_moment)  // hold the squeeze's balanced shares (the grip adaptation scales them)
     for (int f : plan.fingers)
-      cc.desired_force[std::size_t(f)] = result.grasp.force_target[std::size_t(f)] / release_scale;
+      cc.desired_force[std::size_t(f)] =
+          result.grasp.force_target[std::size_t(f)] / (release_scale * result.grasp.squeeze_cut);
   cc.planner.type =
       config.controller.paper_planner ? inhand::ForcePlannerType::kOpposing : inhand::ForcePlannerType::kGeneral;
   cc.planner.balance_weight = config.controller.balance_weight;
@@ -283,6 +285,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   cc.force_rigid_rejection = config.controller.force_rigid_rejection;
   cc.ik.use_couplings = config.hand.coupled;
   cc.grip.enabled = config.controller.grip_adaptation || release_scale > 1;
+  cc.grip.max_finger_force = config.controller.max_finger_force;
   if (release_scale > 1) {
     cc.grip.start_scale = release_scale;
     cc.grip.relax_delay = config.controller.relax_delay;
@@ -297,6 +300,12 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   cc.velocity_feedforward = config.controller.velocity_feedforward;
   cc.load = config.controller.load;
   cc.estimation.gain = config.controller.estimator_gain;
+  {
+    double sum = 0, largest = 0;
+    for (double d : cc.desired_force) sum += d, largest = std::max(largest, d);
+    result.grip_share_ratio = largest > 0 ? sum / largest : 0;
+  }
+  double grip_sum = 0;
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
   if (!config.controller.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
@@ -432,6 +441,13 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
       if (s == inhand::ControllerStatus::kStaleInput) ++result.stale_cycles_reported;
       for (std::size_t f = 0; f < c.truth.size(); ++f)
         result.hidden_contacts += c.truth[f].in_contact && !c.measured[f].valid ? 1 : 0;
+      double total = 0;
+      for (const auto& fo : out.finger) {
+        if (!fo.active) continue;
+        total += fo.force_target;
+        result.max_force_target = std::max(result.max_force_target, fo.force_target);
+      }
+      grip_sum += total;
       const bool finite = out.q_target.allFinite() && out.qdot.allFinite() && out.actuator_target.allFinite();
       if (!finite || (out.q_target.array() < lower.array()).any() || (out.q_target.array() > upper.array()).any())
         ++result.bad_outputs;
@@ -557,6 +573,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     }
   }
   result.worst_status = worst;
+  if (result.judged_cycles > 0) result.grip_total_mean = grip_sum / double(result.judged_cycles);
   if (camera_n > 0) {
     result.camera_position_rms = std::sqrt(camera_sum_pos / double(camera_n));
     result.camera_angle_rms = std::sqrt(camera_sum_angle / double(camera_n));
@@ -724,6 +741,7 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"max_speed", {k.motion.max_linear_speed, k.motion.max_angular_speed}},
                 {"period", k.period},
                 {"grip_adaptation", k.grip_adaptation},
+                {"max_finger_force", std::isfinite(k.max_finger_force) ? Json(k.max_finger_force) : Json(nullptr)},
                 {"release_grip",
                  {{"scale", k.releaseScale()},
                   {"relax_delay", k.relax_delay},
@@ -803,6 +821,8 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["stale_cycles_reported"] = r.stale_cycles_reported;
   o["hidden_contacts"] = r.hidden_contacts;
   o["bad_outputs"] = r.bad_outputs;
+  o["grip"] = {
+      {"total_mean", r.grip_total_mean}, {"max_force_target", r.max_force_target}, {"share_ratio", r.grip_share_ratio}};
   o["flags_seen"] = r.flags_seen;
   o["palm_shift"] = r.palm_shift;
   o["release_speed"] = r.release_speed;

@@ -690,6 +690,14 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
     }
   }
 
+  {
+    double largest = 0;
+    for (int f : plan.fingers) largest = std::max(largest, result.force_target[std::size_t(f)]);
+    if (largest > options.max_finger_force && options.max_finger_force > 0) {
+      result.squeeze_cut = options.max_finger_force / largest;
+      for (int f : plan.fingers) result.force_target[std::size_t(f)] *= result.squeeze_cut;
+    }
+  }
   Data data(model);
   loop.runUntil(
       sim.time() + options.squeeze_time,

@@ -672,6 +672,45 @@ TEST_F(ControllerBadInput, GripAdaptationRelaxesFromItsStartScale) {
   EXPECT_EQ(loop.out.grip_scale, 1.0);
 }
 
+// The per-finger maximum: the scale never lifts a desired force above
+// max_finger_force, a start scale of infinity starts at that ceiling, and no
+// force target (the thumb's balancing one too) exceeds it.
+TEST_F(ControllerBadInput, GripAdaptationKeepsEveryTargetWithinTheFingerMaximum) {
+  auto& options = loop.controller->options();
+  auto& grip = options.grip;
+  grip.enabled = true;
+  grip.slip_speed = std::numeric_limits<double>::infinity();
+  grip.position_error = 1e-4;  // every cycle raises (the pose is off below)
+  grip.max_scale = 10.0;
+  grip.max_finger_force = 2.0;
+  grip.start_scale = std::numeric_limits<double>::infinity();
+  double largest = 0;
+  for (double d : options.desired_force) largest = std::max(largest, d);
+  ASSERT_GT(largest, 0.0);
+  loop.controller->reset();
+  const auto off_target = [](auto& in) { in.object_pose.translation.z() -= 0.005; };
+  ASSERT_TRUE(inhand::isUsable(stepWith(off_target)));
+  EXPECT_DOUBLE_EQ(loop.out.grip_scale, 2.0 / largest) << "starts at the ceiling";
+  double top = 0;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(inhand::isUsable(stepWith(off_target)));
+    EXPECT_LE(loop.out.grip_scale, 2.0 / largest + 1e-12);
+    for (const auto& f : loop.out.finger)
+      if (f.active) top = std::max(top, f.force_target);
+  }
+  EXPECT_LE(top, 2.0 + 1e-12);
+  EXPECT_GT(top, 1.9) << "the thumb balances at the maximum";
+  // Without the adaptation the maximum does not bound the targets.
+  grip.enabled = false;
+  grip.max_finger_force = 0.5;
+  loop.controller->reset();
+  ASSERT_TRUE(inhand::isUsable(stepWith([](auto&) {})));
+  top = 0;
+  for (const auto& f : loop.out.finger)
+    if (f.active) top = std::max(top, f.force_target);
+  EXPECT_GT(top, 0.5);
+}
+
 // Load compensation, open loop (stepWith does not apply the command): the
 // resultant asked of the planner is stiffness e + integral_gain int e dt,
 // bounded by max_force, held while the data are stale, and forgotten with the

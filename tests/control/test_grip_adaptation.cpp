@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -101,6 +102,49 @@ TYPED_TEST(GripAdaptation, StartScaleIsClampedIntoItsRange) {
   grip.start_scale = S(2);
   grip.max_scale = S(0.5);
   EXPECT_EQ(inhand::gripStartScale(grip), S(1));
+}
+
+}  // namespace
+
+namespace {
+
+TYPED_TEST(GripAdaptation, TheCeilingKeepsTheLargestDesiredForceWithinTheFingerMaximum) {
+  using S = TypeParam;
+  inhand::GripAdaptationOptions<S> grip;
+  grip.enabled = true;
+  grip.max_scale = S(3);
+  EXPECT_EQ(inhand::gripCeiling(grip, S(2)), S(3)) << "no maximum: max_scale";
+  grip.max_finger_force = S(5);
+  EXPECT_EQ(inhand::gripCeiling(grip, S(2)), S(2.5));
+  EXPECT_EQ(inhand::gripCeiling(grip, S(1)), S(3)) << "max_scale binds first";
+  EXPECT_NEAR(inhand::gripCeiling(grip, S(6)), S(5) / S(6), S(1e-6)) << "the maximum wins over a desired force";
+  EXPECT_EQ(inhand::gripCeiling(grip, std::numeric_limits<S>::quiet_NaN()), S(3));
+  EXPECT_EQ(inhand::gripCeiling(grip, S(0)), S(3));
+  const std::vector<S> desired{S(1), S(2), S(0.5)};
+  EXPECT_EQ(inhand::gripCeilingFor(grip, desired), S(2.5));
+  // Start at the ceiling (infinity), and never grow past it.
+  grip.start_scale = std::numeric_limits<S>::infinity();
+  inhand::GripAdaptationState<S> st;
+  inhand::resetGripAdaptation(grip, st, S(2.5));
+  EXPECT_EQ(st.scale, S(2.5));
+  for (int k = 0; k < 100; ++k)
+    (void)inhand::updateGripAdaptation(grip, true, true, inhand::Vector3<S>(1, 0, 0), S(0.01), st, S(2.5));
+  EXPECT_EQ(st.scale, S(2.5));
+  // A lower ceiling (the desired forces grew) pulls the scale down to it.
+  (void)inhand::updateGripAdaptation(grip, false, false, inhand::Vector3<S>(inhand::Vector3<S>::Zero()), S(0.01), st,
+                                     S(2));
+  EXPECT_EQ(st.scale, S(2));
+  grip.start_scale = -std::numeric_limits<S>::infinity();
+  inhand::resetGripAdaptation(grip, st, S(2.5));
+  EXPECT_EQ(st.scale, S(1));
+  // Below 1: the scale stays at the ceiling, whatever the triggers and the relaxation.
+  grip.start_scale = S(2);
+  grip.relax_delay = S(0);
+  inhand::resetGripAdaptation(grip, st, S(0.5));
+  EXPECT_EQ(st.scale, S(0.5));
+  for (int k = 0; k < 100; ++k)
+    (void)inhand::updateGripAdaptation(grip, k % 2 == 0, true, inhand::Vector3<S>(1, 0, 0), S(0.01), st, S(0.5));
+  EXPECT_EQ(st.scale, S(0.5));
 }
 
 }  // namespace

@@ -61,11 +61,12 @@ namespace inhand {
   template struct ObjectMotionSample<S>;                                                                              \
   template struct EstimatorContact<S>;                                                                                \
   template void detail::symmetricEigen4<S>(Eigen::Matrix<S, 4, 4>&, Eigen::Matrix<S, 4, 4>&);                         \
-  template S gripStartScale<S>(const GripAdaptationOptions<S>&);                                                      \
-  template void resetGripAdaptation<S>(const GripAdaptationOptions<S>&, GripAdaptationState<S>&);                     \
+  template S gripCeiling<S>(const GripAdaptationOptions<S>&, const S&);                                               \
+  template S gripStartScale<S>(const GripAdaptationOptions<S>&, const S&);                                            \
+  template void resetGripAdaptation<S>(const GripAdaptationOptions<S>&, GripAdaptationState<S>&, const S&);           \
   template S gripScale<S>(const GripAdaptationOptions<S>&, const GripAdaptationState<S>&);                            \
   template bool updateGripAdaptation<S>(const GripAdaptationOptions<S>&, bool, bool, const Vector3<S>&, const S&,     \
-                                        GripAdaptationState<S>&);                                                     \
+                                        GripAdaptationState<S>&, const S&);                                           \
   template Vector3<S> updateLoadCompensation<S>(const LoadCompensationOptions<S>&, bool, const Vector3<S>&, const S&, \
                                                 LoadCompensationState<S>&);
 

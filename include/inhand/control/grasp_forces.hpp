@@ -15,7 +15,8 @@ namespace inhand {
 /// Plans the force targets of the active fingers of @p out (contacts of
 /// @p data): desired forces ControllerOptions::desired_force times
 /// out.grip_scale, resultant out.load_force, moments about @p reference [m]
-/// in R. Writes each active FingerOutput::force_target and
+/// in R; with grip adaptation on, every target at most
+/// GripAdaptationOptions::max_finger_force. Writes each active FingerOutput::force_target and
 /// ControllerOutput::residual_force; @p plan and @p result are the planner's
 /// workspace.
 /// @return kFlagForcePlanner when the planner rejected its input (the targets
@@ -34,7 +35,12 @@ template <typename Scalar, int Fingers, int MaxJoints>
   }
   plan.reference_point = reference;
   plan.resultant = out.load_force;
-  const bool failed = isFailure(planContactForces(options.planner, plan, result));
+  // With grip adaptation, the targets at most its per-finger maximum.
+  ForcePlannerOptions<Scalar> planner = options.planner;
+  const Scalar cap = options.grip.max_finger_force;
+  if (options.grip.enabled && isFinite(cap) && cap > Scalar(0) && cap < planner.max_force)
+    planner.max_force = cap > planner.min_force ? cap : planner.min_force;
+  const bool failed = isFailure(planContactForces(planner, plan, result));
   out.residual_force = result.residual_force;
   for (std::size_t f = 0; f < out.finger.size(); ++f)
     if (out.finger[f].active) out.finger[f].force_target = result.target[f];

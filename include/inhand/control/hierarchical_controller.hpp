@@ -81,7 +81,7 @@ class HierarchicalController {
   void reset() {
     for (auto& s : state_) s.reset();
     for (std::size_t f = 0; f < was_active_.size(); ++f) was_active_[f] = false;  // (may be std::vector<bool>)
-    resetGripAdaptation(options_.grip, grip_);
+    resetGripAdaptation(options_.grip, grip_, gripCeilingFor(options_.grip, options_.desired_force));
     load_.reset();
     slip_.reset();
     estimate_.reset();
@@ -175,7 +175,8 @@ class HierarchicalController {
     // Desired object motion, then the grip and the load it calls for.
     objectMotion(in.time, dt, pose, pose_ok, out);
     const bool feedback = pose_ok && has_trajectory_;
-    if (updateGripAdaptation(options_.grip, slipping, feedback, out.object_error.translation, dt, grip_))
+    if (updateGripAdaptation(options_.grip, slipping, feedback, out.object_error.translation, dt, grip_,
+                             gripCeilingFor(options_.grip, options_.desired_force)))
       out.flags |= kFlagGripRaised;
     out.grip_scale = gripScale(options_.grip, grip_);
     out.load_force = updateLoadCompensation(options_.load, feedback, out.object_error.translation, dt, load_);

@@ -179,6 +179,9 @@ struct ExperimentControllerOptions {
   double relax_rate = 0.25;  ///< See release_scale [1/s].
   /// inhand::GripAdaptationOptions::relax_once (false: --relax-repeat).
   bool relax_once = true;
+  /// inhand::GripAdaptationOptions::max_finger_force, also the squeeze's
+  /// (GraspOptions::max_finger_force) [N]; infinity: none.
+  double max_finger_force = libraryControllerDefaults().grip.max_finger_force;
   /// Load compensation (inhand::LoadCompensationOptions; off by default): the
   /// planner's resultant from a PI law on the object's position error.
   inhand::LoadCompensationOptions<double> load = libraryControllerDefaults().load;
@@ -273,6 +276,13 @@ struct ExperimentResult {
   int hidden_contacts = 0;
   /// Cycles whose command was not finite or outside the joint limits (must be 0).
   int bad_outputs = 0;
+  /// The grip after phase 0: the mean over the cycles of the sum of the
+  /// force targets of the fingers in contact, and the largest target of any
+  /// finger in any cycle [N].
+  double grip_total_mean = 0, max_force_target = 0;
+  /// The controller's desired forces (its grip shares): their sum over their
+  /// largest (the total grip per newton of the largest finger's).
+  double grip_share_ratio = 0;
   /// SensingOptions::camera, after phase 0: frames delivered, cycles occluded.
   long camera_frames = 0;
   long camera_occluded_cycles = 0;

@@ -5,6 +5,7 @@
 /// object until contact is sensed, then squeeze to the desired grip force.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -181,6 +182,9 @@ struct GraspOptions {
   bool balance_moment = true;
   /// With balance_moment: no share below this fraction of grip_force.
   double min_share = 0.25;
+  /// The squeeze's largest force target at most this [N]: shares that would
+  /// ask more of a finger are scaled down together (GraspResult::squeeze_cut).
+  double max_finger_force = std::numeric_limits<double>::infinity();
   /// With balance_moment: the shares the balance starts from give the two
   /// outermost fingers along x_r (FF and RF) (1 + end_share) grip_force and
   /// the ones between them less, the same sum (0: grip_force each). Friction
@@ -195,7 +199,9 @@ struct GraspResult {
   double contact_time = 0;           ///< When the last finger touched [s].
   std::vector<double> force;         ///< Final normal force per finger [N] (0 unused).
   std::vector<double> force_target;  ///< The squeeze loop's force per finger [N].
-  Eigen::VectorXd q_target;          ///< Joint targets that hold this grip.
+  /// The factor GraspOptions::max_finger_force put on the shares (1: none).
+  double squeeze_cut = 1;
+  Eigen::VectorXd q_target;  ///< Joint targets that hold this grip.
   /// GraspPlan::imbalance of the contacts as they are (true normals at the end
   /// of the squeeze): larger than planned when the object is not where the
   /// grasp was planned (an offset) [per unit grip force].
