@@ -79,6 +79,9 @@ inhand_refusal_tests(campaign campaign_
     "refuses_twice_listed_object|--objects box,box|--objects: 'box' is listed twice"
     "refuses_unknown_camera|--camera maybe|--camera: 'maybe' is not one of off, on"
     "refuses_zero_grip|--grip 0|--grip: F = 0 is outside \\(0, 20\\] N"
+    "refuses_inverted_mass_range|--mass 0.5,0.1|--mass: '0.5,0.1' is not 0.001 <= LO <= HI <= 5"
+    "refuses_one_friction|--friction 0.4|--friction: '0.4' is not two numbers LO,HI"
+    "refuses_zero_finger_force|--max-finger-force 0|--max-finger-force: F = 0 is outside \\(0, 50\\] N"
     "refuses_replay_in_demo_args|--demo-args '--from-summary x.json'|--from-summary is read by paper_experiment itself")
 
 # Values no real rig has, integers that are not, options of another shape or
@@ -90,7 +93,8 @@ inhand_refusal_tests(paper_experiment paper_experiment_
     "refuses_box_on_sphere|--box 0.1,0.1,0.1 --object sphere|--box does not apply to --object sphere"
     "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate"
     "refuses_tactile_only_with_camera|--tactile-only --camera|--tactile-only excludes the camera"
-    "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera")
+    "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera"
+    "refuses_tiny_finger_force|--max-finger-force 0.01|--max-finger-force: F = 0.01 is outside")
 
 # docs/options.md is the option table as --help-markdown prints it (regenerate:
 # build/apps/paper_experiment --help-markdown > docs/options.md).
@@ -160,6 +164,12 @@ set_tests_properties(app.render_run_pictures PROPERTIES LABELS app)
 add_test(NAME app.campaign_renders_failures
          COMMAND bash -c "out='${CMAKE_CURRENT_BINARY_DIR}/campaign_failure'; rm -rf \"$out\"; $<TARGET_FILE:campaign> --trials 1 --tasks translate --faults none --noise 0 --tactile off --dropouts off --demo-args '--noise 1,0 --allow-extreme' --jobs 1 --out \"$out\"; grep -q 'keyframes](failures/trial_0/)' \"$out/summary.md\" && ls \"$out\"/failures/trial_0/keyframe_*.png")
 set_tests_properties(app.campaign_renders_failures PROPERTIES LABELS "app;sim" TIMEOUT 300)
+# --max-finger-force with a release grip that asks for more: the controller
+# starts at the ceiling, and no finger's force target exceeds the maximum
+# (summary.json's grip.max_force_target, the thumb's balancing target at it).
+add_test(NAME app.paper_experiment_max_finger_force
+         COMMAND bash -c "$<TARGET_FILE:paper_experiment> --engine mujoco --object sphere --task hold --duration 0.5 --max-finger-force 2 --release-grip 3,60,0.01 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_max_finger_force' >/dev/null && /usr/bin/python3 -c 'import json, sys; g = json.load(open(\"${CMAKE_CURRENT_BINARY_DIR}/demo_max_finger_force/summary.json\"))[\"grip\"]; print(g); sys.exit(0 if 1.9 < g[\"max_force_target\"] <= 2.0 else 1)'")
+set_tests_properties(app.paper_experiment_max_finger_force PROPERTIES LABELS "app;sim")
 # scripts/plot_estimate.py on a short run with the camera: true, estimated and camera pose.
 add_test(NAME app.plot_estimate_camera_run
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --camera --object sphere --task hold --duration 0.5 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' >/dev/null && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_estimate.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot' && test $(stat -c %s '${CMAKE_CURRENT_BINARY_DIR}/demo_camera_plot/estimate.png') -gt 20000")
@@ -180,11 +190,12 @@ endif()
 # A fixed-seed subset of the campaign as a regression test (trials 1-3 of seed
 # 11: the box translated with 1x noise, the tactile array, dropouts and a mass
 # change; with 2x noise and 50 stale cycles; waypoints with 1x noise, dropouts
-# and 50 stale cycles; the default setup, rated): all must succeed, never
+# and 50 stale cycles; the default setup, rated; masses and friction from the
+# earlier ranges, 10-300 g and mu 0.4-1.2): all must succeed, never
 # command a NaN or an out-of-limit target, and name the stale data and the
 # dropouts (the campaign's exit status).
 add_test(NAME app.campaign_regression
-         COMMAND campaign --trials 3 --first 1 --seed 11 --jobs 2 --require-success
+         COMMAND campaign --trials 3 --first 1 --seed 11 --mass 0.01,0.3 --friction 0.4,1.2 --jobs 2 --require-success
                  --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
 set_tests_properties(app.campaign_regression PROPERTIES LABELS "app;sim" TIMEOUT 300
                      FIXTURES_SETUP campaign_regression_out)
@@ -192,6 +203,13 @@ set_tests_properties(app.campaign_regression PROPERTIES LABELS "app;sim" TIMEOUT
 add_test(NAME app.campaign_margin_plot
          COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png'")
 set_tests_properties(app.campaign_margin_plot PROPERTIES LABELS "app;sim"
+                     FIXTURES_REQUIRED campaign_regression_out)
+# Its grip report: all three draws holdable at 5 N per finger (margins 5.3, 5.6
+# and 12.9), the mass fault's too after the change (3.7), and the efficiency's
+# median, trial 2's 14.866 N over 0.107875 kg g / 0.50283 = 7.06.
+add_test(NAME app.campaign_grip_report
+         COMMAND bash -c "f='${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/summary.md'; grep -q 'holdable draws: 3 / 3; success over them: 3 / 3' \"$f\" && grep -q 'holdable after the change: 1 / 1' \"$f\" && grep -q 'median 7.06,' \"$f\"")
+set_tests_properties(app.campaign_grip_report PROPERTIES LABELS "app;sim"
                      FIXTURES_REQUIRED campaign_regression_out)
 # Its trials ran with the default setup, rated: every command line has its options.
 add_test(NAME app.campaign_rated_setup

@@ -22,6 +22,9 @@ struct Options {
   std::vector<std::string> faults{"none", "stale", "impulse", "mass", "stuck"};
   std::vector<std::string> tactile{"off", "on"}, dropouts{"off", "on"};
   std::vector<std::string> camera{"off"};  ///< --camera: the object pose exact (off) or from the camera model (on)
+  double mass_lo = 0.01, mass_hi = 0.5;    ///< --mass: the object's mass is drawn from U(lo, hi) [kg]
+  double mu_lo = 0.25, mu_hi = 1.2;        ///< --friction: its static friction from U(lo, hi) (sliding 0.8 of it)
+  double max_finger_force = 5;             ///< --max-finger-force: the per-finger maximum of the holdability check [N]
   std::string out = "campaign";
   bool require_success = false;
   std::string setup = "rated";         ///< --setup: rated | demo
@@ -41,8 +44,11 @@ struct Trial {
   std::string object, task, fault;
   int noise = 0;
   bool tactile = false, dropouts = false;
-  bool camera = false;   ///< The object pose from the camera model (paper_experiment --camera).
-  int stale_cycles = 0;  ///< for the detection check
+  bool camera = false;    ///< The object pose from the camera model (paper_experiment --camera).
+  int stale_cycles = 0;   ///< for the detection check
+  double mass = 0;        ///< Drawn mass [kg], as its --mass says.
+  double mu = 0;          ///< Drawn static friction, as its --friction says.
+  double added_mass = 0;  ///< The mass fault's added mass [kg] (0: none).
   std::vector<std::string> args;
 };
 
@@ -55,6 +61,11 @@ struct Row {
   double settled_position = 0, settled_angle = 0;  ///< [m, rad]
   int stale_injected = 0, stale_reported = 0, hidden_contacts = 0, bad_outputs = 0;
   bool contact_lost = false;
+  /// Grip after the grasp: mean over the cycles of the sum of the force
+  /// targets [N], the largest target of any finger [N], and the grasp's
+  /// sum of desired forces over their largest (the total a grip can reach
+  /// with every finger at most max_finger_force, per newton of that maximum).
+  double grip_mean = 0, grip_max_finger = 0, share_ratio = 0;
   std::string pictures;  ///< Folder of its keyframes, relative to the campaign's (renderFailures()), or empty.
 };
 
@@ -106,7 +117,7 @@ std::string renderFailures(std::vector<Row>& rows, const std::string& out, int m
 /// The header of trials.csv.
 extern const char* const kHeader;
 /// The number of its columns (the command line, args, last).
-constexpr int kColumns = 30;
+constexpr int kColumns = 36;
 /// Reads the rows of rows_dir, writes out/trials.csv (a crashed trial gets a
 /// row with every column) and returns the rows.
 std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector<int>& exit_code,
@@ -117,6 +128,13 @@ struct Summary {
   int successes = 0, crashes = 0, bad_outputs = 0;
   int stale_expected = 0, stale_named = 0, lost_expected = 0, lost_named = 0;
 };
+/// Friction margin of the grasp's best grip within the per-finger maximum
+/// @p max_finger_force: mu * max_finger_force * share_ratio / (m g), for the
+/// drawn mass (with @p after_fault, plus the mass fault's) and friction.
+double holdableMargin(const Row& r, double max_finger_force, bool after_fault);
+/// The grip efficiency: mean total grip over the minimal total m g / mu that
+/// holds the drawn object at friction margin 1 (0 without a grip).
+double gripEfficiency(const Row& r);
 /// The summary of @p rows (@p command: the campaign's command line as typed, @p wall: its wall time [s]).
 Summary summarize(const Options& o, const std::vector<Row>& rows, const std::string& command, double wall);
 

@@ -80,10 +80,12 @@ Trial drawTrial(const Options& o, int index) {
   if (t.object == "box") add("--box", fmt(0.06 * scale()) + "," + fmt(0.04 * scale()) + "," + fmt(0.21 * scale()));
   if (t.object == "ellipsoid")
     add("--semi-axes", fmt(0.020 * scale()) + "," + fmt(0.025 * scale()) + "," + fmt(0.035 * scale()));
-  const double mass = uni(0.01, 0.3);
+  const double mass = uni(o.mass_lo, o.mass_hi);
   add("--mass", fmt(mass));
-  const double mu = uni(0.4, 1.2);
+  const double mu = uni(o.mu_lo, o.mu_hi);
   add("--friction", fmt(mu) + "," + fmt(0.8 * mu));
+  t.mass = std::atof(fmt(mass).c_str());  // as the trial's --mass and --friction say (rounded)
+  t.mu = std::atof(fmt(mu).c_str());
   std::string offset;
   for (int k = 0; k < 6; ++k) offset += (k ? "," : "") + fmt(k < 3 ? uni(-0.005, 0.005) : uni(-0.1, 0.1));
   add("--offset", offset);
@@ -118,8 +120,8 @@ Trial drawTrial(const Options& o, int index) {
     d = d.normalized() * uni(0.001, 0.005);
     add("--impulse", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(d.x()) + "," + fmt(d.y()) + "," + fmt(d.z()));
   } else if (t.fault == "mass") {
-    const double written = std::atof(fmt(mass).c_str());  // the mass as its --mass says (rounded)
-    add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(written * uni(0.2, 1.0)));
+    add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(t.mass * uni(0.2, 1.0)));
+    t.added_mass = std::atof(a.back().substr(a.back().find(',') + 1).c_str());
   } else if (t.fault == "stuck") {
     const int fingers[] = {0, 1, 2, 4};
     add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") + "," +

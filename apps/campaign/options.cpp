@@ -175,6 +175,31 @@ CampaignOption text(const char* name, const char* group, const char* metavar, co
   return c;
 }
 
+/// A draw range "LO,HI" with lo <= LO <= HI <= hi into o.*lo_member, o.*hi_member.
+CampaignOption range(const char* name, const char* help, double lo, double hi, double Options::*lo_member,
+                     double Options::*hi_member) {
+  CampaignOption c = spec(name, kDraw, "LO,HI", help, Kind::kText, [lo_member, hi_member](const Options& o) {
+    return num(o.*lo_member) + "," + num(o.*hi_member);
+  });
+  c.apply = [=](Options& o, const std::string& v) {
+    const std::vector<std::string> items = split(v);
+    double x[2] = {0, 0};
+    bool ok = items.size() == 2 && v.back() != ',';
+    for (std::size_t i = 0; ok && i < 2; ++i) {
+      char* end = nullptr;
+      x[i] = std::strtod(items[i].c_str(), &end);
+      ok = !items[i].empty() && end == items[i].c_str() + items[i].size() && std::isfinite(x[i]);
+    }
+    if (!ok) return "'" + v + "' is not two numbers LO,HI";
+    if (!(x[0] >= lo && x[0] <= x[1] && x[1] <= hi))
+      return "'" + v + "' is not " + num(lo) + " <= LO <= HI <= " + num(hi);
+    o.*lo_member = x[0];
+    o.*hi_member = x[1];
+    return std::string();
+  };
+  return c;
+}
+
 std::vector<CampaignOption> buildTable() {
   std::vector<CampaignOption> t;
   t.push_back(integer(
@@ -195,6 +220,11 @@ std::vector<CampaignOption> buildTable() {
                    {"0", "1", "2"}, &Options::noise));
   t.push_back(list("--faults", "LIST", "faults drawn from (one per trial, injected in phase 2)",
                    {"none", "stale", "impulse", "mass", "stuck"}, &Options::faults));
+  t.push_back(range("--mass", "the object's mass is drawn from U(LO, HI) [kg]", 0.001, 5, &Options::mass_lo,
+                    &Options::mass_hi));
+  t.push_back(range("--friction",
+                    "the object's static friction mu_s is drawn from U(LO, HI); its sliding friction is 0.8 mu_s", 0.05,
+                    3, &Options::mu_lo, &Options::mu_hi));
   t.push_back(list("--tactile", "LIST", "the tactile array drawn from", {"off", "on"}, &Options::tactile));
   t.push_back(
       list("--dropouts", "LIST", "contact dropouts (P 0.002, 5 cycles) drawn from", {"off", "on"}, &Options::dropouts));
@@ -266,6 +296,15 @@ std::vector<CampaignOption> buildTable() {
         return std::string();
       },
       [](const Options& o) { return o.out; }));
+  CampaignOption max_force = real(
+      "--max-finger-force", "F", "N",
+      "the report's per-finger maximum: a draw counts as holdable when the grasp's desired-force shares, scaled "
+      "until the largest is F, carry the drawn weight with friction margin mu_s sum f / (m g) >= 1.5 (the "
+      "trials do not see it)",
+      50, [](Options& o, const std::string& v) { o.max_finger_force = std::strtod(v.c_str(), nullptr); },
+      [](const Options& o) { return num(o.max_finger_force); });
+  max_force.group = kOutput;
+  t.push_back(max_force);
   // Read before the parser (parseCampaignArgs).
   CampaignOption markdown =
       spec("--help-markdown", kOutput, "", "print the options as Markdown (docs/campaign_options.md) and exit",

@@ -10,14 +10,17 @@
 #include <sstream>
 
 #include "campaign.hpp"
+#include "inhand_sim/cli.hpp"
 
 namespace inhand_campaign {
+
+using inhand_sim::cli::num;
 
 const char* const kHeader =
     "trial,seed,object,task,noise,tactile,dropouts,fault,success,reason,dropped,metric,bound,max_position_mm,"
     "max_angle_rad,stale_injected,stale_reported,hidden_contacts,contact_lost_flag,bad_outputs,worst_status,"
     "grasp_imbalance,net_normal_force,settled_position_mm,settled_angle_rad,palm_shift_mm,release_speed,wall_s,camera,"
-    "args";
+    "mass,mu_s,added_mass,grip_mean,grip_max_finger,grip_share_ratio,args";
 
 /// A tracking failure whose object was already this far off its held pose at
 /// the end of the stabilisation (it moved at the release and was not brought
@@ -59,6 +62,9 @@ Row parseRow(const Trial& t, const std::string& line) {
   r.bad_outputs = std::atoi(c[19].c_str());
   r.settled_position = 1e-3 * std::atof(c[23].c_str());
   r.settled_angle = std::atof(c[24].c_str());
+  r.grip_mean = std::atof(c[32].c_str());
+  r.grip_max_finger = std::atof(c[33].c_str());
+  r.share_ratio = std::atof(c[34].c_str());
   return r;
 }
 
@@ -72,6 +78,16 @@ double percentile(std::vector<double> v, double p) {
 }
 
 }  // namespace
+
+double holdableMargin(const Row& r, double max_finger_force, bool after_fault) {
+  const double weight = (r.trial.mass + (after_fault ? r.trial.added_mass : 0.0)) * 9.81;
+  return weight > 0 ? r.trial.mu * max_finger_force * r.share_ratio / weight : 0.0;
+}
+
+double gripEfficiency(const Row& r) {
+  const double minimal = r.trial.mass * 9.81 / r.trial.mu;
+  return minimal > 0 && r.grip_mean > 0 ? r.grip_mean / minimal : 0.0;
+}
 
 std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector<int>& exit_code,
                              const std::string& rows_dir, const std::string& out) {
@@ -91,7 +107,8 @@ std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector
       r.reason = "crashed (exit " + std::to_string(exit_code[i]) + ")";
       csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task << ","
           << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
-          << trials[i].fault << ",0," << r.reason << std::string(kColumns - 11, ',') << int(trials[i].camera) << ",\""
+          << trials[i].fault << ",0," << r.reason << std::string(19, ',') << int(trials[i].camera) << ","
+          << fmt(trials[i].mass) << "," << fmt(trials[i].mu) << "," << fmt(trials[i].added_mass) << ",,,,\""
           << quoted(trials[i].args) << "\"\n";
     }
     rows.push_back(r);
@@ -158,6 +175,38 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
        << " rad off its held pose at the end of the stabilisation (moved at the release and not brought "
           "back); "
        << other << " other\n\n";
+  }
+  {
+    // The grip against what the drawn object needs (docs/reliability.md, "Unknown load").
+    const double F = o.max_finger_force;
+    int holdable = 0, holdable_ok = 0, mass_n = 0, mass_ok = 0, over = 0;
+    double largest = 0;
+    std::vector<double> efficiency;
+    for (const auto& r : rows) {
+      if (r.crashed || r.share_ratio <= 0) continue;  // no grasp: its shares are unknown
+      const bool hold = holdableMargin(r, F, false) >= 1.5;
+      holdable += hold;
+      holdable_ok += hold && r.success;
+      if (r.trial.fault == "mass" && holdableMargin(r, F, true) >= 1.5) ++mass_n, mass_ok += r.success;
+      largest = std::max(largest, r.grip_max_finger);
+      over += r.grip_max_finger > F * (1 + 1e-9);
+      if (const double e = gripEfficiency(r); e > 0) efficiency.push_back(e);
+    }
+    int grasped = 0;
+    for (const auto& r : rows) grasped += !r.crashed && r.share_ratio > 0;
+    md << "### Grip against the load\n\n";
+    md << "A draw is holdable when its grasp's desired-force shares, scaled until the largest is " << num(F)
+       << " N (`--max-finger-force`), carry the drawn weight with friction margin mu_s sum f / (m g) >= 1.5 "
+          "(trials without a grasp have no shares and are not counted).\n\n";
+    md << "- holdable draws: " << holdable << " / " << grasped << "; success over them: " << holdable_ok << " / "
+       << holdable << " (" << pct(holdable_ok, holdable) << ")\n";
+    md << "- weight-change fault, kept over the draws holdable after the change: " << mass_ok << " / " << mass_n << " ("
+       << pct(mass_ok, mass_n) << ")\n";
+    md << "- grip efficiency (mean total grip over the minimal m g / mu_s, trials with a grip): p10 "
+       << fmt(percentile(efficiency, 0.1), "%.2f") << ", median " << fmt(percentile(efficiency, 0.5), "%.2f")
+       << ", p90 " << fmt(percentile(efficiency, 0.9), "%.2f") << " (n " << efficiency.size() << ")\n";
+    md << "- largest force target of any finger: " << fmt(largest, "%.3f") << " N; trials with one above " << num(F)
+       << " N: " << over << "\n\n";
   }
   const auto table = [&](const char* title, auto key_a, const std::vector<std::string>& as, auto key_b,
                          const std::vector<std::string>& bs) {

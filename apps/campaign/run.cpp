@@ -88,7 +88,9 @@ std::string runTrial(const Trial& t) {
       << int((r.flags_seen & inhand::kFlagContactLost) != 0) << "," << r.bad_outputs << "," << r.worst_status << ","
       << fmt(r.grasp.imbalance) << "," << fmt(r.grasp.net_normal_force) << "," << fmt(1e3 * settled_pos) << ","
       << fmt(settled_angle) << "," << fmt(1e3 * r.palm_shift) << "," << fmt(r.release_speed) << "," << fmt(wall, "%.1f")
-      << "," << int(t.camera) << ",\"" << args << "\"";
+      << "," << int(t.camera) << "," << fmt(t.mass) << "," << fmt(t.mu) << "," << fmt(t.added_mass) << ","
+      << fmt(r.grip_total_mean) << "," << fmt(r.max_force_target) << "," << fmt(r.grip_share_ratio) << ",\"" << args
+      << "\"";
   return row.str();
 }
 
