@@ -199,9 +199,10 @@ add_test(NAME app.campaign_regression
                  --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_regression)
 set_tests_properties(app.campaign_regression PROPERTIES LABELS "app;sim" TIMEOUT 300
                      FIXTURES_SETUP campaign_regression_out)
-# The friction-margin plot (scripts/plot_margin.py) of that campaign.
+# The friction-margin plots (scripts/plot_margin.py) of that campaign, at 1 N
+# and at the 5 N ceiling (--at-max).
 add_test(NAME app.campaign_margin_plot
-         COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png'")
+         COMMAND bash -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin.png' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_margin.py' '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression=regression' --at-max 5 --out '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin_at_max' && test -s '${CMAKE_CURRENT_BINARY_DIR}/campaign_regression/margin_at_max.png'")
 set_tests_properties(app.campaign_margin_plot PROPERTIES LABELS "app;sim"
                      FIXTURES_REQUIRED campaign_regression_out)
 # Its grip report: all three draws holdable at 5 N per finger (margins 5.3, 5.6
