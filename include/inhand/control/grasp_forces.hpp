@@ -16,9 +16,9 @@ namespace inhand {
 /// @p data): desired forces ControllerOptions::desired_force times
 /// out.grip_scale, resultant out.load_force, moments about @p reference [m]
 /// in R; with grip adaptation on, every target at most
-/// GripAdaptationOptions::max_finger_force. Writes each active FingerOutput::force_target and
-/// ControllerOutput::residual_force; @p plan and @p result are the planner's
-/// workspace.
+/// GripAdaptationOptions::max_finger_force. Writes each active
+/// FingerOutput::force_target and ControllerOutput::residual_force; @p plan
+/// and @p result are the planner's workspace.
 /// @return kFlagForcePlanner when the planner rejected its input (the targets
 ///         are then the clamped desired forces), else 0.
 template <typename Scalar, int Fingers, int MaxJoints>

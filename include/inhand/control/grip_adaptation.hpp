@@ -63,8 +63,8 @@ struct GripAdaptationOptions {
   bool relax_once = true;
   /// Per-finger maximum of the grip [N], > 0: the scale never lifts a desired
   /// force above it (gripCeiling()), and HierarchicalController bounds every
-  /// force target by it while the adaptation is on. Infinity (the default) or
-  /// NaN: no maximum but max_scale (and the planner's max_force).
+  /// force target by it while the adaptation is on. Infinity (the default),
+  /// NaN or not positive: no maximum but max_scale (and the planner's max_force).
   Scalar max_finger_force = std::numeric_limits<Scalar>::infinity();
 };
 
@@ -137,8 +137,9 @@ Scalar gripScale(const GripAdaptationOptions<Scalar>& grip, const GripAdaptation
 /// (@p position_error, desired minus measured [m]; only with @p feedback, a
 /// valid pose and a target) -> the scale grows; neither for relax_delay ->
 /// it falls toward 1. The scale stays in [min(1, c), c] for the ceiling
-/// c = @p ceiling (gripCeiling(); NaN: max_scale). Nothing changes when the adaptation is off or max_scale is not
-/// finite or below 1. @p dt: the cycle's time step [s], > 0.
+/// c = @p ceiling (gripCeiling(); NaN: max_scale). Nothing changes when the
+/// adaptation is off or max_scale is not finite or below 1. @p dt: the
+/// cycle's time step [s], > 0.
 /// @return true when the scale grew.
 template <typename Scalar>
 bool updateGripAdaptation(const GripAdaptationOptions<Scalar>& grip, bool slipping, bool feedback,
