@@ -121,7 +121,7 @@ Trial drawTrial(const Options& o, int index) {
     add("--impulse", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(d.x()) + "," + fmt(d.y()) + "," + fmt(d.z()));
   } else if (t.fault == "mass") {
     add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(t.mass * uni(0.2, 1.0)));
-    t.added_mass = std::atof(a.back().substr(a.back().find(',') + 1).c_str());
+    t.added_mass = std::atof(a.back().substr(a.back().find(',') + 1).c_str());  // as written (rounded)
   } else if (t.fault == "stuck") {
     const int fingers[] = {0, 1, 2, 4};
     add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") + "," +

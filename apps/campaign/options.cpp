@@ -5,7 +5,6 @@
 // --help-markdown) all come.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -63,11 +62,8 @@ std::string check(const CampaignOption& c, const std::string& text) {
   if (text.empty()) return "needs " + c.metavar;
   if (c.kind == Kind::kInteger || c.kind == Kind::kReal) {
     const bool integer = c.kind == Kind::kInteger;
-    char* end = nullptr;
-    const double x = std::strtod(text.c_str(), &end);
-    const bool form = text.find_first_not_of(integer ? "+-0123456789" : "+-0123456789.eE") == std::string::npos &&
-                      end == text.c_str() + text.size() && std::isfinite(x);
-    if (!form)
+    double x = 0;
+    if (!inhand_sim::cli::parseNumber(text, integer, &x))
       return "'" + text + "' is not " + (integer ? "an integer" : "a finite number") + " (" + rangeText(c) + ")";
     const bool inside = integer ? x >= c.lo && x <= c.hi : x > c.lo && x <= c.hi;
     if (!inside) return c.metavar + " = " + text + " is outside " + rangeText(c);
@@ -185,11 +181,7 @@ CampaignOption range(const char* name, const char* help, double lo, double hi, d
     const std::vector<std::string> items = split(v);
     double x[2] = {0, 0};
     bool ok = items.size() == 2 && v.back() != ',';
-    for (std::size_t i = 0; ok && i < 2; ++i) {
-      char* end = nullptr;
-      x[i] = std::strtod(items[i].c_str(), &end);
-      ok = !items[i].empty() && end == items[i].c_str() + items[i].size() && std::isfinite(x[i]);
-    }
+    for (std::size_t i = 0; ok && i < 2; ++i) ok = inhand_sim::cli::parseNumber(items[i], false, &x[i]);
     if (!ok) return "'" + v + "' is not two numbers LO,HI";
     if (!(x[0] >= lo && x[0] <= x[1] && x[1] <= hi))
       return "'" + v + "' is not " + num(lo) + " <= LO <= HI <= " + num(hi);

@@ -107,9 +107,9 @@ std::vector<Row> collectRows(const std::vector<Trial>& trials, const std::vector
       r.reason = "crashed (exit " + std::to_string(exit_code[i]) + ")";
       csv << trials[i].index << "," << trials[i].seed << "," << trials[i].object << "," << trials[i].task << ","
           << trials[i].noise << "," << int(trials[i].tactile) << "," << int(trials[i].dropouts) << ","
-          << trials[i].fault << ",0," << r.reason << std::string(19, ',') << int(trials[i].camera) << ","
-          << fmt(trials[i].mass) << "," << fmt(trials[i].mu) << "," << fmt(trials[i].added_mass) << ",,,,\""
-          << quoted(trials[i].args) << "\"\n";
+          << trials[i].fault << ",0," << r.reason << std::string(28 - 9, ',')  // empty from reason (9) to camera (28)
+          << int(trials[i].camera) << "," << fmt(trials[i].mass) << "," << fmt(trials[i].mu) << ","
+          << fmt(trials[i].added_mass) << ",,,,\"" << quoted(trials[i].args) << "\"\n";
     }
     rows.push_back(r);
   }
@@ -179,11 +179,12 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   {
     // The grip against what the drawn object needs (docs/reliability.md, "Unknown load").
     const double F = o.max_finger_force;
-    int holdable = 0, holdable_ok = 0, mass_n = 0, mass_ok = 0, over = 0;
+    int grasped = 0, holdable = 0, holdable_ok = 0, mass_n = 0, mass_ok = 0, over = 0;
     double largest = 0;
     std::vector<double> efficiency;
     for (const auto& r : rows) {
       if (r.crashed || r.share_ratio <= 0) continue;  // no grasp: its shares are unknown
+      ++grasped;
       const bool hold = holdableMargin(r, F, false) >= 1.5;
       holdable += hold;
       holdable_ok += hold && r.success;
@@ -192,8 +193,6 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
       over += r.grip_max_finger > F * (1 + 1e-9);
       if (const double e = gripEfficiency(r); e > 0) efficiency.push_back(e);
     }
-    int grasped = 0;
-    for (const auto& r : rows) grasped += !r.crashed && r.share_ratio > 0;
     md << "### Grip against the load\n\n";
     md << "A draw is holdable when its grasp's desired-force shares, scaled until the largest is " << num(F)
        << " N (`--max-finger-force`), carry the drawn weight with friction margin mu_s sum f / (m g) >= 1.5 "

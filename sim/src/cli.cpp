@@ -36,6 +36,14 @@ std::string markdownCell(const std::string& text) {
   return out;
 }
 
+bool parseNumber(const std::string& text, bool integer, double* x) {
+  if (text.empty() || text.find_first_not_of(integer ? "+-0123456789" : "+-0123456789.eE") != std::string::npos)
+    return false;
+  char* end = nullptr;
+  *x = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(*x);
+}
+
 std::string parseInOrder(CLI::App& app, const std::vector<std::string>& args) {
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -161,15 +169,6 @@ std::string tasksText(unsigned tasks) {
   return join(names, ", ");
 }
 
-/// Decimal numbers only (no hex, inf, nan, spaces); integers without a point or exponent.
-bool parseNumber(const std::string& text, bool integer, double* x) {
-  if (text.empty() || text.find_first_not_of(integer ? "+-0123456789" : "+-0123456789.eE") != std::string::npos)
-    return false;
-  char* end = nullptr;
-  *x = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(*x);
-}
-
 /// Empty, or what is wrong with @p x (written @p text) for @p f.
 std::string checkNumber(const Field& f, double x, const std::string& text, OptionBounds bounds) {
   const std::string is = f.name + " = " + text;
@@ -217,7 +216,7 @@ std::string parseValue(const OptionSpec& spec, const std::string& text, OptionBo
     for (std::size_t i = 0; i < items.size(); ++i) {
       const Field& f = spec.fields[i];
       double x = 0;
-      if (!parseNumber(items[i], f.integer, &x))
+      if (!cli::parseNumber(items[i], f.integer, &x))
         return "'" + items[i] + "' is not " + (f.integer ? "an integer" : "a finite number") + " (" + f.name + " in " +
                rangeText(f) + ")";
       const std::string error = checkNumber(f, x, items[i], bounds);

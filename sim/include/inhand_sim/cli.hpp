@@ -68,6 +68,10 @@ bool has(const std::vector<std::string>& args, const char* word);
 std::string join(const std::vector<std::string>& items, const std::string& sep = ",");
 /// @p x as an iostream prints it (6 significant digits: "0.5", "1e+06").
 std::string num(double x);
+/// Parses @p text into @p x: decimal numbers only (no hex, inf, nan,
+/// spaces), with @p integer no point or exponent. @return false (x
+/// unspecified) for anything else or a value that is not finite.
+bool parseNumber(const std::string& text, bool integer, double* x);
 /// @p text with '|' escaped, for a cell of a Markdown table.
 std::string markdownCell(const std::string& text);
 /// Parses @p args (in their order: CLI11 takes them last first) with @p app,
