@@ -109,11 +109,10 @@ set_tests_properties(app.campaign_options_doc_is_current PROPERTIES LABELS app)
 # Physics the simulator cannot resolve (--allow-extreme lifts the rig ranges):
 # the run ends within a bounded time with exit 3, its summary written, and one
 # message that says why (a 1e7 N m/rad servo trips the integrator-work
-# watchdog; a 1 µg box makes the integrator fail), not a hang, an abort or a
-# flood of integrator messages (repeated ones are counted: StderrFilter).
+# watchdog), not a hang, an abort or a flood of integrator messages (repeated
+# ones are counted: StderrFilter).
 foreach(_case
-    "extreme_servo|--servo 1e7,0 --object sphere --allow-extreme|watchdog: [0-9]+ integrator steps|[0-9]+ more stderr lines like this one not shown"
-    "extreme_light_object|--mass 1e-9 --object box --allow-extreme|simulator error at t = |.")
+    "extreme_servo|--servo 1e7,0 --object sphere --allow-extreme|watchdog: [0-9]+ integrator steps|[0-9]+ more stderr lines like this one not shown")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _args)
@@ -124,6 +123,15 @@ foreach(_case
            COMMAND bash -c "$<TARGET_FILE:paper_experiment> ${_args} --task hold --duration 0.5 --out '${_dir}' >/dev/null 2>'${_dir}.err'; rc=$?; cat '${_dir}.err'; test $rc -eq 3 && grep -qE '${_pattern}' '${_dir}.err' && grep -qE '${_counted}' '${_dir}.err' && test $(wc -l < '${_dir}.err') -lt 12 && grep -q '\"ok\": false' '${_dir}/summary.json'")
   set_tests_properties(app.paper_experiment_${_name} PROPERTIES LABELS "app;sim" TIMEOUT 120)
 endforeach()
+# Boxes of 1e-9 to 1e-12 kg: whether the integrator fails at the release (near
+# t = 1.44 s) depends on the last bit of the contact forces, so the test runs
+# four masses. Each run ends with its verdict (exit 0 or 1) or with exit 3, its
+# summary written and one "simulator error" message on under 12 lines; at
+# least one of them makes the integrator fail.
+set(_dir "${CMAKE_CURRENT_BINARY_DIR}/demo_extreme_light_object")
+add_test(NAME app.paper_experiment_extreme_light_object
+         COMMAND bash -c "failed=0; for m in 1e-9 1e-10 1e-11 1e-12; do $<TARGET_FILE:paper_experiment> --mass $m --object box --allow-extreme --task hold --duration 0.5 --out '${_dir}'_$m >/dev/null 2>'${_dir}'_$m.err; rc=$?; cat '${_dir}'_$m.err; test -s '${_dir}'_$m/summary.json || exit 1; test $(wc -l < '${_dir}'_$m.err) -lt 12 || exit 1; case $rc in 0|1) ;; 3) grep -q 'simulator error at t = ' '${_dir}'_$m.err && grep -q '\"ok\": false' '${_dir}'_$m/summary.json || exit 1; failed=$((failed + 1)) ;; *) exit 1 ;; esac; done; echo \"integrator failures: $failed of 4\"; test $failed -ge 1")
+set_tests_properties(app.paper_experiment_extreme_light_object PROPERTIES LABELS "app;sim" TIMEOUT 300)
 
 # --out creates the folder with its missing parents (MuJoCo, a short hold; its
 # verdict does not matter here, exit 0 or 1), and a folder that cannot be made

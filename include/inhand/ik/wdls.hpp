@@ -256,6 +256,98 @@ void wdlsCore(const Eigen::MatrixBase<DerivedJ>& jacobian, const Eigen::Matrix<S
   qdot = winv_sqrt.cwiseProduct(qdot);
 }
 
+/// The common case of solveWdls() without its general machinery: three task
+/// rows, a compile-time bound on the joints, the Cholesky method, both passes
+/// (the base weights, then the joint-limit weights) on fixed-size storage. It
+/// computes what wdlsCore() computes in the same order of operations. @return
+/// false, with @p qdot and @p report to be overwritten, when a solve needs the
+/// SVD (an ill-conditioned block): the caller then runs the general path.
+template <typename Scalar, int MaxCols, typename DerivedJ>
+bool wdlsCholesky3(const Eigen::MatrixBase<DerivedJ>& jacobian, const Vector3<Scalar>& u,
+                   const WdlsJoints<Scalar, MaxCols>& joints, const Vector3<Scalar>& task_weights,
+                   const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
+                   WdlsResult<Scalar, 3>& report) {
+  using std::sqrt;
+  const int n = int(jacobian.cols());
+  const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
+  Scalar sx[3];
+  for (int r = 0; r < 3; ++r) sx[r] = task_weights[r] == Scalar(1) ? Scalar(1) : Scalar(sqrt(task_weights[r]));
+  const Vector3<Scalar> b(sx[0] * u[0], sx[1] * u[1], sx[2] * u[2]);
+  // J scaled by the task weights once; the joint weights per pass.
+  Eigen::Matrix<Scalar, 3, MaxCols> sj, bm;
+  for (int j = 0; j < n; ++j)
+    for (int r = 0; r < 3; ++r) sj(r, j) = sx[r] * jacobian(r, j);
+  Scalar winv[MaxCols];
+  // One pass: B = sj W^-1/2, A = B B^T (+ lambda^2 I), y = A^-1 b, q_dot = W^-1/2 B^T y.
+  const auto pass = [&](const Scalar* weight, bool first) {
+    for (int j = 0; j < n; ++j) {
+      winv[j] = weight[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(weight[j])));
+      for (int r = 0; r < 3; ++r) bm(r, j) = sj(r, j) * winv[j];
+    }
+    Scalar g00 = Scalar(0), g01 = Scalar(0), g02 = Scalar(0), g11 = Scalar(0), g12 = Scalar(0), g22 = Scalar(0);
+    for (int j = 0; j < n; ++j) {
+      const Scalar b0 = bm(0, j), b1 = bm(1, j), b2 = bm(2, j);
+      g00 += b0 * b0;
+      g01 += b0 * b1;
+      g02 += b0 * b2;
+      g11 += b1 * b1;
+      g12 += b1 * b2;
+      g22 += b2 * b2;
+    }
+    Matrix3<Scalar> m;
+    m << g00, g01, g02, g01, g11, g12, g02, g12, g22;
+    Scalar lambda2 = Scalar(0);
+    if (first) {
+      Vector3<Scalar> sv = singularValuesFromGram<Scalar, 3>(m);
+      for (int i = n; i < 3; ++i) sv[i] = Scalar(0);
+      report.singular_values = sv;
+      report.manipulability = sv[0] * sv[1] * sv[2];
+      report.damped = false;
+      if (options.damping == DampingMode::kConstant) {
+        lambda2 = options.lambda * options.lambda;
+      } else if (sv[2] < options.singular_region) {
+        const Scalar ratio = sv[2] / options.singular_region;
+        lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - ratio * ratio);
+        report.damped = lambda2 > Scalar(0);
+      }
+      report.lambda = sqrt(lambda2);
+      if (!(lambda2 + sv[2] * sv[2] > kappa * sv[0] * sv[0])) return false;
+    } else {
+      lambda2 = report.lambda * report.lambda;
+    }
+    m(0, 0) += lambda2;
+    m(1, 1) += lambda2;
+    m(2, 2) += lambda2;
+    Vector3<Scalar> y;
+    Scalar det = Scalar(0);
+    if (!ldltSolve<Scalar, 3>(m, b, y, det)) return false;
+    if (!first) {  // the conditioning bound of wdlsCore()'s joint-limit pass
+      const Scalar tr = m(0, 0) + m(1, 1) + m(2, 2);
+      const Scalar c1 = principalMinorSum3<Scalar>(m);
+      const Scalar bound = c1 > Scalar(0) ? Scalar(det / c1) : Scalar(0);
+      if (!(bound > kappa * tr)) return false;
+    }
+    for (int j = 0; j < n; ++j) qdot[j] = winv[j] * (bm(0, j) * y[0] + bm(1, j) * y[1] + bm(2, j) * y[2]);
+    return true;
+  };
+  qdot.resize(n);
+  if (!pass(joints.weight.data(), true)) return false;
+  if (options.joint_limit_weighting) {
+    Scalar w[MaxCols];
+    bool changed = false;
+    for (int j = 0; j < n; ++j) {
+      w[j] = joints.weight[j];
+      const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
+      if (qdot[j] * toward > Scalar(0)) {
+        w[j] *= Scalar(1) + jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], options.max_joint_weight);
+        changed = true;
+      }
+    }
+    if (changed && !pass(w, false)) return false;
+  }
+  return true;
+}
+
 }  // namespace detail
 
 /// True when the options are in their domain (finite, lambda >= 0, epsilon > 0 ...).
@@ -319,9 +411,18 @@ template <typename DerivedJ, typename DerivedU, typename DerivedW, typename Scal
   if (options.joint_limit_weighting && !allFinite(joints.q)) return fail(Status::kNonFiniteInput);
 
   const Eigen::Matrix<Scalar, Rows, 1> u_fixed = u, wx = task_weights;
-  detail::wdlsCore(jacobian, u_fixed, joints.weight, wx, options, qdot, report, false);
+  bool solved = false;
+  if constexpr (Rows == 3 && MaxCols != Eigen::Dynamic) {
+    if (options.method == WdlsMethod::kCholesky)
+      solved = detail::wdlsCholesky3<Scalar, MaxCols>(jacobian, u_fixed, joints, wx, options, qdot, report);
+    if (!solved) {
+      report = WdlsResult<Scalar, Rows>();
+      qdot.setZero(n);
+    }
+  }
+  if (!solved) detail::wdlsCore(jacobian, u_fixed, joints.weight, wx, options, qdot, report, false);
 
-  if (options.joint_limit_weighting) {
+  if (!solved && options.joint_limit_weighting) {
     // Second pass: penalise the joints that the first solution drives toward
     // their nearer limit (Chan & Dubey 1995, with the direction test on the
     // current solution instead of the history of |dH/dq|).

@@ -4,7 +4,7 @@
 /// active-set method.
 #pragma once
 
-#include <Eigen/Cholesky>
+#include <cmath>
 
 #include "inhand/core/bounded_array.hpp"
 #include "inhand/core/scalar.hpp"
@@ -12,10 +12,50 @@
 
 namespace inhand {
 
+namespace detail {
+
+/// Solves the system of the rows and columns @p idx[0..m) of @p h: @p rhs in,
+/// the solution out, by a Cholesky factorisation into the lower triangle of
+/// @p l (plain loops over m <= Max, no blocking). @return false when a pivot
+/// is not positive (@p rhs is then unspecified).
+template <typename Scalar, int Max, typename DerivedH>
+bool reducedCholeskySolve(const Eigen::MatrixBase<DerivedH>& h, const Eigen::Index* idx, Eigen::Index m,
+                          BoundedMatrix<Scalar, Max, Max>& l, BoundedVector<Scalar, Max>& rhs) {
+  using std::sqrt;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    Scalar d = h(idx[j], idx[j]);
+    for (Eigen::Index k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > Scalar(0))) return false;
+    const Scalar ljj = sqrt(d), inv = Scalar(1) / ljj;
+    l(j, j) = ljj;
+    for (Eigen::Index i = j + 1; i < m; ++i) {
+      Scalar v = h(idx[i], idx[j]);
+      for (Eigen::Index k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
+      l(i, j) = v * inv;
+    }
+  }
+  for (Eigen::Index i = 0; i < m; ++i) {  // L z = rhs
+    Scalar v = rhs[i];
+    for (Eigen::Index k = 0; k < i; ++k) v -= l(i, k) * rhs[k];
+    rhs[i] = v / l(i, i);
+  }
+  for (Eigen::Index i = m - 1; i >= 0; --i) {  // L^T y = z
+    Scalar v = rhs[i];
+    for (Eigen::Index k = i + 1; k < m; ++k) v -= l(k, i) * rhs[k];
+    rhs[i] = v / l(i, i);
+  }
+  return true;
+}
+
+}  // namespace detail
+
 /// min 1/2 x^T H x + c^T x  s.t.  lo <= x <= hi  (H positive definite, n <= Max)
-/// by a primal active-set method; exact, allocation-free, at most 4n iterations.
-/// @p h (n x n), @p c, @p lo and @p hi (n each) may be any Eigen expressions of
-/// the scalar type; @p x is resized to n.
+/// by a primal active-set method; exact, allocation-free, at most 4n + 4
+/// iterations, each a Cholesky solve of the free variables' system. Only the
+/// lower triangle of @p h is read by the solves. @p h (n x n), @p c, @p lo and
+/// @p hi (n each) may be any Eigen expressions of the scalar type; @p x is
+/// resized to n. A non-positive pivot (H not positive definite) stops the
+/// iteration at the last feasible point.
 template <typename Scalar, int Max, typename DerivedH, typename DerivedC, typename DerivedLo, typename DerivedHi>
 void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<DerivedC>& c,
            const Eigen::MatrixBase<DerivedLo>& lo, const Eigen::MatrixBase<DerivedHi>& hi,
@@ -23,25 +63,30 @@ void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<Derived
   const Eigen::Index n = c.size();
   // state: 0 free, -1 at lower, +1 at upper
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
+  Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1, 0, Max, 1> free_idx(n);
+  BoundedMatrix<Scalar, Max, Max> l(n, n);
+  BoundedVector<Scalar, Max> rhs(n), y(n);
   x.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(Scalar(0), lo[i], hi[i]);  // a feasible start
   for (int iter = 0; iter < 4 * int(n) + 4; ++iter) {
     // Solve for the free variables with the bound ones fixed.
-    BoundedMatrix<Scalar, Max, Max> hr = h;
-    BoundedVector<Scalar, Max> rhs = -c;
+    Eigen::Index m = 0;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (state[i] != 0) {
-        const Scalar xi = state[i] < 0 ? lo[i] : hi[i];
-        for (Eigen::Index r = 0; r < n; ++r)
-          if (state[r] == 0) rhs[r] -= h(r, i) * xi;
-        hr.row(i).setZero();
-        hr.col(i).setZero();
-        hr(i, i) = Scalar(1);
-        rhs[i] = xi;
+        y[i] = state[i] < 0 ? lo[i] : hi[i];
+      } else {
+        free_idx[m++] = i;
       }
     }
-    const Eigen::LLT<BoundedMatrix<Scalar, Max, Max>> llt(hr);
-    const BoundedVector<Scalar, Max> y = llt.solve(rhs);
+    for (Eigen::Index r = 0; r < m; ++r) {
+      const Eigen::Index fr = free_idx[r];
+      Scalar v = -c[fr];
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (state[i] != 0) v -= h(fr, i) * y[i];
+      rhs[r] = v;
+    }
+    if (!detail::reducedCholeskySolve<Scalar, Max>(h, free_idx.data(), m, l, rhs)) return;
+    for (Eigen::Index r = 0; r < m; ++r) y[free_idx[r]] = rhs[r];
     // Step from x toward y until the first free variable hits a bound.
     Scalar alpha = Scalar(1);
     Eigen::Index blocking = -1;
@@ -64,20 +109,22 @@ void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<Derived
         }
       }
     }
-    x += alpha * (y - x);
+    for (Eigen::Index i = 0; i < n; ++i) x[i] += alpha * (y[i] - x[i]);
     if (blocking >= 0) {
       state[blocking] = side;
       x[blocking] = side < 0 ? lo[blocking] : hi[blocking];
       continue;
     }
     // Optimal on this active set: release the bound variable whose multiplier has the wrong sign.
-    const BoundedVector<Scalar, Max> g = h * x + c;
     Eigen::Index release = -1;
     Scalar worst = Scalar(0);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar m = state[i] < 0 ? -g[i] : (state[i] > 0 ? g[i] : Scalar(0));
-      if (m > worst) {
-        worst = m;
+      if (state[i] == 0) continue;
+      Scalar g = c[i];
+      for (Eigen::Index k = 0; k < n; ++k) g += h(i, k) * x[k];
+      const Scalar mult = state[i] < 0 ? -g : g;
+      if (mult > worst) {
+        worst = mult;
         release = i;
       }
     }
