@@ -123,6 +123,26 @@ if(INHAND_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+# --- the Python modules: python/ (optional: needs pybind11) ---------------------
+# On by default when inhand is the top-level project and pybind11 is found.
+# pybind11 finds Python with CMake's FindPython, Debian's /usr/bin/python3 first.
+set(PYBIND11_FINDPYTHON ON)
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)  # not the first python3 on PATH
+endif()
+if(INHAND_TOP_LEVEL)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(INHAND_TOP_LEVEL AND pybind11_FOUND)
+  set(_inhand_python_default ON)
+else()
+  set(_inhand_python_default OFF)
+endif()
+option(INHAND_BUILD_PYTHON "Build the Python modules (python/, needs pybind11)" ${_inhand_python_default})
+if(INHAND_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # --- API reference: Doxygen (target inhand_docs, docs/README.md as main page) ---
 include(${PROJECT_SOURCE_DIR}/cmake/inhandDocs.cmake)
 

@@ -22,11 +22,17 @@ add_executable(paper_experiment paper_experiment.cpp)
 target_link_libraries(paper_experiment PRIVATE inhand::sim)
 
 # --- campaign: N seeded trials of it (docs/reliability.md) ----------------------
-add_executable(campaign campaign/main.cpp campaign/options.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
+# Its draw, run and report as a library (also linked by the Python module
+# inhand_sim, python/), main.cpp the program.
+add_library(inhand_campaign STATIC campaign/options.cpp campaign/draw.cpp campaign/run.cpp campaign/report.cpp)
+set_target_properties(inhand_campaign PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(inhand_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
 find_package(CLI11 2.1 CONFIG REQUIRED)  # its command line (campaign/options.cpp)
-target_link_libraries(campaign PRIVATE inhand::sim CLI11::CLI11)
+target_link_libraries(inhand_campaign PUBLIC inhand::sim PRIVATE CLI11::CLI11)
 # The renderer of failed trials' keyframes (campaign/run.cpp, renderFailures()).
-target_compile_definitions(campaign PRIVATE INHAND_RENDER_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/render_run.py")
+target_compile_definitions(inhand_campaign PRIVATE INHAND_RENDER_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/render_run.py")
+add_executable(campaign campaign/main.cpp)
+target_link_libraries(campaign PRIVATE inhand_campaign)
 
 if(NOT INHAND_BUILD_TESTS)
   return()

@@ -2,7 +2,8 @@
 # README command 2: set up the machine, build, and run the whole test suite
 # (unit tests, header self-containment, URDF loading, packaging, the Doxygen
 # reference, the fuzz corpus replay, example and benchmark smoke tests, the
-# end-to-end simulations, the clang-format check), then a second build without
+# end-to-end simulations, the Python modules' pytest suites, the clang-format
+# check), that /usr/bin/python3 imports inhand and inhand_sim, then a second build without
 # the simulator (Simbody not searched) under AddressSanitizer +
 # UndefinedBehaviorSanitizer (CMakePresets.json "sanitize", build-sanitize/):
 # the unit tests, the fuzz corpus and the Eigen-only tutorials. Extra
@@ -11,6 +12,11 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 ctest --test-dir "$INHAND_BUILD_DIR" --output-on-failure -j"$INHAND_JOBS" "$@"
+
+# The set-up's promise: /usr/bin/python3 imports the modules without PYTHONPATH.
+if compgen -G "$INHAND_BUILD_DIR/python/inhand.*.so" >/dev/null; then
+  (cd / && env -u PYTHONPATH /usr/bin/python3 -c 'import inhand, inhand_sim; print("inhand tests: import inhand, inhand_sim:", inhand.__file__, inhand_sim.__file__)')
+fi
 
 if [ "${INHAND_SANITIZE_TESTS:-1}" != 0 ]; then
   echo "inhand tests: without the simulator, under ASan + UBSan (build-sanitize/)"

@@ -8,6 +8,7 @@ add_library(inhand_sim STATIC
   src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp
   src/engine.cpp src/mujoco_engine.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
+set_target_properties(inhand_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(inhand_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)  # summary.json (Debian nlohmann-json3-dev)

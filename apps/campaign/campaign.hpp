@@ -4,7 +4,8 @@
 // a paper_experiment command line), run (run.cpp: each trial in a child
 // process, judged against the campaign's bounds, one CSV row each) and report
 // (report.cpp: trials.csv and summary.md). main.cpp reads the options and
-// sequences them.
+// sequences them; the library inhand_campaign (all but main.cpp) is also what
+// the Python module inhand_sim runs on Dask workers.
 #pragma once
 
 #include <string>
@@ -137,5 +138,14 @@ double holdableMargin(const Row& r, double max_finger_force, bool after_fault);
 double gripEfficiency(const Row& r);
 /// The summary of @p rows (@p command: the campaign's command line as typed, @p wall: its wall time [s]).
 Summary summarize(const Options& o, const std::vector<Row>& rows, const std::string& command, double wall);
+/// The report of a campaign whose trials ran (each trial k's row in
+/// o.out/rows/<index>.csv, @p exit_code as runTrials() returns it):
+/// trials.csv, the failures' keyframes, summary.md (also printed). @return
+/// the campaign's exit status: 1 when a trial crashed, commanded a NaN or a
+/// target outside the limits, or a detectable fault went unnamed, or with
+/// --require-success when any failed; else 0. The C++ runner (main.cpp) and
+/// the Dask runner (python/inhand_sim/campaign.py) both end with it.
+int reportCampaign(const Options& o, const std::vector<Trial>& trials, const std::vector<int>& exit_code,
+                   const std::string& command, double wall);
 
 }  // namespace inhand_campaign

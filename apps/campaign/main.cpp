@@ -23,7 +23,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,15 +82,5 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   // Report.
-  std::vector<Row> rows = collectRows(trials, exit_code, rows_dir, o.out);
-  const std::string pictures = renderFailures(rows, o.out, o.render_failures);
-  if (!pictures.empty()) std::printf("campaign: %s\n", pictures.c_str());
-  const Summary s = summarize(o, rows, commandLine(argc, argv), wall);
-  std::ofstream(o.out + "/summary.md") << s.markdown;
-  std::printf("%s", s.markdown.c_str());
-  std::printf("wrote %s/trials.csv and %s/summary.md\n", o.out.c_str(), o.out.c_str());
-  if (s.crashes > 0 || s.bad_outputs > 0 || s.stale_named != s.stale_expected || s.lost_named != s.lost_expected)
-    return 1;
-  if (o.require_success && s.successes != int(rows.size())) return 1;
-  return 0;
+  return reportCampaign(o, trials, exit_code, commandLine(argc, argv), wall);
 }

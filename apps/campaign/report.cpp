@@ -272,4 +272,20 @@ Summary summarize(const Options& o, const std::vector<Row>& rows, const std::str
   return s;
 }
 
+int reportCampaign(const Options& o, const std::vector<Trial>& trials, const std::vector<int>& exit_code,
+                   const std::string& command, double wall) {
+  std::vector<Row> rows = collectRows(trials, exit_code, o.out + "/rows", o.out);
+  const std::string pictures = renderFailures(rows, o.out, o.render_failures);
+  if (!pictures.empty()) std::printf("campaign: %s\n", pictures.c_str());
+  const Summary s = summarize(o, rows, command, wall);
+  std::ofstream(o.out + "/summary.md") << s.markdown;
+  std::printf("%s", s.markdown.c_str());
+  std::printf("wrote %s/trials.csv and %s/summary.md\n", o.out.c_str(), o.out.c_str());
+  std::fflush(stdout);
+  if (s.crashes > 0 || s.bad_outputs > 0 || s.stale_named != s.stale_expected || s.lost_named != s.lost_expected)
+    return 1;
+  if (o.require_success && s.successes != int(rows.size())) return 1;
+  return 0;
+}
+
 }  // namespace inhand_campaign

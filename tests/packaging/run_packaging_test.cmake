@@ -54,7 +54,7 @@ message(STATUS "packaging test: version.hpp says ${version}")
 # 1. install, then find_package
 run_step("configure inhand" ${CMAKE_COMMAND} -S ${INHAND_SOURCE_DIR} -B ${WORK_DIR}/inhand-build
   ${compiler_arg} -DINHAND_BUILD_TESTS=OFF -DINHAND_BUILD_EXAMPLES=OFF -DINHAND_BUILD_BENCHMARKS=OFF
-  -DINHAND_BUILD_SIM=OFF -DINHAND_BUILD_APPS=OFF
+  -DINHAND_BUILD_SIM=OFF -DINHAND_BUILD_APPS=OFF -DINHAND_BUILD_PYTHON=OFF
   -DINHAND_INSTALL=ON -DCMAKE_INSTALL_PREFIX=${prefix})
 run_step("install inhand" ${CMAKE_COMMAND} --install ${WORK_DIR}/inhand-build)
 if(NOT EXISTS ${prefix}/include/inhand/inhand.hpp)
