@@ -91,7 +91,7 @@ void ControlLoop::sense() {
   cycle_.object_twist = sim_.objectTwist();
   cycle_.truth = sim_.contacts();
   cycle_.distal.clear();
-  for (int f = 0; f < 5; ++f) cycle_.distal.push_back(sim_.linkPose(f, sim_.numJoints(f) - 1));
+  for (int f = 0; f < sim_.numFingers(); ++f) cycle_.distal.push_back(sim_.linkPose(f, sim_.numJoints(f) - 1));
   cycle_.measured = sensors_.measure(cycle_.truth, cycle_.distal);
 }
 

@@ -468,6 +468,7 @@ std::vector<ContactReading> MujocoSimulation::contacts() const {
 
 const std::string& MujocoSimulation::visualizerStatus() const { return impl_->viz_status; }
 
+int MujocoSimulation::numFingers() const { return int(impl_->model.fingers.size()); }
 int MujocoSimulation::numJoints(int finger) const { return impl_->model.fingers[std::size_t(finger)].numJoints(); }
 
 inhand::Pose<double> MujocoSimulation::linkPose(int finger, int joint) const {

@@ -600,6 +600,7 @@ std::vector<ContactReading> HandSimulation::contacts() const {
   return out;
 }
 
+int HandSimulation::numFingers() const { return int(impl_->finger_joint.size()); }
 int HandSimulation::numJoints(int finger) const { return int(impl_->finger_joint[std::size_t(finger)].size()); }
 
 inhand::Pose<double> HandSimulation::linkPose(int finger, int joint) const {

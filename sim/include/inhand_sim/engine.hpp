@@ -231,6 +231,8 @@ class Engine {
   /// Frames sent to the visualizer so far.
   virtual long visualizerFrames() const = 0;
 
+  /// Number of fingers of the simulated hand.
+  virtual int numFingers() const = 0;
   /// Number of joints of finger @p finger.
   virtual int numJoints(int finger) const = 0;
   /// Pose of the child link of joint @p joint of finger @p finger (palm frame).

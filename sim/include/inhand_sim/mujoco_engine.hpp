@@ -61,6 +61,7 @@ class MujocoSimulation final : public Engine {
   std::vector<ContactReading> contacts() const override;
   const std::string& visualizerStatus() const override;
   long visualizerFrames() const override { return 0; }
+  int numFingers() const override;
   int numJoints(int finger) const override;
   inhand::Pose<double> linkPose(int finger, int joint) const override;
 

@@ -52,6 +52,7 @@ class HandSimulation final : public Engine {
   std::vector<ContactReading> contacts() const override;
   const std::string& visualizerStatus() const override;
   long visualizerFrames() const override;
+  int numFingers() const override;
   int numJoints(int finger) const override;
   /// Simbody's body transform of the child link of joint @p joint of @p finger.
   inhand::Pose<double> linkPose(int finger, int joint) const override;
