@@ -104,6 +104,25 @@ Scalar jointLimitGradient(const Scalar& q, const Scalar& lo, const Scalar& hi, c
   return g < cap ? g : cap;
 }
 
+/// The joint-limit pass's weights (Chan and Dubey 1995, with the direction
+/// test on the current solution instead of the history of |dH/dq|): @p w[j]
+/// is the base weight, raised by 1 + |dH/dq| for each joint that @p qdot
+/// drives toward its nearer limit. @return whether any weight was raised.
+template <typename Scalar, int MaxCols, typename QdotVector>
+bool jointLimitWeights(const WdlsJoints<Scalar, MaxCols>& joints, const QdotVector& qdot, const Scalar& cap,
+                       Scalar* w) {
+  bool changed = false;
+  for (Eigen::Index j = 0; j < joints.weight.size(); ++j) {
+    w[j] = joints.weight[j];
+    const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
+    if (qdot[j] * toward > Scalar(0)) {
+      w[j] *= Scalar(1) + jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], cap);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 // The SVD path lives in its own function, so that the Cholesky path, the
 // common one, does not pay for it.
 
@@ -334,16 +353,7 @@ bool wdlsCholesky3(const Eigen::MatrixBase<DerivedJ>& jacobian, const Vector3<Sc
   if (!pass(joints.weight.data(), true)) return false;
   if (options.joint_limit_weighting) {
     Scalar w[MaxCols];
-    bool changed = false;
-    for (int j = 0; j < n; ++j) {
-      w[j] = joints.weight[j];
-      const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
-      if (qdot[j] * toward > Scalar(0)) {
-        w[j] *= Scalar(1) + jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], options.max_joint_weight);
-        changed = true;
-      }
-    }
-    if (changed && !pass(w, false)) return false;
+    if (jointLimitWeights(joints, qdot, options.max_joint_weight, w) && !pass(w, false)) return false;
   }
   return true;
 }
@@ -424,19 +434,10 @@ template <typename DerivedJ, typename DerivedU, typename DerivedW, typename Scal
 
   if (!solved && options.joint_limit_weighting) {
     // Second pass: penalise the joints that the first solution drives toward
-    // their nearer limit (Chan & Dubey 1995, with the direction test on the
-    // current solution instead of the history of |dH/dq|).
-    BoundedVector<Scalar, MaxCols> w = joints.weight;
-    bool changed = false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
-      if (qdot[j] * toward > Scalar(0)) {
-        w[j] *= Scalar(1) +
-                detail::jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], options.max_joint_weight);
-        changed = true;
-      }
-    }
-    if (changed) detail::wdlsCore(jacobian, u_fixed, w, wx, options, qdot, report, true);
+    // their nearer limit.
+    BoundedVector<Scalar, MaxCols> w(n);
+    if (detail::jointLimitWeights(joints, qdot, options.max_joint_weight, w.data()))
+      detail::wdlsCore(jacobian, u_fixed, w, wx, options, qdot, report, true);
   }
 
   if (options.velocity_limits) {
