@@ -11,6 +11,7 @@
 if(NOT pybind11_FOUND)
   find_package(pybind11 2.6 CONFIG REQUIRED)
 endif()
+find_package(nlohmann_json 3 REQUIRED)  # inhand_sim's verdict and the agreement test's output
 set(INHAND_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 # Under the install prefix; the default prefix /usr/local gives Debian's
 # /usr/local/lib/python3.X/dist-packages, on /usr/bin/python3's path.
@@ -40,7 +41,6 @@ if(TARGET inhand_campaign)
   pybind11_add_module(inhand_sim_python NO_EXTRAS src/inhand_sim_module.cpp)
   set_target_properties(inhand_sim_python PROPERTIES OUTPUT_NAME _core
                         LIBRARY_OUTPUT_DIRECTORY ${INHAND_PYTHON_DIR}/inhand_sim)
-  find_package(nlohmann_json 3 REQUIRED)
   target_link_libraries(inhand_sim_python PRIVATE inhand_campaign nlohmann_json::nlohmann_json)
   if(INHAND_INSTALL)
     install(FILES ${_inhand_sim_py} DESTINATION ${INHAND_PYTHON_INSTALL_DIR}/inhand_sim COMPONENT python)
@@ -55,9 +55,7 @@ endif()
 # The C++ side of the agreement tests: the same inputs through the headers,
 # printed as JSON (python/tests/test_agreement.py reads it).
 add_executable(inhand_py_reference tests/reference_values.cpp)
-target_link_libraries(inhand_py_reference PRIVATE inhand_dev_flags)
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(inhand_py_reference PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(inhand_py_reference PRIVATE inhand_dev_flags nlohmann_json::nlohmann_json)
 
 # One ctest per file; python/tests/test_sim_*.py need inhand_sim (and the
 # campaign program, which they compare with).

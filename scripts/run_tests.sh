@@ -14,8 +14,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 ctest --test-dir "$INHAND_BUILD_DIR" --output-on-failure -j"$INHAND_JOBS" "$@"
 
 # The set-up's promise: /usr/bin/python3 imports the modules without PYTHONPATH.
+# (inhand_sim only where it was built: with the simulator and the applications.)
 if compgen -G "$INHAND_BUILD_DIR/python/inhand.*.so" >/dev/null; then
-  (cd / && env -u PYTHONPATH /usr/bin/python3 -c 'import inhand, inhand_sim; print("inhand tests: import inhand, inhand_sim:", inhand.__file__, inhand_sim.__file__)')
+  modules=inhand
+  if compgen -G "$INHAND_BUILD_DIR/python/inhand_sim/_core.*.so" >/dev/null; then modules="inhand, inhand_sim"; fi
+  (cd / && env -u PYTHONPATH /usr/bin/python3 -c "import $modules; print('inhand tests: import $modules from', inhand.__file__)")
 fi
 
 if [ "${INHAND_SANITIZE_TESTS:-1}" != 0 ]; then

@@ -99,6 +99,8 @@ std::string quoted(const std::vector<std::string>& args);
 std::vector<std::string> setupArgs(const std::string& name);
 /// Trial @p index of the campaign @p o: its seed is o.seed * 1000003 + index.
 Trial drawTrial(const Options& o, int index);
+/// The campaign's trials: o.trials of them from index o.first.
+std::vector<Trial> drawTrials(const Options& o);
 
 // --- run.cpp ----------------------------------------------------------------
 /// Runs one trial in this process and returns its CSV row (kColumns cells).

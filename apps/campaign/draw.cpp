@@ -132,4 +132,10 @@ Trial drawTrial(const Options& o, int index) {
   return t;
 }
 
+std::vector<Trial> drawTrials(const Options& o) {
+  std::vector<Trial> trials;
+  for (int k = 0; k < o.trials; ++k) trials.push_back(drawTrial(o, o.first + k));
+  return trials;
+}
+
 }  // namespace inhand_campaign

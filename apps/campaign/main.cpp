@@ -69,8 +69,7 @@ int main(int argc, char** argv) {
   if (!made.empty()) return fail(made);
 
   // Draw.
-  std::vector<Trial> trials;
-  for (int k = 0; k < o.trials; ++k) trials.push_back(drawTrial(o, o.first + k));
+  const std::vector<Trial> trials = drawTrials(o);
   std::printf("campaign: %d trials (first %d, seed %llu) on %d processes -> %s\n", o.trials, o.first, o.seed, o.jobs,
               o.out.c_str());
   std::fflush(stdout);

@@ -308,6 +308,25 @@ void bindController(py::module_& m, const std::string& prefix, const char* model
           [](Controller& c, const Options& o) { c.options() = o; }, "Settings (a view; may be changed between steps).");
 }
 
+/// Binds one compile-time-sized hand as @p prefix: its model type
+/// (PrefixHandModel), the factory @p factory_name returning @p make(), its IK
+/// options and its controller (PrefixHierarchicalController and the rest).
+template <int Fingers, int MaxJoints, typename Make>
+void bindFixedHand(py::module_& m, const std::string& prefix, const char* factory_name, Make make) {
+  using FixedModel = inhand::HandModel<double, Fingers, MaxJoints>;
+  m.def(factory_name, make,
+        ("The " + prefix + " hand as the fixed-size model of " + prefix + "HierarchicalController.").c_str());
+  py::class_<FixedModel>(m, (prefix + "HandModel").c_str(), ("The " + prefix + " hand, compile-time sized.").c_str())
+      .def_property_readonly("nq", &FixedModel::nq)
+      .def_property_readonly("num_fingers", &FixedModel::numFingers)
+      .def(
+          "dynamic", [](const FixedModel& h) { return h.template resized<Dynamic, Dynamic>(); },
+          "The same hand as a run-time-sized HandModel.");
+  bindIkOptions<inhand::HandIkOptions<double, Fingers, MaxJoints>>(m, (prefix + "HandIkOptions").c_str());
+  bindController<inhand::HierarchicalController<double, Fingers, MaxJoints>>(
+      m, prefix, ("fixed size: the " + prefix + " hand").c_str());
+}
+
 }  // namespace
 
 PYBIND11_MODULE(inhand, m) {
@@ -817,26 +836,6 @@ PYBIND11_MODULE(inhand, m) {
       py::arg("hold_time"), "The paper's rotate-and-return about an axis through a pivot.");
 
   bindController<inhand::HierarchicalController<double, Dynamic, Dynamic>>(m, "", "run-time sized, any hand");
-  m.def(
-      "shadow_hand_fixed", []() { return inhand::shadowHand<double>(); },
-      "The Shadow hand as the fixed-size model (5 fingers, at most 5 joints) of ShadowHierarchicalController.");
-  m.def(
-      "allegro_hand_fixed", []() { return inhand::allegroHand<double>(); },
-      "The Allegro hand as the fixed-size model of AllegroHierarchicalController.");
-  py::class_<inhand::ShadowHandModel<double>>(m, "ShadowHandModel", "The Shadow hand, compile-time sized.")
-      .def_property_readonly("nq", &inhand::ShadowHandModel<double>::nq)
-      .def_property_readonly("num_fingers", &inhand::ShadowHandModel<double>::numFingers)
-      .def(
-          "dynamic", [](const inhand::ShadowHandModel<double>& h) { return h.resized<Dynamic, Dynamic>(); },
-          "The same hand as a run-time-sized HandModel.");
-  py::class_<inhand::AllegroHandModel<double>>(m, "AllegroHandModel", "The Allegro hand, compile-time sized.")
-      .def_property_readonly("nq", &inhand::AllegroHandModel<double>::nq)
-      .def_property_readonly("num_fingers", &inhand::AllegroHandModel<double>::numFingers)
-      .def(
-          "dynamic", [](const inhand::AllegroHandModel<double>& h) { return h.resized<Dynamic, Dynamic>(); },
-          "The same hand as a run-time-sized HandModel.");
-  bindIkOptions<inhand::HandIkOptions<double, 5, 5>>(m, "ShadowHandIkOptions");
-  bindIkOptions<inhand::HandIkOptions<double, 4, 4>>(m, "AllegroHandIkOptions");
-  bindController<inhand::HierarchicalController<double, 5, 5>>(m, "Shadow", "fixed size: the Shadow hand");
-  bindController<inhand::HierarchicalController<double, 4, 4>>(m, "Allegro", "fixed size: the Allegro hand");
+  bindFixedHand<5, 5>(m, "Shadow", "shadow_hand_fixed", [] { return inhand::shadowHand<double>(); });
+  bindFixedHand<4, 4>(m, "Allegro", "allegro_hand_fixed", [] { return inhand::allegroHand<double>(); });
 }

@@ -33,6 +33,15 @@ inhand_campaign::Options campaignOptions(const std::vector<std::string>& args) {
   return o;
 }
 
+/// The experiment of the command line @p args, or ValueError with the parser's message.
+inhand_sim::ExperimentOptions experimentConfig(const std::vector<std::string>& args) {
+  inhand_sim::ExperimentOptions config;
+  const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(args, config);
+  if (parsed.help || parsed.markdown) throw py::value_error("--help and --help-markdown are not settings");
+  if (!parsed.ok) throw py::value_error(parsed.error);
+  return config;
+}
+
 py::dict trialDict(const inhand_campaign::Trial& t) {
   py::dict d;
   d["index"] = t.index;
@@ -58,23 +67,14 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "The compiled part of inhand_sim: experiments and campaign trials (use the inhand_sim package).";
 
   m.def(
-      "check_experiment_args",
-      [](const std::vector<std::string>& args) {
-        inhand_sim::ExperimentOptions config;
-        const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(args, config);
-        if (parsed.help || parsed.markdown) throw py::value_error("--help and --help-markdown are not settings");
-        if (!parsed.ok) throw py::value_error(parsed.error);
-      },
+      "check_experiment_args", [](const std::vector<std::string>& args) { (void)experimentConfig(args); },
       py::arg("args"),
       "Raises ValueError, naming the option, the value and its range, unless paper_experiment takes args.");
 
   m.def(
       "run_experiment",
       [](const std::vector<std::string>& args, const std::string& log_csv) {
-        inhand_sim::ExperimentOptions config;
-        const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(args, config);
-        if (parsed.help || parsed.markdown) throw py::value_error("--help and --help-markdown are not settings");
-        if (!parsed.ok) throw py::value_error(parsed.error);
+        inhand_sim::ExperimentOptions config = experimentConfig(args);
         config.csv_path = log_csv;
         config.geometry_dir.clear();
         inhand_sim::ExperimentResult r;
@@ -121,7 +121,7 @@ PYBIND11_MODULE(_core, m) {
       [](const std::vector<std::string>& args) {
         const inhand_campaign::Options o = campaignOptions(args);
         py::list out;
-        for (int k = 0; k < o.trials; ++k) out.append(trialDict(inhand_campaign::drawTrial(o, o.first + k)));
+        for (const inhand_campaign::Trial& t : inhand_campaign::drawTrials(o)) out.append(trialDict(t));
         return out;
       },
       py::arg("args"), "The trials the campaign options args draw: what each drew and its command line.");
@@ -145,8 +145,7 @@ PYBIND11_MODULE(_core, m) {
         inhand_campaign::Options o = campaignOptions(args);
         o.jobs = workers;
         if (int(exit_codes.size()) != o.trials) throw py::value_error("report_campaign: one exit code per trial");
-        std::vector<inhand_campaign::Trial> trials;
-        for (int k = 0; k < o.trials; ++k) trials.push_back(inhand_campaign::drawTrial(o, o.first + k));
+        const std::vector<inhand_campaign::Trial> trials = inhand_campaign::drawTrials(o);
         py::gil_scoped_release release;
         return inhand_campaign::reportCampaign(o, trials, exit_codes, command, wall);
       },
