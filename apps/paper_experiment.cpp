@@ -63,13 +63,16 @@ int main(int argc, char** argv) {
   if (config.geometry_every > 0) config.geometry_dir = out_dir;
   if (config.sim.engine == inhand_sim::EngineKind::kMujoco) config.mjcf_path = out_dir + "/mujoco_model.xml";
 
-  const auto model = inhand::shadowHand<double>();
-  std::printf("inhand: the paper's experiment (%s) — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
-              inhand_sim::toString(config.sim.engine), inhand_sim::toString(config.sim.object.shape),
-              1e3 * config.sim.object.mass, inhand_sim::toString(config.task.kind),
-              1e3 * config.sensing.noise.position_sigma, config.sensing.noise.force_sigma,
-              config.sensing.noise.tactile_array ? ", tactile array" : "",
-              config.controller.paper_planner ? "paper" : "general");
+  inhand_sim::SimHand hand;
+  std::string hand_error;
+  if (!inhand_sim::findSimHand(config.hand.name, hand, hand_error)) return fail(hand_error);
+  const auto& model = hand.model;
+  std::printf(
+      "inhand: the paper's experiment (%s, %s hand) — %s, %.0f g, task %s, noise %.1f mm / %.2f N%s, planner %s\n",
+      inhand_sim::toString(config.sim.engine), config.hand.name.c_str(), inhand_sim::toString(config.sim.object.shape),
+      1e3 * config.sim.object.mass, inhand_sim::toString(config.task.kind), 1e3 * config.sensing.noise.position_sigma,
+      config.sensing.noise.force_sigma, config.sensing.noise.tactile_array ? ", tactile array" : "",
+      config.controller.paper_planner ? "paper" : "general");
   if (config.hand.coupled)
     std::printf("coupled hand: J0 = J1 + J2 per finger, rigid split J1 = J2, actuator targets\n");
   if (config.controller.velocity_feedforward)
@@ -94,7 +97,7 @@ int main(int argc, char** argv) {
     std::printf("object pose: tactile-only, the exact pose at the hand-over, then the contacts' motion alone\n");
   // The integrator's repeated messages (one per failed step) are counted, not printed.
   inhand_sim::StderrFilter filter("paper_experiment: ");
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(hand, config);
   filter.finish();
   if (r.plan.ok)
     std::printf(

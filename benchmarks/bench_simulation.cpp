@@ -32,11 +32,12 @@ std::string label(inhand_sim::EngineKind engine, inhand_sim::ObjectShape shape) 
 // iteration simulates 0.1 s of holding, 5 s in all.
 void BM_HoldRealTimeFactor(benchmark::State& state) {
   const auto shape = static_cast<inhand_sim::ObjectShape>(state.range(1));
-  const auto model = inhand::shadowHand<double>();
+  const inhand_sim::SimHand hand = inhand_sim::shadowSimHand();
+  const auto& model = hand.model;
   inhand_sim::SimOptions config;
   config.engine = engineArg(state);
   config.object.shape = shape;
-  const auto plan = inhand_sim::planGrasp(model, config.object);
+  const auto plan = inhand_sim::planGrasp(hand, config.object);
   if (!plan.ok) {
     state.SkipWithError(plan.message.c_str());
     return;
@@ -50,7 +51,7 @@ void BM_HoldRealTimeFactor(benchmark::State& state) {
   inhand_sim::Engine& sim = *engine;
   inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
   inhand_sim::ControlLoop loop(sim, sensors);
-  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  const auto grasp = inhand_sim::runGrasp(sim, loop, hand, plan);
   if (!grasp.ok) {
     state.SkipWithError(grasp.message.c_str());
     return;
@@ -86,14 +87,13 @@ BENCHMARK(BM_HoldRealTimeFactor)
 // wall seconds, min_phase_rtf that of its slowest phase (the grasp included).
 // task 0: hold (stabilise 1 s, hold 2 s); 1: the demo's translate and rotate.
 void BM_ExperimentRealTimeFactor(benchmark::State& state) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.engine = engineArg(state);
   config.sim.object.shape = static_cast<inhand_sim::ObjectShape>(state.range(1));
   config.task.kind = state.range(2) == 0 ? inhand_sim::Task::kHold : inhand_sim::Task::kTranslateAndRotate;
   double rtf = 0, slowest = 0;
   for (auto _ : state) {
-    const auto r = inhand_sim::runExperiment(model, config);
+    const auto r = inhand_sim::runExperiment(config);
     if (!r.ok) {
       state.SkipWithError(r.message.c_str());
       return;

@@ -118,8 +118,10 @@ int main(int argc, char** argv) {
     ++i;
   }
 
-  const auto model = inhand::shadowHand<double>();
-  const auto plan = inhand_sim::planGrasp(model, config.object);
+  // The Shadow hand as the harness simulates it: its model and what the grasp needs to know of it.
+  const inhand_sim::SimHand hand = inhand_sim::shadowSimHand();
+  const auto& model = hand.model;
+  const auto plan = inhand_sim::planGrasp(hand, config.object);
   if (!plan.ok) {
     std::fprintf(stderr, "06_grasp_hold: cannot grasp this object: %s\n", plan.message.c_str());
     return 1;
@@ -141,7 +143,7 @@ int main(int argc, char** argv) {
       plan.reference(1, 1), plan.reference(2, 1));
   std::printf("plan: joint margin %.3f rad, link clearance %.1f mm, dexterity %.4f m/rad\n", plan.joint_margin,
               1e3 * plan.clearance, plan.dexterity);
-  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan, grasp_options, log.get());
+  const auto grasp = inhand_sim::runGrasp(sim, loop, hand, plan, grasp_options, log.get());
   std::printf("phase 0 (frozen): all fingers touching at %.3f s, squeeze %s\n", grasp.contact_time,
               grasp.ok ? "reached the grip force" : grasp.message.c_str());
   if (grasp.contact_time == 0) return 1;

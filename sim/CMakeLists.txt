@@ -4,7 +4,7 @@
 # library that the applications (apps/), the tutorial 06 and the end-to-end
 # tests link. Headers: sim/include/inhand_sim/, sources: sim/src/.
 add_library(inhand_sim STATIC
-  src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/experiment.cpp
+  src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/hands.cpp src/experiment.cpp
   src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp
   src/engine.cpp src/mujoco_engine.cpp)
 add_library(inhand::sim ALIAS inhand_sim)

@@ -30,6 +30,7 @@ struct Options {
   bool require_success = false;
   std::string setup = "rated";         ///< --setup: rated | demo
   std::string engine = "simbody";      ///< --engine: simbody | mujoco (every trial's --engine)
+  std::string hand = "shadow";         ///< --hand: every trial's --hand
   bool grip_adapt = false;             ///< --grip-adapt for every trial
   bool cold_start = false;             ///< --cold-start for every trial
   std::string grip;                    ///< --grip F for every trial (empty: the setup's)

@@ -104,6 +104,7 @@ Trial drawTrial(const Options& o, int index) {
   if (t.dropouts) add("--dropout", "0.002,5");
   add("--seed", std::to_string(t.seed));
   if (o.engine != "simbody") add("--engine", o.engine);
+  if (o.hand != "shadow") add("--hand", o.hand);
   for (const auto& w : setupArgs(o.setup)) a.push_back(w);
   if (o.grip_adapt) a.push_back("--grip-adapt");
   if (o.cold_start) a.push_back("--cold-start");

@@ -233,6 +233,8 @@ std::vector<CampaignOption> buildTable() {
   t.push_back(word("--engine",
                    "the physics engine of every trial (paper_experiment --engine): simbody, the reference, or mujoco",
                    {"simbody", "mujoco"}, &Options::engine));
+  t.push_back(
+      word("--hand", "the hand of every trial (paper_experiment --hand)", inhand_sim::builtInHands(), &Options::hand));
   t.push_back(flag("--grip-adapt", kTrials, "every trial with paper_experiment --grip-adapt (grip adaptation)",
                    &Options::grip_adapt));
   t.push_back(flag("--cold-start", kTrials,

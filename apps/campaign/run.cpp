@@ -43,8 +43,7 @@ std::string runTrial(const Trial& t) {
     reason = "bad arguments: " + parsed.error;
   } else {
     config.csv_path.clear();  // no per-cycle log: replay the trial with the demo for that
-    const auto model = inhand::shadowHand<double>();
-    r = inhand_sim::runExperiment(model, config);
+    r = inhand_sim::runExperiment(config);
   }
   double metric = 0, bound = 0, max_pos = 0, max_angle = 0, settled_pos = 0, settled_angle = 0;
   const inhand_sim::VerdictOptions judge = campaignVerdict();
@@ -103,8 +102,7 @@ bool replayWithGeometry(const Trial& t, const std::string& dir) {
   if (!inhand_sim::parseExperimentArgs(t.args, config).ok) return false;
   config.geometry_dir = dir;
   if (config.geometry_every <= 0) config.geometry_every = 10;
-  const auto model = inhand::shadowHand<double>();
-  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);
+  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(config);
   std::ofstream json(dir + "/summary.json");
   json << inhand_sim::toJson(config, r, t.args);
   return bool(json) && r.message.find("cannot write") == std::string::npos;

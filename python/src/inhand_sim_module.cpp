@@ -80,8 +80,7 @@ PYBIND11_MODULE(_core, m) {
         inhand_sim::ExperimentResult r;
         {
           py::gil_scoped_release release;
-          const auto model = inhand::shadowHand<double>();
-          r = inhand_sim::runExperiment(model, config);
+          r = inhand_sim::runExperiment(config);
         }
         const inhand_sim::Verdict verdict = inhand_sim::judgeRun(config, r);
         nlohmann::json v;

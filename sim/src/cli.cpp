@@ -641,11 +641,24 @@ std::vector<OptionSpec> buildTable() {
         return g;
       }));
   t.back().named = true;
-  t.back().name_ok = [](const std::string& name) {
-    static const auto hand = inhand::shadowHand<double>();
-    return !name.empty() && hand.fingerOfJoint(hand.jointIndex(name)) >= 0;
+  t.back().name_ok = [](const std::string& name) {  // a joint of some hand; condition checks the run's
+    for (const std::string& h : builtInHands()) {
+      SimHand hand;
+      std::string error;
+      if (findSimHand(h, hand, error) && hand.model.fingerOfJoint(hand.model.jointIndex(name)) >= 0) return true;
+    }
+    return false;
   };
   t.back().name_text = "J a finger joint of the hand (e.g. THJ5)";
+  t.back().condition = [](const C& c) {
+    SimHand hand;
+    std::string error;
+    if (!findSimHand(c.hand.name, hand, error)) return std::string();  // (--hand reports it)
+    for (const auto& l : c.hand.joint_limits)
+      if (hand.model.fingerOfJoint(hand.model.jointIndex(l.joint)) < 0)
+        return "the " + c.hand.name + " hand has no finger joint " + l.joint;
+    return std::string();
+  };
   t.back().relation = [](const std::vector<double>& v) { return v[0] < v[1] ? std::string() : "needs LO < HI"; };
   t.back().show = [](const C&) { return std::string("the model's"); };
   t.push_back(flagOption(
@@ -731,6 +744,11 @@ std::vector<OptionSpec> buildTable() {
       {"simbody", "mujoco"},
       [](C& c, const V& v) { c.sim.engine = v.word == "mujoco" ? EngineKind::kMujoco : EngineKind::kSimbody; },
       [](const C& c) { return std::string(toString(c.sim.engine)); }));
+  t.push_back(wordOption(
+      "--hand", kController, "NAME",
+      "the hand: shadow (the Shadow Dexterous Hand, the paper's) or allegro (the Allegro hand v3; "
+      "docs/simulation.md, other hands)",
+      builtInHands(), [](C& c, const V& v) { c.hand.name = v.word; }, [](const C& c) { return c.hand.name; }));
   t.push_back(numberOption(
       "--servo", kController, "KP,KD", "the simulated hand's joint servos: stiffness and damping",
       {{"KP", 0.05, 50, "N m/rad"}, {"KD", 0, 1, "N m s/rad"}},

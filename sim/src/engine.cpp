@@ -15,14 +15,13 @@ void completeContactReading(ContactReading& r, const inhand::Pose<double>& dista
   r.tangential_force = r.force - r.normal_force * r.normal;
 }
 
-bool splitRatio(const inhand::Actuation<double, 5, 5>& actuation, bool coupled, const Eigen::VectorXd& in,
-                Eigen::VectorXd& out) {
+bool splitRatio(const SimActuation& actuation, bool coupled, const Eigen::VectorXd& in, Eigen::VectorXd& out) {
   if (in.size() != Eigen::Index(actuation.numJoints())) return false;
   if (!coupled) {
     out = in;
     return true;
   }
-  inhand::Actuation<double, 5, 5>::JointVector v = in;
+  SimActuation::JointVector v = in;
   if (!actuation.project(v)) return false;
   out = v;
   return true;

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hand_size.hpp"
 #include "inhand/version.hpp"
 #include "inhand_sim/verdict.hpp"
 
@@ -23,9 +24,9 @@ namespace inhand_sim {
 
 namespace {
 
-using Model = inhand::ShadowHandModel<double>;
-using Controller = inhand::HierarchicalController<double, 5, 5>;
-using Trajectory = Controller::Trajectory;
+/// The controller presets' hand (libraryControllerDefaults()).
+using PresetModel = inhand::ShadowHandModel<double>;
+using PresetController = inhand::HierarchicalController<double, 5, 5>;
 
 enum class Measure { kHold, kTranslate, kRotate };
 
@@ -42,8 +43,9 @@ struct Accumulator {
   std::vector<double> sum_force;
   std::vector<long> n_force;
 
+  template <typename Output>
   void add(const inhand::Pose<double>& measured, const inhand::Pose<double>& desired, const Cycle& c,
-           const Controller::Output& out) {
+           const Output& out) {
     const Eigen::Vector3d ep = measured.translation - desired.translation;
     const Eigen::Vector3d er = inhand::logSO3<double>(measured.rotation * desired.rotation.transpose());
     double task = 0, off = ep.norm(), angle = er.norm();
@@ -110,20 +112,20 @@ const char* toString(Task t) {
 namespace {
 
 /// The Shadow hand the controller presets are sized for, built once.
-const Model& presetModel() {
-  static const Model model = inhand::shadowHand<double>();
+const PresetModel& presetModel() {
+  static const PresetModel model = inhand::shadowHand<double>();
   return model;
 }
 
 }  // namespace
 
 const inhand::ControllerOptions<double, 5, 5>& libraryControllerDefaults() {
-  static const Controller::Options defaults(presetModel());
+  static const PresetController::Options defaults(presetModel());
   return defaults;
 }
 
 void usePaperLaw(ExperimentOptions& config) {
-  const Controller::Options paper = Controller::Options::paper(presetModel());
+  const PresetController::Options paper = PresetController::Options::paper(presetModel());
   config.controller.kPp = paper.gains[0].kPp;
   config.controller.velocity_feedforward = paper.velocity_feedforward;
   config.controller.motion = paper.motion;
@@ -168,36 +170,28 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& con
 
 namespace {
 
-ExperimentResult runExperimentUnguarded(const Model& given_model, const ExperimentOptions& config) {
+/// The experiment on @p hand, whose model @p model is at the size the
+/// controller runs (detail::withHandSize()).
+template <typename Model>
+ExperimentResult runExperimentOn(const Model& model, const SimHand& hand, const ExperimentOptions& config) {
+  using Controller = inhand::HierarchicalController<double, Model::kFingers, Model::kMaxJoints>;
+  using Trajectory = typename Controller::Trajectory;
   ExperimentResult result;
-  // ExperimentOptions::hand.joint_limits: a copy of the model with those limits.
-  std::unique_ptr<Model> changed;
-  for (const JointLimitOverride& o : config.hand.joint_limits) {
-    if (!changed) changed = std::make_unique<Model>(given_model);
-    const int q = changed->jointIndex(o.joint), f = changed->fingerOfJoint(q);
-    if (f < 0 || !(o.lower < o.upper)) {
-      result.message = "joint limits: no finger joint " + o.joint + " or lower >= upper";
-      return result;
-    }
-    auto& joint = changed->fingers[std::size_t(f)].joints[std::size_t(q - changed->fingerOffset(f))];
-    joint.lower = o.lower;
-    joint.upper = o.upper;
-  }
-  const Model& model = changed ? *changed : given_model;
   GraspPlanOptions plan_options;
   plan_options.coupled = config.hand.coupled;
   if (config.grasp.task_aware) plan_options.task = taskDisplacements(config);
-  result.plan = planGrasp(model, config.sim.object, plan_options);
+  result.plan = planGrasp(hand, config.sim.object, plan_options);
   if (!result.plan.ok) {
     result.message = "grasp planning failed: " + result.plan.message;
     return result;
   }
   const GraspPlan& plan = result.plan;
   SimOptions sim_config = config.sim;
+  sim_config.palm_face_y = hand.grasp.palm_face_y;
   result.palm_shift =
       placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
   sim_config.coupled_joints = config.hand.coupled;
-  const std::unique_ptr<Engine> engine = makeEngine(model, sim_config);
+  const std::unique_ptr<Engine> engine = makeEngine(hand.model, sim_config);
   Engine& sim = *engine;
   if (const auto* mujoco = dynamic_cast<const MujocoSimulation*>(engine.get()); mujoco && !config.mjcf_path.empty()) {
     std::ofstream mjcf(config.mjcf_path);
@@ -208,11 +202,11 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     result.simulator_error = result.message = sim.error();
     return result;
   }
-  SensorModel sensors(model, config.sensing.noise);
+  SensorModel sensors(hand.model, config.sensing.noise);
   ControlLoop loop(sim, sensors, config.controller.period);
   std::unique_ptr<GeometryLog> geometry;
   if (!config.geometry_dir.empty()) {
-    geometry = std::make_unique<GeometryLog>(config.geometry_dir, model, sim_config, config.geometry_every);
+    geometry = std::make_unique<GeometryLog>(config.geometry_dir, hand.model, sim_config, config.geometry_every);
     if (!geometry->ok()) {
       result.message = geometry->error();
       return result;
@@ -246,15 +240,15 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   GraspPlan grasp_plan = plan;
   if (config.grasp.on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
     result.pose_plan = config.grasp.on_pose == GraspOnPose::kCarry
-                           ? moveGraspPlan(model, plan, sim_config.object, plan_options)
-                           : replanGrasp(model, plan, sim_config.object, plan_options);
+                           ? moveGraspPlan(hand, plan, sim_config.object, plan_options)
+                           : replanGrasp(hand, plan, sim_config.object, plan_options);
     if (result.pose_plan.ok) grasp_plan = result.pose_plan;
   }
   const double release_scale = config.controller.releaseScale();
   GraspOptions squeeze = config.grasp.options;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
   squeeze.max_finger_force = config.controller.max_finger_force;
-  result.grasp = runGrasp(sim, loop, model, grasp_plan, squeeze, log.get());
+  result.grasp = runGrasp(sim, loop, hand, grasp_plan, squeeze, log.get());
   if (!sim.error().empty()) {
     result.simulator_error = sim.error();
     result.message = "simulator: " + sim.error();
@@ -266,7 +260,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   }
 
   // The inhand controller.
-  Controller::Options cc(model);
+  typename Controller::Options cc(model);
   cc.period = config.controller.period;
   for (auto& g : cc.gains) {
     g.kPp = config.controller.kPp;
@@ -309,8 +303,8 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   Controller controller(model, cc);
   // Hand over from the squeeze: the servo targets hold the grip's preload.
   if (!config.controller.cold_start) (void)controller.setStartCommand(result.grasp.q_target);
-  Controller::Input in(model);
-  Controller::Output out(model);
+  typename Controller::Input in(model);
+  typename Controller::Output out(model);
   const inhand::Pose<double> p0 = sim.objectPose();
   const Eigen::Vector3d x_r = plan.reference.col(0), y_r = plan.reference.col(1);
   Trajectory trajectory = Trajectory::hold(p0);
@@ -338,7 +332,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
   // Faults (phase 2): their state.
   const FaultOptions& faults = config.faults;
   double t2 = -1;  // start of phase 2
-  Controller::Input stale_in(model);
+  typename Controller::Input stale_in(model);
   int stale_left = 0;
   bool stale_started = false, impulse_done = false;
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();
@@ -429,7 +423,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     }
     last_cmd = c.q_target;
     if (config.hand.coupled) {  // the servos take actuator targets
-      inhand::Actuation<double, 5, 5>::JointVector a;
+      SimActuation::JointVector a;
       (void)sim.actuation().toActuators(c.q_target, a);
       c.actuator_target = a;
     }
@@ -462,7 +456,7 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
     if (log) {  // the controller's side of the log row
       c.extra.clear();
       for (std::size_t f = 0; f < c.truth.size(); ++f) c.extra.push_back(out.finger[f].force_target);
-      const auto& v = out.finger[inhand::kShadowTH].velocity;
+      const auto& v = out.finger[std::size_t(plan.thumb)].velocity;
       for (const Eigen::Vector3d& part : {v.position_part, v.force_part, v.total})
         for (int k = 0; k < 3; ++k) c.extra.push_back(part[k]);
       const Eigen::Vector3d r = inhand::logSO3<double>(desired.rotation);
@@ -593,11 +587,51 @@ ExperimentResult runExperimentUnguarded(const Model& given_model, const Experime
 
 }  // namespace
 
-ExperimentResult runExperiment(const Model& model, const ExperimentOptions& config) {
+namespace {
+
+ExperimentResult runExperimentUnguarded(const SimHand& given, const ExperimentOptions& config) {
+  ExperimentResult result;
+  const std::string problem = given.validate();
+  if (!problem.empty()) {
+    result.message = problem;
+    return result;
+  }
+  // ExperimentOptions::hand.joint_limits: a copy of the hand with those limits.
+  std::unique_ptr<SimHand> changed;
+  for (const JointLimitOverride& o : config.hand.joint_limits) {
+    if (!changed) changed = std::make_unique<SimHand>(given);
+    SimModel& m = changed->model;
+    const int q = m.jointIndex(o.joint), f = m.fingerOfJoint(q);
+    if (f < 0 || !(o.lower < o.upper)) {
+      result.message = "joint limits: no finger joint " + o.joint + " or lower >= upper";
+      return result;
+    }
+    auto& joint = m.fingers[std::size_t(f)].joints[std::size_t(q - m.fingerOffset(f))];
+    joint.lower = o.lower;
+    joint.upper = o.upper;
+  }
+  const SimHand& hand = changed ? *changed : given;
+  return detail::withHandSize(hand.model, [&](const auto& model) { return runExperimentOn(model, hand, config); });
+}
+
+}  // namespace
+
+ExperimentResult runExperiment(const ExperimentOptions& config) {
+  SimHand hand;
+  std::string error;
+  if (!findSimHand(config.hand.name, hand, error)) {
+    ExperimentResult result;
+    result.message = error;
+    return result;
+  }
+  return runExperiment(hand, config);
+}
+
+ExperimentResult runExperiment(const SimHand& hand, const ExperimentOptions& config) {
   const auto start = std::chrono::steady_clock::now();
   ExperimentResult result;
   try {
-    result = runExperimentUnguarded(model, config);
+    result = runExperimentUnguarded(hand, config);
   } catch (const std::exception& e) {  // building the simulated system (the integrator's are caught in advanceTo())
     result = ExperimentResult();
     result.simulator_error = e.what();
@@ -631,6 +665,13 @@ const char* integratorName(IntegratorKind k) {
       return "semi_explicit_euler2";
   }
   return "unknown";
+}
+
+/// The palm's face the run used: its hand's (runExperimentOn()).
+double palmFaceY(const ExperimentOptions& c) {
+  SimHand hand;
+  std::string error;
+  return findSimHand(c.hand.name, hand, error) ? hand.grasp.palm_face_y : c.sim.palm_face_y;
 }
 
 /// Every setting of the run, grouped as ExperimentOptions is.
@@ -684,10 +725,10 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"accuracy", c.sim.accuracy},
                 {"max_step", c.sim.max_step},
                 {"palm_collision", c.sim.palm_collision},
-                {"palm_face_y", c.sim.palm_face_y},
+                {"palm_face_y", palmFaceY(c)},
                 {"max_steps_per_second", c.sim.max_steps_per_second},
                 {"max_wall_per_call", c.sim.max_wall_per_call}}},
-              {"hand", {{"coupled", c.hand.coupled}, {"joint_limits", joint_limits}}},
+              {"hand", {{"name", c.hand.name}, {"coupled", c.hand.coupled}, {"joint_limits", joint_limits}}},
               {"sensing",
                {{"noise",
                  {{"position_sigma", n.position_sigma},
@@ -807,6 +848,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["force_rigid_rejection"] = k.force_rigid_rejection;
   o["velocity_feedforward"] = k.velocity_feedforward;
   o["max_speed"] = {k.motion.max_linear_speed, k.motion.max_angular_speed};
+  o["hand"] = config.hand.name;
   o["coupled"] = config.hand.coupled;
   o["grip_adaptation"] = k.grip_adaptation;
   o["release_grip"] = parameters["controller"]["release_grip"];

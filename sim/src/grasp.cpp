@@ -6,16 +6,17 @@
 
 #include <Eigen/SVD>
 
+#include "hand_size.hpp"
 #include "inhand/control/force_planner.hpp"
 
 namespace inhand_sim {
 
 namespace {
 
-using Model = inhand::ShadowHandModel<double>;
-using Data = inhand::HandData<double, 5, 5>;
+/// The kinematic data of a model type.
+template <typename Model>
+using DataOf = inhand::HandData<double, Model::kFingers, Model::kMaxJoints>;
 
-constexpr int kGraspFingers[] = {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF, inhand::kShadowTH};
 constexpr double kReject = -1e9;  // score of an infeasible candidate
 
 /// Signed distance in the object's own frame.
@@ -119,6 +120,7 @@ double oppositionImbalance(const Eigen::Vector3d& finger_sum, const Eigen::Vecto
 }
 
 /// Smallest distance of @p fingers' joints in @p q to a limit [rad] (at most 1).
+template <typename Model>
 double jointMargin(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& lower,
                    const Eigen::VectorXd& upper, const std::vector<int>& fingers) {
   double margin = 1;
@@ -131,14 +133,15 @@ double jointMargin(const Model& model, const Eigen::VectorXd& q, const Eigen::Ve
 
 /// Newton-like iterations of inhand's hand IK driving the fingertip sphere
 /// centres to @p centre. Returns the largest remaining error [m].
-double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector3d>& centre, Eigen::VectorXd& q,
-                 bool coupled, const std::vector<int>& fingers = {std::begin(kGraspFingers), std::end(kGraspFingers)}) {
-  inhand::HandIkOptions<double, 5, 5> params(model);
+template <typename Model>
+double solveTips(const Model& model, DataOf<Model>& data, const std::vector<Eigen::Vector3d>& centre,
+                 Eigen::VectorXd& q, bool coupled, const std::vector<int>& fingers) {
+  inhand::HandIkOptions<double, Model::kFingers, Model::kMaxJoints> params(model);
   params.options.velocity_limits = false;
   params.use_couplings = coupled;
   for (int f = 0; f < model.numFingers(); ++f) params.enabled[std::size_t(f)] = false;
   for (int f : fingers) params.enabled[std::size_t(f)] = true;
-  inhand::HandIkResult<double, 5, 5> result(model);
+  inhand::HandIkResult<double, Model::kFingers, Model::kMaxJoints> result(model);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * model.numFingers());
   double worst = 1;
   for (int it = 0; it < 150; ++it) {
@@ -168,6 +171,7 @@ double solveTips(const Model& model, Data& data, const std::vector<Eigen::Vector
 /// (as near as the limits allow: solveHandIk clamps). The other fingers keep
 /// the line, and with it the closing synergy that an IK posture's redundancy
 /// would drift from.
+template <typename Model>
 Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
   Eigen::VectorXd q = plan.q_contact + (plan.q_contact - plan.q_pregrasp);
@@ -183,7 +187,7 @@ Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
     outside.push_back(f);
   }
   if (!outside.empty()) {
-    Data data(model);
+    DataOf<Model> data(model);
     (void)solveTips(model, data, tip, q, plan.coupled, outside);
   }
   return q;
@@ -191,7 +195,8 @@ Eigen::VectorXd throughPosture(const Model& model, const GraspPlan& plan) {
 
 /// taskReach() with the caller's Data (@p plan's q_contact, contacts and
 /// joint_margin set).
-GraspTaskReach taskReachImpl(const Model& model, Data& data, const GraspPlan& plan,
+template <typename Model>
+GraspTaskReach taskReachImpl(const Model& model, DataOf<Model>& data, const GraspPlan& plan,
                              const std::vector<inhand::Pose<double>>& task) {
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
   GraspTaskReach reach;
@@ -218,7 +223,8 @@ GraspTaskReach taskReachImpl(const Model& model, Data& data, const GraspPlan& pl
 }
 
 /// Smallest clearance of the hand's links (fingertip pads excepted) from the object.
-double linkClearance(const Model& model, const Data& data, const ObjectOptions& o, double link_radius) {
+template <typename Model>
+double linkClearance(const Model& model, const DataOf<Model>& data, const ObjectOptions& o, double link_radius) {
   double worst = 1;
   for (int f = 0; f < model.numFingers(); ++f) {
     const auto& fd = data.finger[std::size_t(f)];
@@ -259,8 +265,11 @@ double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Po
   return shift;
 }
 
-GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectOptions& object,
-                        const GraspPlanOptions& options) {
+namespace {
+
+template <typename Model>
+GraspPlan moveGraspPlanImpl(const Model& model, const GraspPlan& plan, const ObjectOptions& object,
+                            const GraspPlanOptions& options) {
   GraspPlan moved = plan;
   moved.ok = false;
   if (!plan.ok) {
@@ -273,7 +282,7 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectO
   const Eigen::Vector3d shift = object.pose.translation - plan.object_pose.translation;
   const int nf = model.numFingers();
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
-  Data data(model);
+  DataOf<Model> data(model);
   for (double s : {1.0, 0.75, 0.5, 0.25}) {
     const Eigen::Matrix3d dr = inhand::expSO3<double>(Eigen::Vector3d(s * w));
     const Eigen::Vector3d centre = plan.object_pose.translation + s * shift;
@@ -291,7 +300,8 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectO
       pre[i] = moved.contact_point[i] + (rt + plan.approach) * moved.contact_normal[i];
     }
     Eigen::VectorXd q = plan.q_contact, qp = plan.q_pregrasp;
-    if (solveTips(model, data, tip, q, plan.coupled) > 3e-4 || solveTips(model, data, pre, qp, plan.coupled) > 3e-4) {
+    if (solveTips(model, data, tip, q, plan.coupled, plan.fingers) > 3e-4 ||
+        solveTips(model, data, pre, qp, plan.coupled, plan.fingers) > 3e-4) {
       moved.message = "a fingertip cannot reach its contact on the moved object";
       continue;
     }
@@ -319,6 +329,14 @@ GraspPlan moveGraspPlan(const Model& model, const GraspPlan& plan, const ObjectO
   return moved;
 }
 
+}  // namespace
+
+GraspPlan moveGraspPlan(const SimHand& hand, const GraspPlan& plan, const ObjectOptions& object,
+                        const GraspPlanOptions& options) {
+  return detail::withHandSize(hand.model,
+                              [&](const auto& model) { return moveGraspPlanImpl(model, plan, object, options); });
+}
+
 Eigen::Matrix3d referenceRotation(double theta) {
   return inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), theta);
 }
@@ -336,8 +354,9 @@ namespace {
 /// planGrasp() and replanGrasp(): with @p around the object stays where
 /// object_in.pose puts it, in around's reference frame, and only the contacts
 /// are searched (the IK starting from around's postures).
-GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, const GraspPlanOptions& options,
-                        const GraspPlan* around) {
+template <typename Model>
+GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectOptions& object_in,
+                        const GraspPlanOptions& options, const GraspPlan* around) {
   ObjectOptions object = object_in;
   // The object's own axes in the reference frame: its z (the cylinder's axis,
   // the box's 21 cm edge) along x_r, its y across the grasp (y_r).
@@ -345,24 +364,31 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
                                        ? Eigen::Matrix3d::Identity()
                                        : inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitY(), M_PI / 2);
   const int nf = model.numFingers();
-  Data data(model);
+  DataOf<Model> data(model);
   const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  const int thumb = hand.thumb;
+  std::vector<int> fingers;  // the grasping fingers but the thumb
+  for (int f : hand.fingers)
+    if (f != thumb) fingers.push_back(f);
 
-  // A start posture: fingers half closed, thumb across the palm.
-  Eigen::VectorXd q0 = model.neutralConfiguration();
-  for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
-    q0.segment(model.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
-  q0.segment(model.fingerOffset(inhand::kShadowTH), 5) << 0.3, 1.0, 0.0, 0.3, 0.4;
+  // The hand's start posture (fingers half closed, thumb across the palm).
+  Eigen::VectorXd q0 = hand.start_posture;
   if (around) q0 = around->q_contact;
-  const inhand::Actuation<double, 5, 5> actuation(model);
+  const inhand::Actuation<double, Model::kFingers, Model::kMaxJoints> actuation(model);
   if (options.coupled) {  // J1 = J2 from the start: the actuated IK keeps it
-    inhand::Actuation<double, 5, 5>::JointVector v = q0;
+    typename inhand::Actuation<double, Model::kFingers, Model::kMaxJoints>::JointVector v = q0;
     (void)actuation.project(v);
     q0 = v;
   }
   std::vector<double> knuckle_x(std::size_t(nf), 0);
   (void)inhand::forwardKinematics(model, data, q0);
   for (int f = 0; f < nf; ++f) knuckle_x[std::size_t(f)] = data.finger[std::size_t(f)].link[0].translation.x();
+  // The object's x: the knuckle of the middle finger (of the two middle ones' mean) in x.
+  std::vector<double> finger_x;
+  for (int f : fingers) finger_x.push_back(knuckle_x[std::size_t(f)]);
+  std::sort(finger_x.begin(), finger_x.end());
+  const std::size_t mid = finger_x.size() / 2;
+  const double centre_x = finger_x.size() % 2 ? finger_x[mid] : 0.5 * (finger_x[mid - 1] + finger_x[mid]);
 
   // One candidate: object centre height cz, gap to the palm, grasp angle
   // theta of the normals in the y-z plane, finger spread, thumb shift along x;
@@ -371,6 +397,19 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
   // `around`, and these shifts find where its normals oppose).
   struct Params {
     double cz, gap, theta, spread, thumb_dx, ray_dz, thumb_dz;
+  };
+  // Why candidates were rejected (for the message when none is left).
+  enum Reason { kMissed, kUnreachable, kPadAway, kLinkTouches, kPregrasp, kReasons };
+  int rejected[kReasons] = {};
+  const auto reject = [&](Reason r) {
+    ++rejected[r];
+    return kReject;
+  };
+  const auto why = [&] {
+    return " (rejected: " + std::to_string(rejected[kMissed]) + " rays off the object, " +
+           std::to_string(rejected[kUnreachable]) + " contacts out of reach, " + std::to_string(rejected[kPadAway]) +
+           " pads facing away, " + std::to_string(rejected[kLinkTouches]) + " links touching, " +
+           std::to_string(rejected[kPregrasp]) + " pre-grasps blocked)";
   };
   const auto evaluate = [&](const Params& k, GraspPlan& plan) -> double {
     plan = GraspPlan();
@@ -381,8 +420,8 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
       plan.reference = referenceRotation(k.theta);
       plan.object_pose.rotation = plan.reference * r_object;
       const double ext_y = extentAlongY(object, plan.object_pose.rotation);
-      plan.object_pose.translation = Eigen::Vector3d(knuckle_x[inhand::kShadowMF],
-                                                     options.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+      plan.object_pose.translation =
+          Eigen::Vector3d(centre_x, hand.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
     }
     ObjectOptions placed = object;
     placed.pose = plan.object_pose;
@@ -396,21 +435,21 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
                : plan.reference;
     const Eigen::Vector3d d = rays.col(1);  // from the object toward the fingers
     const double base_x = around ? around->object_pose.translation.x() : c.x();
-    plan.fingers.assign(std::begin(kGraspFingers), std::end(kGraspFingers));
+    plan.fingers = hand.fingers;
+    plan.thumb = thumb;
     plan.contact_point.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     plan.contact_normal.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
     double mean_x = 0;
-    for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
-      mean_x += (base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x)) / 3;
-    for (int f : kGraspFingers) {
-      const bool thumb = f == inhand::kShadowTH;
-      const double x = thumb ? mean_x + k.thumb_dx : base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x);
+    for (int f : fingers) mean_x += (base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x)) / double(fingers.size());
+    for (int f : hand.fingers) {
+      const bool is_thumb = f == thumb;
+      const double x = is_thumb ? mean_x + k.thumb_dx : base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x);
       const Eigen::Vector3d start =
-          around ? Eigen::Vector3d(c + (x - base_x) * rays.col(0) + (thumb ? k.thumb_dz : k.ray_dz) * rays.col(2))
+          around ? Eigen::Vector3d(c + (x - base_x) * rays.col(0) + (is_thumb ? k.thumb_dz : k.ray_dz) * rays.col(2))
                  : Eigen::Vector3d(x, c.y(), c.z());
       Eigen::Vector3d p, n;
-      if (!surfacePoint(placed, start, thumb ? Eigen::Vector3d(-d) : d, &p, &n)) return kReject;
+      if (!surfacePoint(placed, start, is_thumb ? Eigen::Vector3d(-d) : d, &p, &n)) return reject(kMissed);
       const double rt = model.fingers[std::size_t(f)].fingertip.radius;
       plan.contact_point[std::size_t(f)] = p;
       plan.contact_normal[std::size_t(f)] = n;
@@ -418,25 +457,25 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
       pre[std::size_t(f)] = p + (rt + options.approach) * n;
     }
     Eigen::VectorXd q = q0;
-    if (solveTips(model, data, tip, q, options.coupled) > 3e-4) return kReject;
+    if (solveTips(model, data, tip, q, options.coupled, hand.fingers) > 3e-4) return reject(kUnreachable);
     (void)inhand::forwardKinematics(model, data, q);
-    for (int f : kGraspFingers) {  // the pads (-y of the distal link) face the object
+    for (int f : hand.fingers) {  // the pads face the object
       const Eigen::Vector3d toward =
           data.finger[std::size_t(f)].link.back().rotation.transpose() * (-plan.contact_normal[std::size_t(f)]);
-      if (toward.y() > -0.5) return kReject;
+      if (toward.dot(hand.pad_normal[std::size_t(f)]) < 0.5) return reject(kPadAway);
     }
     const double clearance = linkClearance(model, data, placed, options.link_radius);
-    if (clearance < options.min_clearance) return kReject;
+    if (clearance < options.min_clearance) return reject(kLinkTouches);
     const double margin = jointMargin(model, q, lower, upper, plan.fingers);
     // Dexterity: the smallest singular value of each finger's contact Jacobian
     // (the direction it moves worst), joints near a limit counted out.
     double sigma = 1;  // (data holds the forward kinematics at q from above)
-    for (int f : kGraspFingers) {
+    for (int f : hand.fingers) {
       const std::size_t i = std::size_t(f);
       (void)inhand::setContact(model, data, f, plan.contact_point[i]);
     }
     (void)inhand::computeContactJacobians(model, data);
-    for (int f : kGraspFingers) {
+    for (int f : hand.fingers) {
       const std::size_t i = std::size_t(f);
       const int o = model.fingerOffset(f), n = model.fingers[i].numJoints();
       Eigen::MatrixXd j = data.finger[i].jacobian;
@@ -448,9 +487,9 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
     }
     plan.dexterity = sigma;
     Eigen::VectorXd qp = q;
-    if (solveTips(model, data, pre, qp, options.coupled) > 3e-4) return kReject;
+    if (solveTips(model, data, pre, qp, options.coupled, hand.fingers) > 3e-4) return reject(kPregrasp);
     (void)inhand::forwardKinematics(model, data, qp);
-    if (linkClearance(model, data, placed, options.link_radius) < options.min_clearance) return kReject;
+    if (linkClearance(model, data, placed, options.link_radius) < options.min_clearance) return reject(kPregrasp);
     plan.ok = true;
     plan.coupled = options.coupled;
     plan.q_contact = q;
@@ -463,14 +502,13 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
     plan.approach = options.approach;
     // Margin from the joint limits and clearance, normals near y.
     double misalignment = 0;  // normals away from the grasp axis (sphere, ellipsoid)
-    for (int f : kGraspFingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
+    for (int f : hand.fingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
     // Imbalance: unit forces on the fingers and the best thumb force along its
     // normal leave this net force [per unit grip force]; the planner would
     // have to make up for it with unequal forces.
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int f : kGraspFingers)
-      if (f != inhand::kShadowTH) sum += plan.contact_normal[std::size_t(f)];
-    const double imbalance = oppositionImbalance(sum, plan.contact_normal[inhand::kShadowTH]);
+    for (int f : fingers) sum += plan.contact_normal[std::size_t(f)];
+    const double imbalance = oppositionImbalance(sum, plan.contact_normal[std::size_t(thumb)]);
     plan.imbalance = imbalance;
     return std::min(reach.margin, 0.25) - options.task_shortfall_penalty * reach.shortfall +
            0.5 * std::min(clearance, 0.01) + 10 * std::min(sigma, 0.02) - options.tilt_penalty * std::abs(k.theta) -
@@ -498,7 +536,8 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
             consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz});
     if (!best.ok) {
       best = GraspPlan();
-      best.message = "no posture of the thumb and three fingers reaches the object where it is with its links clear";
+      best.message =
+          "no posture of the thumb and the fingers reaches the object where it is with its links clear" + why();
     } else {
       best.q_through = throughPosture(model, best);
     }
@@ -508,11 +547,24 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
   // thin object lie in a narrow band of the gap and the angle (cylinders of
   // radius 11-13 mm can fall between the coarse steps): if the coarse grid
   // finds none, the same box with half the steps.
+  // The fingers' rays start at their knuckles' x, or 0.6 of the way in
+  // toward the centre; and where the object is too narrow for the 0.6 rays
+  // (a small sphere in a wide hand), also at 0.8 of its half width.
+  std::vector<double> spreads{1.0, 0.6};
+  {
+    double reach = 0;  // farthest knuckle from the object's centre along x
+    for (int f : fingers) reach = std::max(reach, std::abs(knuckle_x[std::size_t(f)] - centre_x));
+    const double half_width = object.shape == ObjectShape::kSphere     ? object.effectiveRadius()
+                              : object.shape == ObjectShape::kCylinder ? object.height / 2
+                              : object.shape == ObjectShape::kBox      ? object.box_size.z() / 2
+                                                                       : object.semi_axes.z();
+    if (0.6 * reach > 0.8 * half_width) spreads.push_back(0.8 * half_width / reach);
+  }
   const auto grid = [&](double h) {
-    for (double spread : {1.0, 0.6})
+    for (double spread : spreads)
       for (double thumb_dx : {0.0, 0.005, 0.01})
-        for (double cz = 0.06; cz <= 0.1501; cz += 0.015 * h)
-          for (double gap = 0.002; gap <= 0.0301; gap += 0.007 * h)
+        for (double cz = hand.object_z_min; cz <= hand.object_z_max + 1e-4; cz += 0.015 * h)
+          for (double gap = hand.object_gap_min; gap <= hand.object_gap_max + 1e-4; gap += 0.007 * h)
             for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h)
               consider({cz, gap, theta, spread, thumb_dx, 0, 0});
   };
@@ -520,7 +572,7 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
   if (!best.ok) grid(0.5);
   if (!best.ok) {
     best = GraspPlan();
-    best.message = "no posture of the thumb and three fingers reaches the object with its links clear";
+    best.message = "no posture of the thumb and the fingers reaches the object with its links clear" + why();
     return best;
   }
   const Params c = best_k;
@@ -534,17 +586,20 @@ GraspPlan planGraspImpl(const Model& model, const ObjectOptions& object_in, cons
 
 }  // namespace
 
-GraspTaskReach taskReach(const Model& model, const GraspPlan& plan, const std::vector<inhand::Pose<double>>& task) {
+GraspTaskReach taskReach(const SimHand& hand, const GraspPlan& plan, const std::vector<inhand::Pose<double>>& task) {
   if (!plan.ok) return {};
-  Data data(model);
-  return taskReachImpl(model, data, plan, task);
+  return detail::withHandSize(hand.model, [&](const auto& model) {
+    DataOf<std::decay_t<decltype(model)>> data(model);
+    return taskReachImpl(model, data, plan, task);
+  });
 }
 
-GraspPlan planGrasp(const Model& model, const ObjectOptions& object, const GraspPlanOptions& options) {
-  return planGraspImpl(model, object, options, nullptr);
+GraspPlan planGrasp(const SimHand& hand, const ObjectOptions& object, const GraspPlanOptions& options) {
+  return detail::withHandSize(
+      hand.model, [&](const auto& model) { return planGraspImpl(model, hand.grasp, object, options, nullptr); });
 }
 
-GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectOptions& object,
+GraspPlan replanGrasp(const SimHand& hand, const GraspPlan& plan, const ObjectOptions& object,
                       const GraspPlanOptions& options) {
   if (!plan.ok) {
     GraspPlan none;
@@ -555,11 +610,15 @@ GraspPlan replanGrasp(const Model& model, const GraspPlan& plan, const ObjectOpt
   // the opposition: every bit of imbalance counts (planGrasp() lets 0.5 pass).
   GraspPlanOptions strict = options;
   strict.imbalance_tolerance = 0;
-  return planGraspImpl(model, object, strict, &plan);
+  return detail::withHandSize(
+      hand.model, [&](const auto& model) { return planGraspImpl(model, hand.grasp, object, strict, &plan); });
 }
 
-GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,
-                     const GraspOptions& options, CsvLog* log) {
+namespace {
+
+template <typename Model>
+GraspResult runGraspImpl(Engine& sim, ControlLoop& loop, const Model& model, const GraspPlan& plan,
+                         const GraspOptions& options, CsvLog* log) {
   GraspResult result;
   const int nf = model.numFingers();
   result.force.assign(std::size_t(nf), 0.0);
@@ -618,7 +677,7 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
   // the object: -F_f n_f. Fingers F_f = grip force, the thumb balances their
   // sum along its normal. That leaves a moment where the thumb is not at the
   // fingers' mean x (the cylinder's plan: 1 cm off), hence balance_moment.
-  const std::size_t th = inhand::kShadowTH;
+  const std::size_t th = std::size_t(plan.thumb);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int f : plan.fingers) {
     if (std::size_t(f) == th) continue;
@@ -629,8 +688,8 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
   if (options.balance_moment) {  // shares that balance the moment as well, close to those
     // On the contacts as the fingers touched them (the object may not be where it was planned).
     const auto touched = sim.contacts();
-    inhand::ForcePlanInput<double, 5> shares;
-    inhand::ForcePlanResult<double, 5> planned;
+    inhand::ForcePlanInput<double, Model::kFingers> shares(nf);
+    inhand::ForcePlanResult<double, Model::kFingers> planned(nf);
     bool all_touch = true;  // (a finger that bounced off: every finger keeps the uniform share)
     for (int f : plan.fingers) {
       const std::size_t i = std::size_t(f);
@@ -698,7 +757,7 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
       for (int f : plan.fingers) result.force_target[std::size_t(f)] *= result.squeeze_cut;
     }
   }
-  Data data(model);
+  DataOf<Model> data(model);
   loop.runUntil(
       sim.time() + options.squeeze_time,
       [&](Cycle& c) {
@@ -723,7 +782,7 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
           q_target.segment(o, nj) += jn * (scale * options.force_gain * loop.period() * error);
         }
         if (plan.coupled) {  // one actuator per coupling: keep the split ratio
-          inhand::Actuation<double, 5, 5>::JointVector v = q_target;
+          SimActuation::JointVector v = q_target;
           (void)sim.actuation().project(v);
           q_target = v;
         }
@@ -753,6 +812,19 @@ GraspResult runGrasp(Engine& sim, ControlLoop& loop, const Model& model, const G
   result.ok = all_ok;
   if (!all_ok) result.message = "grip force not reached within the squeeze time";
   return result;
+}
+
+}  // namespace
+
+GraspResult runGrasp(Engine& sim, ControlLoop& loop, const SimHand& hand, const GraspPlan& plan,
+                     const GraspOptions& options, CsvLog* log) {
+  GraspResult result;
+  if (plan.ok && (plan.thumb < 0 || plan.thumb >= hand.model.numFingers())) {
+    result.message = "the grasp plan names no thumb";
+    return result;
+  }
+  return detail::withHandSize(hand.model,
+                              [&](const auto& model) { return runGraspImpl(sim, loop, model, plan, options, log); });
 }
 
 }  // namespace inhand_sim

@@ -157,7 +157,7 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
   if (c.with_object)  // the phase-0 freeze: the object welded where it starts (off until freezeObject())
     x << "    <weld name=\"freeze\" body1=\"object\" active=\"false\" solref=\"" << stiff << "\"/>\n";
   if (c.coupled_joints) {  // the rigid split: consecutive joints a, b of a coupling keep s_b q_a = s_a q_b
-    const inhand::Actuation<double, 5, 5> actuation(model);
+    const SimActuation actuation(model);
     const auto name = [&](int joint) {
       const int f = model.fingerOfJoint(joint);
       return "f" + std::to_string(f) + "_j" + std::to_string(joint - model.fingerOffset(f));
@@ -182,9 +182,9 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& c) {
 }
 
 struct MujocoSimulation::Impl {
-  const Model& model;
+  const Model model;  // a copy: the caller need not keep it
   SimOptions config;
-  inhand::Actuation<double, 5, 5> actuation;
+  SimActuation actuation;
   std::string xml, error, viz_status;
   mjModel* m = nullptr;
   mjData* d = nullptr;
@@ -324,7 +324,7 @@ void MujocoSimulation::setJointTargets(const Eigen::VectorXd& q_in) {
 }
 
 void MujocoSimulation::setActuatorTargets(const Eigen::VectorXd& a_target) {
-  inhand::Actuation<double, 5, 5>::JointVector q;
+  SimActuation::JointVector q;
   if (impl_->d && impl_->actuation.split(a_target, q)) impl_->setTargets(q);
 }
 
@@ -339,7 +339,7 @@ void MujocoSimulation::setObjectExternalForce(const Eigen::Vector3d& force, cons
 
 bool MujocoSimulation::coupled() const { return impl_->config.coupled_joints; }
 
-const inhand::Actuation<double, 5, 5>& MujocoSimulation::actuation() const { return impl_->actuation; }
+const SimActuation& MujocoSimulation::actuation() const { return impl_->actuation; }
 
 void MujocoSimulation::freezeObject() {
   if (impl_->d) impl_->setFrozen(true);

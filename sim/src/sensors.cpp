@@ -7,7 +7,7 @@
 
 namespace inhand_sim {
 
-SensorModel::SensorModel(const inhand::ShadowHandModel<double>& model, const NoiseOptions& params)
+SensorModel::SensorModel(const SimModel& model, const NoiseOptions& params)
     : model_(model), params_(params), rng_(params.seed), dropout_left_(std::size_t(model.numFingers()), 0) {
   // Taxels: a Fibonacci (golden-angle) pattern on a spherical cap of the
   // fingertip sphere, centred on the pad direction (-y of the distal link,

@@ -108,7 +108,7 @@ PolygonalMesh objectMesh(const ObjectOptions& object) {
 double meshMeanEdge(const ObjectOptions& object) { return meanEdge(objectMesh(object)); }
 
 struct HandSimulation::Impl {
-  const Model& model;
+  const Model model;  // a copy: the caller need not keep it
   SimOptions config;
   MultibodySystem system;
   SimbodyMatterSubsystem matter{system};
@@ -119,7 +119,7 @@ struct HandSimulation::Impl {
   std::vector<Force::MobilityLinearSpring> spring;  // q order
   std::vector<std::vector<int>> finger_joint;       // finger -> q indices
   std::vector<ContactSurfaceIndex> tip_surface;     // finger -> fingertip surface
-  inhand::Actuation<double, 5, 5> actuation;
+  SimActuation actuation;
   Force::DiscreteForces external{forces, matter};  // faults: impulses, added weight
   MobilizedBody::Free object;
   bool has_object = false;
@@ -431,7 +431,7 @@ HandSimulation::~HandSimulation() = default;
 
 namespace {
 /// @p q with its coupled joints in the split ratio (when @p coupled); throws for a vector of the wrong size.
-Eigen::VectorXd splitRatio(const inhand::Actuation<double, 5, 5>& act, bool coupled, const Eigen::VectorXd& q) {
+Eigen::VectorXd splitRatio(const SimActuation& act, bool coupled, const Eigen::VectorXd& q) {
   Eigen::VectorXd out;
   if (!inhand_sim::splitRatio(act, coupled, q, out))
     throw std::invalid_argument("HandSimulation: joint vector of the wrong size");
@@ -448,10 +448,10 @@ void HandSimulation::setObjectExternalForce(const Eigen::Vector3d& force, const 
 }
 
 bool HandSimulation::coupled() const { return impl_->config.coupled_joints; }
-const inhand::Actuation<double, 5, 5>& HandSimulation::actuation() const { return impl_->actuation; }
+const SimActuation& HandSimulation::actuation() const { return impl_->actuation; }
 
 void HandSimulation::setActuatorTargets(const Eigen::VectorXd& a_target) {
-  inhand::Actuation<double, 5, 5>::JointVector q;
+  SimActuation::JointVector q;
   if (!impl_->actuation.split(a_target, q))
     throw std::invalid_argument("HandSimulation::setActuatorTargets: expected " +
                                 std::to_string(impl_->actuation.numActuators()) + " actuator targets");

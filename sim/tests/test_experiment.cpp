@@ -16,10 +16,9 @@
 namespace {
 
 TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_EQ(r.phases[0].name, "stabilise");
@@ -38,9 +37,8 @@ TEST(PaperExperiment, BoxIsTranslatedAndRotatedWithoutDrop) {
 double forceRms(const inhand_sim::PhaseMetrics& p);
 
 TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
-  const auto model = inhand::shadowHand<double>();
   const inhand_sim::ExperimentOptions config;  // the demo's default
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_LE(r.phases[1].rms_task, 0.5e-3) << "the issue's y RMS target";
@@ -67,11 +65,10 @@ TEST(PaperExperiment, CylinderDefaultRunsAllPhasesWithoutDrop) {
 // rad) with the forces off (0.086 N RMS). The same grasp on a thumb with more
 // THJ5 range (1.5 rad; ExperimentOptions::hand.joint_limits) meets them.
 TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.task.kind = inhand_sim::Task::kTranslate;
   config.hand.joint_limits.push_back({"THJ5", -1.0472, 1.5});
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
   EXPECT_FALSE(r.dropped);
@@ -81,7 +78,7 @@ TEST(PaperExperiment, CylinderWithMoreThumbRangeMeetsTheTranslateTargets) {
   EXPECT_LE(forceRms(r.phases[1]), 0.05) << "contact-force RMS [N]";
   // A joint the hand does not have is refused before anything runs.
   config.hand.joint_limits = {{"THJ9", 0, 1}};
-  const auto bad = inhand_sim::runExperiment(model, config);
+  const auto bad = inhand_sim::runExperiment(config);
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("THJ9"), std::string::npos) << bad.message;
 }
@@ -112,7 +109,6 @@ double forceRms(const inhand_sim::PhaseMetrics& p) {
 }
 
 TEST_P(TranslateTargets, MeetsTheIssueTargets) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
   config.task.kind = inhand_sim::Task::kTranslate;
@@ -122,7 +118,7 @@ TEST_P(TranslateTargets, MeetsTheIssueTargets) {
     config.sensing.noise.force_sigma = paper.force_sigma;
   }
   config.sensing.noise.tactile_array = GetParam().sensing == 2;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
   const auto& t = r.phases[1];
@@ -168,11 +164,10 @@ std::string rotateCaseName(const ::testing::TestParamInfo<inhand_sim::ObjectShap
 }
 
 TEST_P(RotateTargets, MeetsTheIssueTargets) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam();
   config.task.kind = inhand_sim::Task::kRotate;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 2u);
   const auto& t = r.phases[1];
@@ -316,7 +311,6 @@ TEST(ExperimentArgs, CameraOptionsSetTheCameraModel) {
 // bound 0.02); with the plan's motion fed forward it keeps within 0.011 rad
 // (RMS 0.004 rad; docs/notes/reliability_history.md, "Velocity feed-forward").
 TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
-  const auto model = inhand::shadowHand<double>();
   double rms[2] = {0, 0};
   for (int on = 0; on < 2; ++on) {
     inhand_sim::ExperimentOptions config;
@@ -339,7 +333,7 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
     EXPECT_EQ(config.controller.velocity_feedforward, bool(on));
     EXPECT_EQ(config.controller.kPp, 0.3);
     EXPECT_EQ(config.controller.motion.max_angular_speed, 1.0);
-    const auto r = inhand_sim::runExperiment(model, config);
+    const auto r = inhand_sim::runExperiment(config);
     ASSERT_TRUE(r.ok) << r.message;
     ASSERT_EQ(r.phases.size(), 2u);
     EXPECT_EQ(r.bad_outputs, 0);
@@ -359,7 +353,6 @@ TEST(VelocityFeedForward, TheSphereFollowsTheRotationWithoutTheLag) {
 // held through its 2 s of waypoints (the grip still about 1.6 N at the end;
 // docs/notes/reliability_history.md, "The release grip").
 TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
-  const auto model = inhand::shadowHand<double>();
   const std::vector<std::string> trial{"--object",
                                        "ellipsoid",
                                        "--semi-axes",
@@ -386,7 +379,7 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
     if (on) args.insert(args.end(), {"--release-grip", "2,1,0.25"});
     const auto parsed = inhand_sim::parseExperimentArgs(args, config);
     ASSERT_TRUE(parsed.ok) << parsed.error;
-    r[on] = inhand_sim::runExperiment(model, config);
+    r[on] = inhand_sim::runExperiment(config);
     EXPECT_EQ(r[on].bad_outputs, 0);
   }
   EXPECT_TRUE(r[0].dropped) << "1 N: " << r[0].message;
@@ -403,7 +396,6 @@ TEST(ReleaseGrip, HoldsTheSlipperyEllipsoidThatTheDefaultGripDrops) {
 // in front of the face: released, it moves at 2.6 cm/s at most in the first
 // 20 ms (the campaign's median release is 3 cm/s) and is held.
 TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   const std::vector<std::string> args{
       "--object",   "box",
@@ -417,7 +409,7 @@ TEST(PalmClearance, TheBoxDrawnIntoThePalmIsReleasedWithoutAKick) {
       "--seed",     "1000147"};
   const auto parsed = inhand_sim::parseExperimentArgs(args, config);
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(model, config);
+  const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(config);
   EXPECT_NEAR(r.palm_shift, 0.0067 + inhand_sim::kPalmGap, 0.0005) << "moved out of the palm by its overlap";
   EXPECT_GT(r.release_speed, 0.0);
   EXPECT_LT(r.release_speed, 0.05) << "no kick at the release";
@@ -447,7 +439,7 @@ TEST_P(CoupledHandTargets, MeetsTheUncoupledTargets) {
   config.sim.object.shape = GetParam().shape;
   config.task.kind = GetParam().task;
   config.hand.coupled = true;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_TRUE(r.plan.coupled);
   for (int f : r.plan.fingers)  // the planned posture is in the split ratio
@@ -482,7 +474,6 @@ INSTANTIATE_TEST_SUITE_P(Objects, CoupledHandTargets,
 // of rounding) and contact dropouts (kFlagContactLost) — and the command stays
 // finite and inside the limits; the box survives them and a 30 g added weight.
 TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kBox;
   config.task.kind = inhand_sim::Task::kTranslate;
@@ -492,7 +483,7 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
   config.faults.added_mass = 0.03;
   config.sensing.noise.dropout_probability = 0.002;
   config.sensing.noise.dropout_cycles = 5;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.stale_cycles_injected, 30);
   EXPECT_LE(std::abs(r.stale_cycles_reported - 20), 1) << r.stale_cycles_reported;
@@ -513,7 +504,6 @@ TEST(InjectedFaults, StaleDataAndDropoutsAreNamedAndTheBoxIsKept) {
 // kIf 0.2 too. The grasp carried to the object's pose (grasp_on_pose kCarry)
 // touches it where the plan did, and it is held; so is the grasp re-planned there.
 TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = inhand_sim::ObjectShape::kEllipsoid;
   config.sim.object.semi_axes = Eigen::Vector3d(0.0168231, 0.0282952, 0.0301493);
@@ -526,18 +516,18 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   config.task.hold_time = 0.5;
   config.controller.kIf = 0.2;
   config.grasp.options.balance_moment = false;
-  const auto offset = inhand_sim::runExperiment(model, config);
+  const auto offset = inhand_sim::runExperiment(config);
   EXPECT_FALSE(offset.pose_plan.ok);
   EXPECT_GT(offset.grasp.imbalance, offset.plan.imbalance + 0.5);
   EXPECT_TRUE(offset.dropped);
   config.grasp.options.balance_moment = true;
-  const auto balanced = inhand_sim::runExperiment(model, config);
+  const auto balanced = inhand_sim::runExperiment(config);
   EXPECT_FALSE(balanced.dropped);
   EXPECT_LT(balanced.phases.back().max_position, 2e-3);
   config.controller.kIf = inhand_sim::ExperimentOptions().controller.kIf;
 
   config.grasp.on_pose = inhand_sim::GraspOnPose::kCarry;
-  const auto moved = inhand_sim::runExperiment(model, config);
+  const auto moved = inhand_sim::runExperiment(config);
   ASSERT_TRUE(moved.pose_plan.ok) << moved.pose_plan.message;
   EXPECT_EQ(moved.pose_plan.carried, 1.0);
   EXPECT_NEAR(moved.grasp.imbalance, moved.plan.imbalance, 0.05);
@@ -550,7 +540,7 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
   // Re-planned for the object where it is: a grasp with more joint margin,
   // the imbalance still halved, and held.
   config.grasp.on_pose = inhand_sim::GraspOnPose::kReplan;
-  const auto replanned = inhand_sim::runExperiment(model, config);
+  const auto replanned = inhand_sim::runExperiment(config);
   ASSERT_TRUE(replanned.pose_plan.ok) << replanned.pose_plan.message;
   EXPECT_LT(replanned.grasp.imbalance, 0.5 * offset.grasp.imbalance);
   ASSERT_TRUE(replanned.ok) << replanned.message;
@@ -567,14 +557,13 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
 class CameraTargets : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
 
 TEST_P(CameraTargets, TrackAndEstimateWithTheDelayedNoisyFrames) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam();
   config.sensing.camera = inhand_sim::CameraOptions::defaults();
   const auto paper = inhand_sim::NoiseOptions::paper();
   config.sensing.noise.position_sigma = paper.position_sigma;
   config.sensing.noise.force_sigma = paper.force_sigma;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_EQ(r.phases[1].name, "translate");
@@ -617,12 +606,11 @@ std::string tactileOnlyCaseName(const ::testing::TestParamInfo<TactileOnlyCase>&
 }
 
 TEST_P(TactileOnly, TheEstimateDriftsByTheCreepAlone) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
   config.sim.contact.transition_velocity = GetParam().slip_velocity;
   config.sensing.tactile_only = true;
-  const auto r = inhand_sim::runExperiment(model, config);
+  const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_EQ(r.camera_frames, 0);

@@ -48,7 +48,7 @@ class GraspEachObject : public ::testing::TestWithParam<ObjectShape> {};
 TEST_P(GraspEachObject, PlanOpposesTheThumbToThreeFingersWithTheLinksClear) {
   const auto model = inhand::shadowHand<double>();
   const auto object = objectOf(GetParam());
-  const auto plan = inhand_sim::planGrasp(model, object);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object);
   ASSERT_TRUE(plan.ok) << plan.message;
   ASSERT_EQ(plan.fingers.size(), 4u);
   EXPECT_GE(plan.clearance, 0.002);
@@ -110,7 +110,7 @@ TEST(GraspPlanner, FindsAPostureForThinCylindersBetweenTheCoarseGridsSteps) {
   for (double radius : {0.0112, 0.0126}) {
     inhand_sim::ObjectOptions object = objectOf(ObjectShape::kCylinder);
     object.radius = radius;
-    const auto plan = inhand_sim::planGrasp(model, object);
+    const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object);
     ASSERT_TRUE(plan.ok) << radius << ": " << plan.message;
     EXPECT_GE(plan.clearance, 0.002) << radius;
     EXPECT_GT(plan.joint_margin, 0.02) << radius;
@@ -128,18 +128,18 @@ TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
   inhand::Pose<double> turn;
   turn.rotation = inhand::rotationAboutAxis<double>(Eigen::Vector3d::UnitX(), -0.2);
   const std::vector<inhand::Pose<double>> task{turn};
-  const auto plain = inhand_sim::planGrasp(model, box);
+  const auto plain = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), box);
   inhand_sim::GraspPlanOptions options;
   options.task = task;
-  const auto aware = inhand_sim::planGrasp(model, box, options);
+  const auto aware = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), box, options);
   ASSERT_TRUE(plain.ok) << plain.message;
   ASSERT_TRUE(aware.ok) << aware.message;
   // Without a task there is nothing to fall short of.
   EXPECT_EQ(plain.task_margin, plain.joint_margin);
   EXPECT_EQ(plain.task_shortfall, 0.0);
   // The plan's numbers are taskReach()'s for its own postures.
-  const auto reach_plain = inhand_sim::taskReach(model, plain, task);
-  const auto reach_aware = inhand_sim::taskReach(model, aware, task);
+  const auto reach_plain = inhand_sim::taskReach(inhand_sim::shadowSimHand(), plain, task);
+  const auto reach_aware = inhand_sim::taskReach(inhand_sim::shadowSimHand(), aware, task);
   EXPECT_NEAR(aware.task_margin, reach_aware.margin, 1e-12);
   EXPECT_NEAR(aware.task_shortfall, reach_aware.shortfall, 1e-12);
   EXPECT_LE(reach_aware.margin, aware.joint_margin);
@@ -162,14 +162,14 @@ TEST(GraspClosing, AThumbClosingPastItsContactReachesAnOffsetThinCylinder) {
   config.object = objectOf(ObjectShape::kCylinder);
   config.object.radius = 0.0117354;
   config.object.height = 0.077806;
-  const auto plan = inhand_sim::planGrasp(model, config.object);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
   inhand::Pose<double> offset;
   offset.translation = Eigen::Vector3d(-0.00120352, 0.00284241, -0.00246293);
   offset.rotation = inhand::expSO3<double>(Eigen::Vector3d(-0.0207614, -0.0441223, -0.0575444));
   GraspRig rig(model, config, plan, offset);
   auto& sim = rig.sim;
-  const auto grasp = inhand_sim::runGrasp(sim, rig.loop, model, plan);
+  const auto grasp = inhand_sim::runGrasp(sim, rig.loop, inhand_sim::shadowSimHand(), plan);
   ASSERT_TRUE(grasp.ok) << grasp.message;
   EXPECT_GT(grasp.contact_time, 0.0);
   const auto q = sim.jointAngles();
@@ -185,18 +185,18 @@ TEST(GraspClosing, AThumbClosingPastItsContactReachesAnOffsetThinCylinder) {
 TEST_P(GraspEachObject, ReplanForTheObjectWhereItIsTouchesItAndKeepsTheThumbOpposed) {
   const auto model = inhand::shadowHand<double>();
   const auto object = objectOf(GetParam());
-  const auto plan = inhand_sim::planGrasp(model, object);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object);
   ASSERT_TRUE(plan.ok) << plan.message;
   inhand_sim::ObjectOptions placed = object;
   placed.pose = plan.object_pose;
-  const auto same = inhand_sim::replanGrasp(model, plan, placed);
+  const auto same = inhand_sim::replanGrasp(inhand_sim::shadowSimHand(), plan, placed);
   ASSERT_TRUE(same.ok) << same.message;
   EXPECT_LE(same.imbalance, plan.imbalance + 0.02);
   // 4 mm and 0.08 rad off, in the reference frame.
   placed.pose.translation += plan.reference * Eigen::Vector3d(0.003, -0.002, 0.0025);
   placed.pose.rotation = plan.reference * inhand::expSO3<double>(Eigen::Vector3d(0.05, -0.04, 0.05)) *
                          plan.reference.transpose() * placed.pose.rotation;
-  const auto re = inhand_sim::replanGrasp(model, plan, placed);
+  const auto re = inhand_sim::replanGrasp(inhand_sim::shadowSimHand(), plan, placed);
   ASSERT_TRUE(re.ok) << re.message;
   EXPECT_EQ(re.object_pose.translation, placed.pose.translation);
   EXPECT_TRUE(re.reference.isApprox(plan.reference, 0.0)) << "gravity stays along -z_r";
@@ -223,12 +223,12 @@ TEST_P(GraspEachObject, GraspedObjectIsHeldTwoSecondsAfterReleaseUnderConstantTa
   const auto model = inhand::shadowHand<double>();
   inhand_sim::SimOptions config;
   config.object = objectOf(GetParam());
-  const auto plan = inhand_sim::planGrasp(model, config.object);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), config.object);
   ASSERT_TRUE(plan.ok) << plan.message;
   GraspRig rig(model, config, plan);
   auto& sim = rig.sim;
   auto& loop = rig.loop;
-  const auto grasp = inhand_sim::runGrasp(sim, loop, model, plan);
+  const auto grasp = inhand_sim::runGrasp(sim, loop, inhand_sim::shadowSimHand(), plan);
   ASSERT_TRUE(grasp.ok) << grasp.message;
   EXPECT_TRUE(sim.objectFrozen());
   EXPECT_EQ((sim.objectPose().translation - plan.object_pose.translation).norm(), 0.0) << "frozen while grasping";
@@ -282,13 +282,13 @@ SqueezedCylinder squeezeCylinder(const inhand::ShadowHandModel<double>& model,
   SqueezedCylinder out;
   inhand_sim::SimOptions config;
   config.object = objectOf(ObjectShape::kCylinder);
-  const auto plan = inhand_sim::planGrasp(model, config.object);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), config.object);
   if (!plan.ok) {
     out.grasp.message = "no plan: " + plan.message;
     return out;
   }
   GraspRig rig(model, config, plan);
-  out.grasp = inhand_sim::runGrasp(rig.sim, rig.loop, model, plan, options);
+  out.grasp = inhand_sim::runGrasp(rig.sim, rig.loop, inhand_sim::shadowSimHand(), plan, options);
   const Eigen::Vector3d centre = rig.sim.objectPose().translation;
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   for (const auto& c : rig.sim.contacts())
@@ -353,7 +353,7 @@ INSTANTIATE_TEST_SUITE_P(Objects, GraspEachObject,
 // along palm -y to kPalmGap, and one away from the palm is applied as given.
 TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
   const auto model = inhand::shadowHand<double>();
-  const auto plan = inhand_sim::planGrasp(model, objectOf(GetParam()));
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), objectOf(GetParam()));
   ASSERT_TRUE(plan.ok) << plan.message;
   inhand_sim::SimOptions config;
   config.object = objectOf(GetParam());
@@ -443,7 +443,7 @@ TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
     inhand_sim::SimOptions config;
     config.object = objectOf(shape);
     config.gravity = false;
-    const auto plan = inhand_sim::planGrasp(model, config.object);
+    const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), config.object);
     ASSERT_TRUE(plan.ok) << plan.message;
     config.object.pose = plan.object_pose;
     Eigen::VectorXd q_target;
@@ -451,7 +451,7 @@ TEST(SimbodyMesh, DefaultMeshForceIsWithinFivePercentOfTheConvergedOne) {
       inhand_sim::HandSimulation sim(model, config);
       inhand_sim::SensorModel sensors(model, inhand_sim::NoiseOptions{});
       inhand_sim::ControlLoop loop(sim, sensors);
-      q_target = inhand_sim::runGrasp(sim, loop, model, plan).q_target;
+      q_target = inhand_sim::runGrasp(sim, loop, inhand_sim::shadowSimHand(), plan).q_target;
     }
     const auto forces = [&](double edge) {
       inhand_sim::SimOptions c = config;

@@ -96,12 +96,11 @@ class MujocoExperiment : public ::testing::TestWithParam<inhand_sim::ObjectShape
 
 /// The default experiment on @p shape with MuJoCo, the plain or the coupled hand.
 inhand_sim::ExperimentResult runOnMujoco(inhand_sim::ObjectShape shape, bool coupled) {
-  const auto model = inhand::shadowHand<double>();
   inhand_sim::ExperimentOptions config;
   config.sim.engine = inhand_sim::EngineKind::kMujoco;
   config.sim.object.shape = shape;
   config.hand.coupled = coupled;
-  return inhand_sim::runExperiment(model, config);
+  return inhand_sim::runExperiment(config);
 }
 
 /// Kept, and translated and rotated within the exact-sensing targets.

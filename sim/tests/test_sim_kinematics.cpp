@@ -141,7 +141,7 @@ TEST(SimbodyCoupledHand, CouplingConstraintHoldsAndActuatorTargetsAreReached) {
   EXPECT_NEAR(q[model.jointIndex("FFJ2")], 0.45, 1e-12);
   EXPECT_NEAR(q[model.jointIndex("FFJ1")], 0.45, 1e-12);
 
-  inhand::Actuation<double, 5, 5>::JointVector a;
+  inhand_sim::SimActuation::JointVector a;
   ASSERT_TRUE(act.toActuators(q, a));
   const int ff0 = act.actuatorOf(model.jointIndex("FFJ1")), mf0 = act.actuatorOf(model.jointIndex("MFJ1"));
   a[ff0] = 1.6;

@@ -15,6 +15,19 @@
 #include <inhand/inhand.hpp>
 
 namespace inhand_sim {
+/// The harness's hand model: run-time sized, so that one rig, sensor model
+/// and log serve every hand (the controller and the grasp planner keep the
+/// hand's own compile-time sizes where it has them).
+using SimModel = inhand::HandModel<double, inhand::Dynamic, inhand::Dynamic>;
+/// The joint-to-actuator map of a SimModel.
+using SimActuation = inhand::Actuation<double, inhand::Dynamic, inhand::Dynamic>;
+
+/// @p model (any size) as a SimModel.
+template <int Fingers, int MaxJoints>
+SimModel simModel(const inhand::HandModel<double, Fingers, MaxJoints>& model) {
+  return model.template resized<inhand::Dynamic, inhand::Dynamic>();
+}
+
 /// Object shapes of the paper (sphere, cylinder, box) plus an ellipsoid.
 enum class ObjectShape { kSphere, kCylinder, kBox, kEllipsoid };
 
@@ -105,7 +118,9 @@ struct SimOptions {
   /// y = palm_face_y, palm frame): a slipping object lands on the palm instead
   /// of passing through it. Fingertip spheres are the only other contact geometry.
   bool palm_collision = true;
-  double palm_face_y = -0.011;  ///< [m]: the knuckles' radius in front of the joint axes.
+  /// [m]: the Shadow's knuckles' radius in front of the joint axes;
+  /// runExperiment() sets the hand's (GraspHand::palm_face_y).
+  double palm_face_y = -0.011;
   /// Drive the model's couplings (Shadow J0 = J1 + J2) as one actuator each,
   /// with the rigid split model: a Simbody CoordinateCoupler keeps the coupled
   /// joints in their split ratio (J1 = J2), and the servo springs of a
@@ -163,15 +178,14 @@ void completeContactReading(ContactReading& reading, const inhand::Pose<double>&
 /// @p in (q order) with its coupled joints put into the split ratio of
 /// @p actuation when @p coupled (SimOptions::coupled_joints), else as it is.
 /// False (and @p out untouched) for a vector of the wrong size.
-bool splitRatio(const inhand::Actuation<double, 5, 5>& actuation, bool coupled, const Eigen::VectorXd& in,
-                Eigen::VectorXd& out);
+bool splitRatio(const SimActuation& actuation, bool coupled, const Eigen::VectorXd& in, Eigen::VectorXd& out);
 
 /// A simulated hand holding an object: the interface the experiment, the
 /// grasp routine (runGrasp()), the sensors and the control loop use. Time
 /// starts at 0; the object pose and the contacts are in the palm frame.
 class Engine {
  public:
-  using Model = inhand::ShadowHandModel<double>;
+  using Model = SimModel;
 
   virtual ~Engine() = default;
 
@@ -195,7 +209,7 @@ class Engine {
   /// Whether the couplings are driven as actuators (SimOptions::coupled_joints).
   virtual bool coupled() const = 0;
   /// The model's joint-to-actuator map.
-  virtual const inhand::Actuation<double, 5, 5>& actuation() const = 0;
+  virtual const SimActuation& actuation() const = 0;
   /// Freezes the object at its current pose (it does not move under contact forces).
   virtual void freezeObject() = 0;
   /// Releases a frozen object.
@@ -239,9 +253,15 @@ class Engine {
   virtual inhand::Pose<double> linkPose(int finger, int joint) const = 0;
 };
 
-/// The engine @p options.engine names, for @p model (which must outlive it).
+/// The engine @p options.engine names, for @p model (the engine keeps a copy).
 /// Check its error() before running: an engine that could not build its
 /// model says why there.
 std::unique_ptr<Engine> makeEngine(const Engine::Model& model, const SimOptions& options);
+/// makeEngine() for a model of compile-time sizes.
+template <int Fingers, int MaxJoints>
+std::unique_ptr<Engine> makeEngine(const inhand::HandModel<double, Fingers, MaxJoints>& model,
+                                   const SimOptions& options) {
+  return makeEngine(simModel(model), options);
+}
 
 }  // namespace inhand_sim

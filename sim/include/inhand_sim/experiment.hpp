@@ -90,6 +90,9 @@ struct TaskOptions {
 
 /// The hand as simulated, planned for and controlled (ExperimentOptions::hand).
 struct HandOptions {
+  /// Which hand: a name findSimHand() knows ("shadow", "allegro", ...). Used
+  /// by runExperiment(config); runExperiment(hand, config) is given the hand.
+  std::string name = "shadow";
   /// The coupled hand: one actuator per J1 + J2 (SimOptions::coupled_joints,
   /// the rigid split J1 = J2), grasp planned and IK solved in actuated
   /// coordinates (HandIkOptions::use_couplings), actuator targets commanded.
@@ -307,7 +310,11 @@ std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& con
 
 /// Runs the experiment (deterministic for a given config and seed). Never
 /// throws for a simulator failure: ExperimentResult::simulator_error says it.
-ExperimentResult runExperiment(const inhand::ShadowHandModel<double>& model, const ExperimentOptions& config);
+ExperimentResult runExperiment(const SimHand& hand, const ExperimentOptions& config);
+
+/// runExperiment() on the hand HandOptions::name names (findSimHand()); an
+/// unknown name fails the run with the reason in ExperimentResult::message.
+ExperimentResult runExperiment(const ExperimentOptions& config);
 
 /// The result as a JSON document (summary.json): the main settings at the top
 /// level, every setting under "parameters", the library version, and

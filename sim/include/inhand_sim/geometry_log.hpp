@@ -33,8 +33,13 @@ class GeometryLog {
 
   /// Opens @p dir/geometry.csv and writes @p dir/geometry.json; @p every > 0
   /// cycles between rows (the first cycle, the first of each phase and then
-  /// every every-th). Check ok(). @p model must outlive the log.
+  /// every every-th). Check ok(). The log keeps a copy of @p model.
   GeometryLog(const std::string& dir, const Model& model, const SimOptions& sim, int every);
+  /// The same for a model of compile-time sizes.
+  template <int Fingers, int MaxJoints>
+  GeometryLog(const std::string& dir, const inhand::HandModel<double, Fingers, MaxJoints>& model, const SimOptions& sim,
+              int every)
+      : GeometryLog(dir, simModel(model), sim, every) {}
   ~GeometryLog();
   GeometryLog(const GeometryLog&) = delete;
   GeometryLog& operator=(const GeometryLog&) = delete;
@@ -47,11 +52,11 @@ class GeometryLog {
   /// Rows written.
   long rows() const { return rows_; }
   /// The link frames of the last cycle considered (forward kinematics of its q).
-  const inhand::HandData<double, 5, 5>& frames() const { return data_; }
+  const inhand::HandData<double, inhand::Dynamic, inhand::Dynamic>& frames() const { return data_; }
 
  private:
-  const Model& model_;
-  inhand::HandData<double, 5, 5> data_;
+  const Model model_;
+  inhand::HandData<double, inhand::Dynamic, inhand::Dynamic> data_;
   std::FILE* file_ = nullptr;
   std::string error_;
   int every_ = 1, since_ = 0, last_phase_ = -1;

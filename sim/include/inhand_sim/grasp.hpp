@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "inhand_sim/control_loop.hpp"
+#include "inhand_sim/hands.hpp"
 
 namespace inhand_sim {
 
@@ -40,7 +41,8 @@ struct GraspPlan {
   std::string message;                                      ///< Why planning failed (ok = false).
   Eigen::Matrix3d reference = Eigen::Matrix3d::Identity();  ///< Reference frame axes in the palm frame.
   inhand::Pose<double> object_pose;                         ///< Object pose during the grasp (palm frame).
-  std::vector<int> fingers;                                 ///< Fingers used (FF, MF, RF, TH); LF stays out of the way.
+  std::vector<int> fingers;                     ///< Fingers used (GraspHand::fingers); the others stay out of the way.
+  int thumb = -1;                               ///< The finger opposing the others (GraspHand::thumb).
   std::vector<Eigen::Vector3d> contact_point;   ///< Planned contact point per finger (palm frame; 0 unused).
   std::vector<Eigen::Vector3d> contact_normal;  ///< Outward object normal there (unit; 0 unused).
   Eigen::VectorXd q_pregrasp;                   ///< Fingertips `approach` away from the surface, along the normals.
@@ -77,7 +79,6 @@ struct GraspPlanOptions {
   double approach = 0.015;         ///< Pre-grasp distance of the fingertips from the surface [m].
   double link_radius = 0.009;      ///< Radius of the links for the clearance check [m].
   double min_clearance = 0.002;    ///< Links (other than the fingertip pads) stay this far from the object [m].
-  double palm_face_y = -0.011;     ///< Front face of the palm (palm frame y) the object keeps clear of [m].
   double dexterity_margin = 0.25;  ///< Joints closer than this to a limit count as partly lost for dexterity [rad].
   double tilt_penalty = 0.6;       ///< Score cost per radian of the normals' tilt from y.
   /// Score cost per unit of GraspPlan::imbalance beyond imbalance_tolerance:
@@ -106,7 +107,7 @@ struct GraspPlanOptions {
 /// spread keeps the posture whose inverse kinematics (inhand's WDLS) converges,
 /// whose links clear the object and the palm, and whose joints are farthest
 /// from their limits. Deterministic.
-GraspPlan planGrasp(const inhand::ShadowHandModel<double>& model, const ObjectOptions& object,
+GraspPlan planGrasp(const SimHand& hand, const ObjectOptions& object,
                     const GraspPlanOptions& options = GraspPlanOptions());
 
 /// How much of the joints' range a plan keeps through a task (GraspPlan::task_margin, task_shortfall).
@@ -118,8 +119,7 @@ struct GraspTaskReach {
 /// @p plan's fingertips carried rigidly with the object to each displacement
 /// of @p task (GraspPlanOptions::task), the IK's posture there from q_contact
 /// within the limits, and what that leaves (the planner's task check, for any plan).
-GraspTaskReach taskReach(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan,
-                         const std::vector<inhand::Pose<double>>& task);
+GraspTaskReach taskReach(const SimHand& hand, const GraspPlan& plan, const std::vector<inhand::Pose<double>>& task);
 
 /// How far @p object (at its pose, palm frame) reaches past the palm's front
 /// face y = @p palm_face_y toward the palm [m]: > 0 overlaps it, <= 0 clear.
@@ -144,7 +144,7 @@ double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Po
 /// the thumb's rays start along z_r — with
 /// the IK starting from @p plan's postures. ok = false, with the reason, when
 /// no candidate reaches the object with its links clear.
-GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan, const ObjectOptions& object,
+GraspPlan replanGrasp(const SimHand& hand, const GraspPlan& plan, const ObjectOptions& object,
                       const GraspPlanOptions& options = GraspPlanOptions());
 
 /// @p plan carried with the object to where it is (@p object's pose, e.g. the
@@ -158,8 +158,8 @@ GraspPlan replanGrasp(const inhand::ShadowHandModel<double>& model, const GraspP
 /// carried (GraspPlan::carried says which). ok = false, with the reason, when
 /// not even 1/4 is: a fingertip cannot reach its point or a link would hit
 /// the object.
-GraspPlan moveGraspPlan(const inhand::ShadowHandModel<double>& model, const GraspPlan& plan,
-                        const ObjectOptions& object, const GraspPlanOptions& options = GraspPlanOptions());
+GraspPlan moveGraspPlan(const SimHand& hand, const GraspPlan& plan, const ObjectOptions& object,
+                        const GraspPlanOptions& options = GraspPlanOptions());
 
 /// Options of runGrasp().
 struct GraspOptions {
@@ -220,7 +220,7 @@ struct GraspResult {
 /// the planned normals) for the thumb. The object is frozen at the plan's pose
 /// and stays frozen; release it with Engine::unfreezeObject(). Runs on
 /// @p loop (phase 0, logged to @p log if given).
-GraspResult runGrasp(Engine& sim, ControlLoop& loop, const inhand::ShadowHandModel<double>& model,
-                     const GraspPlan& plan, const GraspOptions& options = GraspOptions(), CsvLog* log = nullptr);
+GraspResult runGrasp(Engine& sim, ControlLoop& loop, const SimHand& hand, const GraspPlan& plan,
+                     const GraspOptions& options = GraspOptions(), CsvLog* log = nullptr);
 
 }  // namespace inhand_sim

@@ -33,8 +33,12 @@ std::string mujocoXml(const Engine::Model& model, const SimOptions& options);
 /// unstable state, which MuJoCo itself would reset and go on from).
 class MujocoSimulation final : public Engine {
  public:
-  /// Builds the model; @p model must outlive the simulation.
+  /// Builds the model (the simulation keeps a copy of @p model).
   MujocoSimulation(const Model& model, const SimOptions& options);
+  /// The same for a model of compile-time sizes.
+  template <int Fingers, int MaxJoints>
+  MujocoSimulation(const inhand::HandModel<double, Fingers, MaxJoints>& model, const SimOptions& options)
+      : MujocoSimulation(simModel(model), options) {}
   ~MujocoSimulation() override;
   MujocoSimulation(const MujocoSimulation&) = delete;
   MujocoSimulation& operator=(const MujocoSimulation&) = delete;
@@ -46,7 +50,7 @@ class MujocoSimulation final : public Engine {
   void setObjectExternalForce(const Eigen::Vector3d& force,
                               const Eigen::Vector3d& torque = Eigen::Vector3d::Zero()) override;
   bool coupled() const override;
-  const inhand::Actuation<double, 5, 5>& actuation() const override;
+  const SimActuation& actuation() const override;
   void freezeObject() override;
   void unfreezeObject() override;
   bool objectFrozen() const override;

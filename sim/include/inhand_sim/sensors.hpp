@@ -48,7 +48,11 @@ struct Measurement {
 class SensorModel {
  public:
   /// @p model gives the fingertip spheres (taxel layout) of each finger.
-  SensorModel(const inhand::ShadowHandModel<double>& model, const NoiseOptions& params);
+  SensorModel(const SimModel& model, const NoiseOptions& params);
+  /// The same for a model of compile-time sizes.
+  template <int Fingers, int MaxJoints>
+  SensorModel(const inhand::HandModel<double, Fingers, MaxJoints>& model, const NoiseOptions& params)
+      : SensorModel(simModel(model), params) {}
 
   /// Measurements of this cycle from the true readings, using the distal link
   /// poses @p distal (palm frame, one per finger) for the tactile array.
@@ -61,7 +65,7 @@ class SensorModel {
   double taxelPitch(int f) const;
 
  private:
-  const inhand::ShadowHandModel<double>& model_;
+  const SimModel model_;
   NoiseOptions params_;
   std::mt19937_64 rng_;
   std::vector<int> dropout_left_;

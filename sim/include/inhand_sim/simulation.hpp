@@ -22,8 +22,12 @@ double meshMeanEdge(const ObjectOptions& object);
 /// this header): the reference Engine. See Engine for the methods.
 class HandSimulation final : public Engine {
  public:
-  /// Builds the system; @p model must outlive the simulation.
+  /// Builds the system (the simulation keeps a copy of @p model).
   HandSimulation(const Model& model, const SimOptions& config);
+  /// The same for a model of compile-time sizes.
+  template <int Fingers, int MaxJoints>
+  HandSimulation(const inhand::HandModel<double, Fingers, MaxJoints>& model, const SimOptions& config)
+      : HandSimulation(simModel(model), config) {}
   ~HandSimulation() override;
   HandSimulation(const HandSimulation&) = delete;
   HandSimulation& operator=(const HandSimulation&) = delete;
@@ -35,7 +39,7 @@ class HandSimulation final : public Engine {
   void setObjectExternalForce(const Eigen::Vector3d& force,
                               const Eigen::Vector3d& torque = Eigen::Vector3d::Zero()) override;
   bool coupled() const override;
-  const inhand::Actuation<double, 5, 5>& actuation() const override;
+  const SimActuation& actuation() const override;
   void freezeObject() override;
   void unfreezeObject() override;
   bool objectFrozen() const override;
