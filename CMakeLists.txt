@@ -154,6 +154,7 @@ if(INHAND_INSTALL)
   install(TARGETS inhand EXPORT inhandTargets)
   install(EXPORT inhandTargets NAMESPACE inhand:: DESTINATION ${INHAND_CMAKE_DIR})
   install(FILES models/urdf/shadow_hand.urdf models/urdf/allegro_hand.urdf
+    models/urdf/three_finger_hand.urdf
     DESTINATION ${CMAKE_INSTALL_DATADIR}/inhand/urdf)
   set(INHAND_URDF_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/inhand/urdf)
   if(INHAND_WITH_URDF)  # own export set: the config loads it only when urdfdom is found

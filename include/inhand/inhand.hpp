@@ -43,4 +43,5 @@
 #include "inhand/models/allegro_hand.hpp"
 #include "inhand/models/model_builder.hpp"
 #include "inhand/models/shadow_hand.hpp"
+#include "inhand/models/three_finger_hand.hpp"
 #include "inhand/version.hpp"

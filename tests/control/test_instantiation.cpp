@@ -75,6 +75,7 @@ INHAND_INSTANTIATE_SCALAR_STAGES(double)
 INHAND_INSTANTIATE_STAGES(float, 5, 5)
 INHAND_INSTANTIATE_STAGES(double, 5, 5)
 INHAND_INSTANTIATE_STAGES(double, 4, 4)
+INHAND_INSTANTIATE_STAGES(double, 3, 4)
 INHAND_INSTANTIATE_STAGES(double, Dynamic, Dynamic)
 
 // The autodiff scalar of the tests: the stages and the math that compile for
@@ -106,6 +107,7 @@ template void boxQp<AD, 5>(const Eigen::MatrixBase<BoundedMatrix<AD, 5, 5>>&,
 template class HierarchicalController<float, 5, 5>;
 template class HierarchicalController<double, 5, 5>;
 template class HierarchicalController<double, 4, 4>;
+template class HierarchicalController<double, 3, 4>;
 template class HierarchicalController<double, Dynamic, Dynamic>;
 template class HierarchicalController<float, Dynamic, Dynamic>;
 

@@ -28,7 +28,10 @@ struct ShadowHand {
 struct AllegroHand {
   static inhand::AllegroHandModel<double> make() { return inhand::allegroHand<double>(); }
 };
-using Hands = ::testing::Types<ShadowHand, AllegroHand>;
+struct ThreeFingerHand {
+  static inhand::ThreeFingerHandModel<double> make() { return inhand::threeFingerHand<double>(); }
+};
+using Hands = ::testing::Types<ShadowHand, AllegroHand, ThreeFingerHand>;
 TYPED_TEST_SUITE(KdlCrossCheck, Hands);
 
 /// Random contact point on each fingertip sphere (distal link frame).

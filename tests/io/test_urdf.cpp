@@ -1,4 +1,4 @@
-// URDF loading (inhand/io/urdf.hpp): the shipped Shadow and Allegro URDFs give
+// URDF loading (inhand/io/urdf.hpp): the shipped Shadow, Allegro and three-finger URDFs give
 // the built-in models (data, forward kinematics, contact Jacobians), every
 // error case has its code and names the link or joint, and run-time-sized
 // models convert to compile-time sizes when they fit.
@@ -37,6 +37,7 @@ using DynModel = inhand::HandModel<double, Dynamic, Dynamic>;
 
 const std::string kShadowPath = std::string(INHAND_URDF_DIR) + "/shadow_hand.urdf";
 const std::string kAllegroPath = std::string(INHAND_URDF_DIR) + "/allegro_hand.urdf";
+const std::string kThreeFingerPath = std::string(INHAND_URDF_DIR) + "/three_finger_hand.urdf";
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -195,6 +196,20 @@ TEST(Urdf, AllegroHandEqualsTheBuiltInModel) {
   EXPECT_LT(maxKinematicsDifference(m, ref, 200, 3), 1e-12);
   EXPECT_TRUE(m.couplings.empty());
   EXPECT_EQ(m.velocityLimits()[0], std::numeric_limits<double>::infinity());  // velocity="0": unknown
+}
+
+TEST(Urdf, ThreeFingerHandEqualsTheBuiltInModel) {
+  const DynModel m = inhand::handModelFromUrdfFile(kThreeFingerPath, inhand::threeFingerHandUrdfSpec());
+  const auto ref = inhand::threeFingerHand<double>();
+  EXPECT_EQ(m.validate(), "");
+  // The thumb base rotation went through rpy: equal to the quaternion's to round-off.
+  expectSameData(m, ref, 1e-15);
+  EXPECT_LT(maxKinematicsDifference(m, ref, 200, 10), 1e-12);
+  EXPECT_TRUE(m.couplings.empty());
+  // Limits and masses are data (the <inertial> masses, effort 3 N m at the thumb base).
+  EXPECT_EQ(m.velocityLimits()[0], 2.0);
+  EXPECT_EQ(m.fingers[inhand::kThreeFingerTH].joints[0].effort_limit, 3.0);
+  EXPECT_EQ(m.fingers[inhand::kThreeFingerF1].joints[1].link_mass, 0.030);
 }
 
 TEST(Urdf, TheComparisonSeesATenthOfAMillimetre) {
@@ -546,6 +561,13 @@ TEST(UrdfSizes, RunTimeModelToCompileTimeSizes) {
   EXPECT_LT(maxKinematicsDifference(a44, inhand::allegroHand<double>(), 100, 9), 1e-12);
   EXPECT_THROW((allegro.resized<4, 3>()), std::length_error);
   EXPECT_THROW((allegro.resized<5, 4>()), std::length_error);
+
+  // Three-finger hand: 3 x 4 fits exactly.
+  const DynModel three = inhand::handModelFromUrdfFile(kThreeFingerPath, inhand::threeFingerHandUrdfSpec());
+  const inhand::HandModel<double, 3, 4> t34 = three.resized<3, 4>();
+  EXPECT_LT(maxKinematicsDifference(t34, inhand::threeFingerHand<double>(), 100, 11), 1e-12);
+  EXPECT_THROW((three.resized<3, 3>()), std::length_error);
+  EXPECT_THROW((three.resized<2, 4>()), std::length_error);
 }
 
 }  // namespace

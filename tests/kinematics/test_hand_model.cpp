@@ -1,7 +1,9 @@
 // The hand model template: validation, conversions between scalars and sizes,
-// the Shadow wrist mount, couplings and limits as data.
+// the Shadow wrist mount, couplings and limits as data; the three-finger
+// hand's grasp postures.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -17,6 +19,74 @@ TEST(HandModel, BuiltInModelsAreValid) {
   EXPECT_EQ(inhand::shadowHand<double>().validate(), "");
   EXPECT_EQ(inhand::shadowHand<double>({true, inhand::ShadowTipFrame::kPad}).validate(), "");
   EXPECT_EQ(inhand::allegroHand<double>().validate(), "");
+  EXPECT_EQ(inhand::threeFingerHand<double>().validate(), "");
+}
+
+// The three-finger hand holds the simulator's objects: in these postures (palm
+// frame, objects in front of the palm) the three fingertip spheres touch the
+// object, F1 and F2 from above and the thumb from below, each pad (-y of the
+// distal link) facing it, the thumb's normal opposite the sum of the fingers',
+// every joint 0.15 rad or more inside its limits and the two finger pads apart.
+TEST(HandModel, ThreeFingerHandPosturesHoldTheObjects) {
+  const auto hand = inhand::threeFingerHand<double>();
+  inhand::HandData<double, 3, 4> data(hand);
+  struct Grasp {
+    const char* object;
+    double centre_y, centre_z, theta;  // centre (0, y, z) [m]; grasp axis (0, cos theta, sin theta)
+    double q[12];
+  };
+  const Grasp grasps[] = {
+      {"sphere r 25 mm",
+       -0.045,
+       0.105,
+       1.55,
+       {0.0678, -0.0474, 1.2170, 0.3805, 0.0678, -0.0474, 1.2170, 0.3805, 1.2186, -0.7545, 1.1217, 0.0078}},
+      {"cylinder r 14 mm along x",
+       -0.045,
+       0.105,
+       1.50,
+       {0, -0.0066, 1.0910, 0.8906, 0, -0.0066, 1.0910, 0.8906, 1.2064, -0.5793, 1.0667, 0.0376}},
+      {"box 40 mm across the grasp axis",
+       -0.0525,
+       0.11,
+       1.25,
+       {0, 0.0310, 0.8318, 0.8871, 0, 0.0310, 0.8318, 0.8871, 1.0308, -0.3270, 0.6900, 0.0120}},
+  };
+  for (int g = 0; g < 3; ++g) {
+    const Grasp& k = grasps[g];
+    SCOPED_TRACE(k.object);
+    const Eigen::Vector3d centre(0, k.centre_y, k.centre_z);
+    const Eigen::Vector3d axis(0, std::cos(k.theta), std::sin(k.theta));
+    Eigen::VectorXd q(12);
+    for (int i = 0; i < 12; ++i) q[i] = k.q[i];
+    ASSERT_EQ(inhand::forwardKinematics(hand, data, q), Status::kOk);
+    Eigen::Vector3d normal[3];  // from each fingertip into the object
+    for (int f = 0; f < 3; ++f) {
+      const auto& chain = hand.fingers[std::size_t(f)];
+      const Eigen::Vector3d c = data.finger[std::size_t(f)].link.back().act(chain.fingertip.center);
+      double distance = 0;  // from the sphere centre to the object's surface [m]
+      if (g == 0) {
+        normal[f] = (centre - c).normalized();
+        distance = (centre - c).norm() - 0.025;
+      } else {
+        Eigen::Vector3d radial = centre - c;
+        radial.x() = 0;
+        normal[f] = g == 1 ? radial.normalized() : Eigen::Vector3d(f == inhand::kThreeFingerTH ? axis : -axis);
+        distance = g == 1 ? radial.norm() - 0.014 : std::abs(radial.dot(axis)) - 0.02;
+      }
+      EXPECT_NEAR(distance, chain.fingertip.radius, 5e-5) << chain.name;
+      const Eigen::Vector3d local = data.finger[std::size_t(f)].link.back().rotation.transpose() * normal[f];
+      EXPECT_GT(-local.y(), std::cos(0.6)) << chain.name << ": the pad does not face the object";
+    }
+    EXPECT_GT(normal[inhand::kThreeFingerF1].dot(-axis), 0.8);
+    EXPECT_GT(normal[inhand::kThreeFingerTH].dot(-(normal[0] + normal[1]).normalized()), std::cos(0.01));
+    EXPECT_GE(std::min((q - hand.lowerLimits()).minCoeff(), (hand.upperLimits() - q).minCoeff()), 0.15);
+    const double gap = (data.finger[0].link.back().act(hand.fingers[0].fingertip.center) -
+                        data.finger[1].link.back().act(hand.fingers[1].fingertip.center))
+                           .norm() -
+                       2 * hand.fingers[0].fingertip.radius;
+    EXPECT_GE(gap, 0.002);
+  }
 }
 
 TEST(HandModel, ValidationNamesTheProblem) {

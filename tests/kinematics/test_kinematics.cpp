@@ -1,5 +1,5 @@
 // Typed property suite of the kinematics (forward kinematics, contact frames,
-// contact Jacobians), run for the Shadow and the Allegro hand, for float,
+// contact Jacobians), run for the Shadow, the Allegro and the three-finger hand, for float,
 // double and an autodiff scalar, compile-time and run-time sized.
 #include <gtest/gtest.h>
 
@@ -95,13 +95,16 @@ using Configs =
     ::testing::Types<HandConfig<double, Hand::kShadow, 5, 5>, HandConfig<float, Hand::kShadow, 5, 5>,
                      HandConfig<AD, Hand::kShadow, 5, 5>, HandConfig<double, Hand::kShadow, Dynamic, Dynamic>,
                      HandConfig<double, Hand::kAllegro, 4, 4>, HandConfig<float, Hand::kAllegro, 4, 4>,
-                     HandConfig<AD, Hand::kAllegro, 4, 4>, HandConfig<double, Hand::kAllegro, Dynamic, Dynamic>>;
+                     HandConfig<AD, Hand::kAllegro, 4, 4>, HandConfig<double, Hand::kAllegro, Dynamic, Dynamic>,
+                     HandConfig<double, Hand::kThreeFinger, 3, 4>, HandConfig<float, Hand::kThreeFinger, 3, 4>,
+                     HandConfig<AD, Hand::kThreeFinger, 3, 4>,
+                     HandConfig<double, Hand::kThreeFinger, Dynamic, Dynamic>>;
 
 class ConfigNames {
  public:
   template <typename T>
   static std::string GetName(int) {
-    std::string s = T::hand == Hand::kShadow ? "Shadow" : "Allegro";
+    std::string s = T::hand == Hand::kShadow ? "Shadow" : T::hand == Hand::kAllegro ? "Allegro" : "ThreeFinger";
     if (std::is_same<typename T::Scalar, double>::value) s += "_double";
     if (std::is_same<typename T::Scalar, float>::value) s += "_float";
     if (std::is_same<typename T::Scalar, AD>::value) s += "_autodiff";
@@ -115,7 +118,7 @@ constexpr int kRandomConfigurations = 1000;
 
 TYPED_TEST(KinematicsTest, ModelIsValid) {
   EXPECT_EQ(this->model.validate(), "");
-  EXPECT_EQ(this->model.nq(), TypeParam::hand == Hand::kShadow ? 22 : 16);
+  EXPECT_EQ(this->model.nq(), TypeParam::hand == Hand::kShadow ? 22 : TypeParam::hand == Hand::kAllegro ? 16 : 12);
 }
 
 // Fixture values of shared/reference/hand_kinematics.md (given to 0.01 mm).
@@ -137,11 +140,34 @@ TYPED_TEST(KinematicsTest, FingertipsMatchReferenceFixtures) {
     q = q0;
     q.segment(this->model.fingerOffset(inhand::kShadowLF), 5) << 0.5, 0.2, 0.7, 0.4, 0.3;
     EXPECT_LT((tipAt(q, inhand::kShadowLF) - Eigen::Vector3d(0.01296, -0.09518, 0.11048)).norm(), tol);
-  } else {
+  } else if constexpr (TypeParam::hand == Hand::kAllegro) {
     const Eigen::Vector3d expected[3] = {{0, 0.05531, 0.13344}, {0, 0, 0.1362}, {0, -0.05531, 0.13344}};
     for (int f = 0; f < 3; ++f) EXPECT_LT((tipAt(q0, f) - expected[f]).norm(), tol) << "finger " << f;
     // Thumb at q = 0 (outside the thj0 range, but kinematics are defined there).
     EXPECT_LT((tipAt(q0, inhand::kAllegroTH) - Eigen::Vector3d(-0.0132, 0.1677, -0.08607)).norm(), 1e-4);
+  } else {
+    // The design's numbers by hand: straight fingers end 80 + 45 + 25 + 26 mm up; the
+    // thumb (base (70, -20, 72) mm, 32 + 30 + 27.5 mm) points along -y at q = 0.
+    EXPECT_LT((tipAt(q0, inhand::kThreeFingerF1) - Eigen::Vector3d(0.011, 0, 0.176)).norm(), tol);
+    EXPECT_LT((tipAt(q0, inhand::kThreeFingerF2) - Eigen::Vector3d(-0.011, 0, 0.176)).norm(), tol);
+    EXPECT_LT((tipAt(q0, inhand::kThreeFingerTH) - Eigen::Vector3d(0.07, -0.1095, 0.072)).norm(), tol);
+    // Spread 0.3 rad: F1 toward +x, F2 toward -x, 96 mm from the knuckle.
+    Eigen::VectorXd q = q0;
+    q[this->model.fingerOffset(inhand::kThreeFingerF1)] = 0.3;
+    q[this->model.fingerOffset(inhand::kThreeFingerF2)] = 0.3;
+    EXPECT_LT((tipAt(q, inhand::kThreeFingerF1) - Eigen::Vector3d(0.039370, 0, 0.171712)).norm(), tol);
+    EXPECT_LT((tipAt(q, inhand::kThreeFingerF2) - Eigen::Vector3d(-0.039370, 0, 0.171712)).norm(), tol);
+    // Flexion curls toward -y: F1J1 = pi/2 points the finger along -y.
+    q = q0;
+    q[this->model.fingerOffset(inhand::kThreeFingerF1) + 1] = M_PI / 2;
+    EXPECT_LT((tipAt(q, inhand::kThreeFingerF1) - Eigen::Vector3d(0.011, -0.096, 0.08)).norm(), tol);
+    // THJ0 = pi/2 swings the thumb across the palm (-x); THJ1 = pi/2 lifts it to +z.
+    q = q0;
+    q[this->model.fingerOffset(inhand::kThreeFingerTH)] = M_PI / 2;
+    EXPECT_LT((tipAt(q, inhand::kThreeFingerTH) - Eigen::Vector3d(-0.0195, -0.02, 0.072)).norm(), tol);
+    q = q0;
+    q[this->model.fingerOffset(inhand::kThreeFingerTH) + 1] = M_PI / 2;
+    EXPECT_LT((tipAt(q, inhand::kThreeFingerTH) - Eigen::Vector3d(0.07, -0.02, 0.1615)).norm(), tol);
   }
 }
 
@@ -204,7 +230,7 @@ TYPED_TEST(KinematicsTest, StretchedFingersAreExactAndSingular) {
   using Scalar = typename TestFixture::Scalar;
   const Eigen::VectorXd q = toDouble(this->ref.neutralConfiguration());
   this->fk(q);
-  const int fingers = TypeParam::hand == Hand::kShadow ? 4 : 3;  // the non-thumb chains
+  const int fingers = TypeParam::hand == Hand::kShadow ? 4 : TypeParam::hand == Hand::kAllegro ? 3 : 2;  // non-thumb
   for (int f = 0; f < fingers; ++f) {
     const Eigen::Vector3d local = this->ref.fingers[std::size_t(f)].tip.translation;
     const Eigen::Vector3d point = this->ref_data.finger[std::size_t(f)].link.back().act(local);

@@ -63,6 +63,9 @@ TEST(NoAllocation, ShadowHandWithWrist) {
 TEST(NoAllocation, AllegroHandDouble) {
   EXPECT_EQ(allocationsInKinematicsLoop(inhand::allegroHand<double>(), 10000), 0);
 }
+TEST(NoAllocation, ThreeFingerHandDouble) {
+  EXPECT_EQ(allocationsInKinematicsLoop(inhand::threeFingerHand<double>(), 10000), 0);
+}
 
 // 10 000 controller cycles: inputs recorded from a closed loop on the spring
 // grasp (so the controller sees real, changing contacts), replayed while both

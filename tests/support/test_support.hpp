@@ -78,7 +78,7 @@ Eigen::MatrixXd toDouble(const Eigen::MatrixBase<Derived>& m) {
   return out;
 }
 
-enum class Hand { kShadow, kAllegro };
+enum class Hand { kShadow, kAllegro, kThreeFinger };
 
 /// One entry of the typed suites: a scalar, a hand, and its size parameters.
 template <typename Scalar_, Hand kHand, int Fingers, int MaxJoints>
@@ -91,8 +91,10 @@ struct HandConfig {
   static inhand::HandModel<double, Fingers, MaxJoints> makeDouble() {
     if constexpr (kHand == Hand::kShadow) {
       return inhand::shadowHand<double>().template resized<Fingers, MaxJoints>();
-    } else {
+    } else if constexpr (kHand == Hand::kAllegro) {
       return inhand::allegroHand<double>().template resized<Fingers, MaxJoints>();
+    } else {
+      return inhand::threeFingerHand<double>().template resized<Fingers, MaxJoints>();
     }
   }
   /// The model under test.

@@ -138,4 +138,14 @@ inline UrdfHandSpec allegroHandUrdfSpec() {
   return spec;
 }
 
+/// Fingertips and options that make handModelFromUrdfFile() on the shipped
+/// `models/urdf/three_finger_hand.urdf` equal threeFingerHand(): fingers F1, F2, TH.
+inline UrdfHandSpec threeFingerHandUrdfSpec() {
+  UrdfHandSpec spec;
+  spec.fingertips = {"f1_tip", "f2_tip", "th_tip"};
+  spec.options.finger_names = {"F1", "F2", "TH"};
+  spec.options.root_link = "palm";
+  return spec;
+}
+
 }  // namespace inhand
