@@ -746,8 +746,8 @@ std::vector<OptionSpec> buildTable() {
       [](const C& c) { return std::string(toString(c.sim.engine)); }));
   t.push_back(wordOption(
       "--hand", kController, "NAME",
-      "the hand: shadow (the Shadow Dexterous Hand, the paper's) or allegro (the Allegro hand v3; "
-      "docs/simulation.md, other hands)",
+      "the hand: shadow (the Shadow Dexterous Hand, the paper's), allegro (the Allegro hand v3) or three_finger "
+      "(two fingers and a thumb, inhand::threeFingerHand(); docs/simulation.md, other hands)",
       builtInHands(), [](C& c, const V& v) { c.hand.name = v.word; }, [](const C& c) { return c.hand.name; }));
   t.push_back(numberOption(
       "--servo", kController, "KP,KD", "the simulated hand's joint servos: stiffness and damping",

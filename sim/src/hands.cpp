@@ -92,15 +92,33 @@ SimHand allegroSimHand() {
   return hand;
 }
 
-std::vector<std::string> builtInHands() { return {"shadow", "allegro"}; }
+SimHand threeFingerSimHand() {
+  SimHand hand;
+  hand.name = "three_finger";
+  hand.model = simModel(inhand::threeFingerHand<double>());  // in the Shadow's frame conventions
+  const SimModel& m = hand.model;
+  hand.grasp.fingers = {inhand::kThreeFingerF1, inhand::kThreeFingerF2, inhand::kThreeFingerTH};
+  hand.grasp.thumb = inhand::kThreeFingerTH;
+  Eigen::VectorXd q0 = m.neutralConfiguration();
+  for (int f : {inhand::kThreeFingerF1, inhand::kThreeFingerF2}) q0.segment(m.fingerOffset(f) + 1, 3) << 0.0, 1.0, 0.8;
+  q0.segment(m.fingerOffset(inhand::kThreeFingerTH), 4) << 1.2, -0.6, 1.0, 0.0;
+  hand.grasp.start_posture = q0;
+  hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(0, -1, 0));
+  hand.grasp.palm_face_y = -0.011;
+  return hand;
+}
+
+std::vector<std::string> builtInHands() { return {"shadow", "allegro", "three_finger"}; }
 
 bool findSimHand(const std::string& name, SimHand& hand, std::string& error) {
   if (name == "shadow") {
     hand = shadowSimHand();
   } else if (name == "allegro") {
     hand = allegroSimHand();
+  } else if (name == "three_finger") {
+    hand = threeFingerSimHand();
   } else {
-    error = "unknown hand '" + name + "' (built in: shadow, allegro)";
+    error = "unknown hand '" + name + "' (built in: shadow, allegro, three_finger)";
     return false;
   }
   error = hand.validate();

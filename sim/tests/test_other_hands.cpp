@@ -26,7 +26,7 @@ TEST_P(OtherHands, GraspHoldTranslateAndRotateWithinTheTargets) {
   const inhand_sim::ExperimentResult r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_FALSE(r.dropped);
-  EXPECT_EQ(r.plan.fingers.size(), 4u);
+  EXPECT_EQ(r.plan.fingers.size(), config.hand.name == "three_finger" ? 3u : 4u);
   ASSERT_EQ(r.phases.size(), 3u);
   // The hold after the release: within 1 mm of the release pose at its end.
   EXPECT_LE(r.phases[0].final_position, 1e-3);
@@ -43,6 +43,13 @@ std::string paramName(const ::testing::TestParamInfo<Param>& info) {
 INSTANTIATE_TEST_SUITE_P(
     Allegro, OtherHands,
     ::testing::Combine(::testing::Values(std::string("allegro")),
+                       ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kCylinder,
+                                         inhand_sim::ObjectShape::kBox, inhand_sim::ObjectShape::kEllipsoid)),
+    paramName);
+
+INSTANTIATE_TEST_SUITE_P(
+    ThreeFinger, OtherHands,
+    ::testing::Combine(::testing::Values(std::string("three_finger")),
                        ::testing::Values(inhand_sim::ObjectShape::kSphere, inhand_sim::ObjectShape::kCylinder,
                                          inhand_sim::ObjectShape::kBox, inhand_sim::ObjectShape::kEllipsoid)),
     paramName);

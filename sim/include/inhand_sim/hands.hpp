@@ -67,8 +67,11 @@ SimHand shadowSimHand();
 /// palm frame (its palm faces +x, its thumb is on its +y side): ff, mf, rf
 /// opposed by th.
 SimHand allegroSimHand();
+/// The three-finger hand (inhand::threeFingerHand(), in the harness's frame
+/// conventions already): F1 and F2 opposed by TH.
+SimHand threeFingerSimHand();
 
-/// Names of the built-in hands ("shadow", "allegro").
+/// Names of the built-in hands ("shadow", "allegro", "three_finger").
 std::vector<std::string> builtInHands();
 
 /// The hand called @p name (a built-in hand's name). False, and @p error
