@@ -88,7 +88,8 @@ inhand_refusal_tests(campaign campaign_
     "refuses_inverted_mass_range|--mass 0.5,0.1|--mass: '0.5,0.1' is not 0.001 <= LO <= HI <= 5"
     "refuses_one_friction|--friction 0.4|--friction: '0.4' is not two numbers LO,HI"
     "refuses_zero_finger_force|--max-finger-force 0|--max-finger-force: F = 0 is outside \\(0, 50\\] N"
-    "refuses_replay_in_demo_args|--demo-args '--from-summary x.json'|--from-summary is read by paper_experiment itself")
+    "refuses_replay_in_demo_args|--demo-args '--from-summary x.json'|--from-summary is read by paper_experiment itself"
+    "refuses_unknown_hand|--hand barrett|--hand: unknown hand 'barrett'")
 
 # Values no real rig has, integers that are not, options of another shape or
 # task: the option, the value and the range.
@@ -100,7 +101,9 @@ inhand_refusal_tests(paper_experiment paper_experiment_
     "refuses_amplitude_on_rotate|--task rotate --amplitude 0.01|--amplitude does not apply to --task rotate"
     "refuses_tactile_only_with_camera|--tactile-only --camera|--tactile-only excludes the camera"
     "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera"
-    "refuses_tiny_finger_force|--max-finger-force 0.01|--max-finger-force: F = 0.01 is outside")
+    "refuses_tiny_finger_force|--max-finger-force 0.01|--max-finger-force: F = 0.01 is outside"
+    "refuses_hand_without_description|--hand ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt|--hand hand description .*is not valid JSON"
+    "refuses_urdf_without_description|--hand nowhere/my_hand.urdf|--hand unknown hand .*none at nowhere/my_hand.hand.json")
 
 # docs/options.md is the option table as --help-markdown prints it (regenerate:
 # build/apps/paper_experiment --help-markdown > docs/options.md).
@@ -167,6 +170,12 @@ set_tests_properties(app.paper_experiment_replay_from_summary PROPERTIES LABELS 
 add_test(NAME app.paper_experiment_hold_and_plots
          COMMAND bash -c "$<TARGET_FILE:paper_experiment> --object sphere --task hold --duration 0.3 --out '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/plot_results.py' '${CMAKE_CURRENT_BINARY_DIR}/demo_hold' && test -s '${CMAKE_CURRENT_BINARY_DIR}/demo_hold/fig6_euler.png'")
 set_tests_properties(app.paper_experiment_hold_and_plots PROPERTIES LABELS app)
+# A hand from its URDF and the description beside it: grasped and held,
+# and summary.json records the path given.
+set(_urdf_hand "${CMAKE_CURRENT_BINARY_DIR}/demo_urdf_hand")
+add_test(NAME app.paper_experiment_hand_from_urdf
+         COMMAND bash -c "set -e; $<TARGET_FILE:paper_experiment> --hand '${PROJECT_SOURCE_DIR}/models/urdf/three_finger_hand.urdf' --object box --task hold --duration 0.3 --engine mujoco --out '${_urdf_hand}'; grep -q '\"hand\": \"${PROJECT_SOURCE_DIR}/models/urdf/three_finger_hand.urdf\"' '${_urdf_hand}/summary.json'")
+set_tests_properties(app.paper_experiment_hand_from_urdf PROPERTIES LABELS "app;sim")
 # scripts/render_run.py on a short run: keyframes and the animation exist
 # and are pictures, not blank canvases (hundreds of colours).
 set(_render "${CMAKE_CURRENT_BINARY_DIR}/demo_render")

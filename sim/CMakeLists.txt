@@ -6,7 +6,7 @@
 add_library(inhand_sim STATIC
   src/simulation.cpp src/sensors.cpp src/camera.cpp src/control_loop.cpp src/grasp.cpp src/hands.cpp src/experiment.cpp
   src/verdict.cpp src/summary.cpp src/cli.cpp src/stderr_filter.cpp src/geometry_log.cpp
-  src/engine.cpp src/mujoco_engine.cpp)
+  src/engine.cpp src/mujoco_engine.cpp src/hand_description.cpp)
 add_library(inhand::sim ALIAS inhand_sim)
 set_target_properties(inhand_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 target_include_directories(inhand_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -15,6 +15,14 @@ find_package(nlohmann_json 3 REQUIRED)  # summary.json (Debian nlohmann-json3-de
 find_package(Threads REQUIRED)  # src/stderr_filter.cpp's reader thread
 target_link_libraries(inhand_sim PUBLIC inhand_dev_flags ${Simbody_LIBRARIES} Threads::Threads)
 target_link_libraries(inhand_sim PRIVATE nlohmann_json::nlohmann_json)
+# Hand description files (src/hand_description.cpp) name a URDF: read with
+# inhand::urdf when it is built, else the loader says it is missing.
+if(TARGET inhand::urdf)
+  target_link_libraries(inhand_sim PRIVATE inhand::urdf)
+  target_compile_definitions(inhand_sim PRIVATE INHAND_SIM_WITH_URDF=1)
+else()
+  target_compile_definitions(inhand_sim PRIVATE INHAND_SIM_WITH_URDF=0)
+endif()
 # The command line (src/cli.cpp): CLI11, header-only (Debian libcli11-dev).
 find_package(CLI11 2.1 CONFIG REQUIRED)
 target_link_libraries(inhand_sim PRIVATE CLI11::CLI11)

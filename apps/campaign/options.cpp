@@ -233,8 +233,18 @@ std::vector<CampaignOption> buildTable() {
   t.push_back(word("--engine",
                    "the physics engine of every trial (paper_experiment --engine): simbody, the reference, or mujoco",
                    {"simbody", "mujoco"}, &Options::engine));
-  t.push_back(
-      word("--hand", "the hand of every trial (paper_experiment --hand)", inhand_sim::builtInHands(), &Options::hand));
+  t.push_back(text(
+      "--hand", kTrials, "NAME|FILE",
+      "the hand of every trial (paper_experiment --hand): shadow, allegro, three_finger, or a hand description "
+      "file or the URDF it lies beside (docs/simulation.md, hand description files)",
+      [](Options& o, const std::string& v) {
+        inhand_sim::SimHand hand;
+        std::string error;
+        if (!inhand_sim::findSimHand(v, hand, error)) return error;
+        o.hand = v;
+        return std::string();
+      },
+      [](const Options& o) { return o.hand; }));
   t.push_back(flag("--grip-adapt", kTrials, "every trial with paper_experiment --grip-adapt (grip adaptation)",
                    &Options::grip_adapt));
   t.push_back(flag("--cold-start", kTrials,

@@ -641,14 +641,8 @@ std::vector<OptionSpec> buildTable() {
         return g;
       }));
   t.back().named = true;
-  t.back().name_ok = [](const std::string& name) {  // a joint of some hand; condition checks the run's
-    for (const std::string& h : builtInHands()) {
-      SimHand hand;
-      std::string error;
-      if (findSimHand(h, hand, error) && hand.model.fingerOfJoint(hand.model.jointIndex(name)) >= 0) return true;
-    }
-    return false;
-  };
+  // Any name here; condition checks it against the run's hand.
+  t.back().name_ok = [](const std::string& name) { return !name.empty(); };
   t.back().name_text = "J a finger joint of the hand (e.g. THJ5)";
   t.back().condition = [](const C& c) {
     SimHand hand;
@@ -745,10 +739,17 @@ std::vector<OptionSpec> buildTable() {
       [](C& c, const V& v) { c.sim.engine = v.word == "mujoco" ? EngineKind::kMujoco : EngineKind::kSimbody; },
       [](const C& c) { return std::string(toString(c.sim.engine)); }));
   t.push_back(wordOption(
-      "--hand", kController, "NAME",
-      "the hand: shadow (the Shadow Dexterous Hand, the paper's), allegro (the Allegro hand v3) or three_finger "
-      "(two fingers and a thumb, inhand::threeFingerHand(); docs/simulation.md, other hands)",
+      "--hand", kController, "NAME|FILE",
+      "the hand: shadow (the Shadow Dexterous Hand, the paper's), allegro (the Allegro hand v3), three_finger "
+      "(two fingers and a thumb, inhand::threeFingerHand()), or a hand description file (JSON) or the URDF "
+      "X.urdf with its description X.hand.json beside it (docs/simulation.md, hand description files)",
       builtInHands(), [](C& c, const V& v) { c.hand.name = v.word; }, [](const C& c) { return c.hand.name; }));
+  t.back().kind = Kind::kText;
+  t.back().condition = [](const C& c) {
+    SimHand hand;
+    std::string error;
+    return findSimHand(c.hand.name, hand, error) ? std::string() : error;
+  };
   t.push_back(numberOption(
       "--servo", kController, "KP,KD", "the simulated hand's joint servos: stiffness and damping",
       {{"KP", 0.05, 50, "N m/rad"}, {"KD", 0, 1, "N m s/rad"}},

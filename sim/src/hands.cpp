@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 namespace inhand_sim {
 
@@ -117,8 +119,11 @@ bool findSimHand(const std::string& name, SimHand& hand, std::string& error) {
     hand = allegroSimHand();
   } else if (name == "three_finger") {
     hand = threeFingerSimHand();
+  } else if (std::error_code ec; std::filesystem::exists(handDescriptionPath(name), ec)) {
+    return loadSimHand(name, hand, error);
   } else {
-    error = "unknown hand '" + name + "' (built in: shadow, allegro, three_finger)";
+    error = "unknown hand '" + name + "': neither built in (shadow, allegro, three_finger) nor a hand description file";
+    if (handDescriptionPath(name) != name) error += " (none at " + handDescriptionPath(name) + ")";
     return false;
   }
   error = hand.validate();

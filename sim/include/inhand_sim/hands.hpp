@@ -4,8 +4,8 @@
 /// and what the grasp routine needs to know that the model does not say
 /// (which fingers grasp, which one opposes them, where the pads face, where
 /// the palm's face is, where the planner's search starts). Built in for the
-/// Shadow and Allegro hands; any other hand from a description file
-/// (docs/simulation.md, "Other hands").
+/// Shadow, Allegro and three-finger hands; any hand from a description file
+/// that names its URDF (docs/simulation.md, "Hand description files").
 #pragma once
 
 #include <string>
@@ -44,8 +44,9 @@ struct GraspHand {
 /// hand's own palm frame). A hand modelled in another frame is re-expressed
 /// in it (mount).
 struct SimHand {
-  std::string name;  ///< "shadow", "allegro", or the description file it came from.
-  SimModel model;    ///< The hand in the harness's palm frame.
+  /// A built-in hand's name, or the path it was loaded from (loadSimHand()).
+  std::string name;
+  SimModel model;  ///< The hand in the harness's palm frame.
   /// The model's own root frame in the harness's palm frame (identity for
   /// the Shadow hand): the model's joint origins are carried by it.
   inhand::Pose<double> mount;
@@ -74,8 +75,24 @@ SimHand threeFingerSimHand();
 /// Names of the built-in hands ("shadow", "allegro", "three_finger").
 std::vector<std::string> builtInHands();
 
-/// The hand called @p name (a built-in hand's name). False, and @p error
-/// says why, for any other name.
+/// The description file of @p path: @p path itself, or for a URDF file
+/// `X.urdf` the file `X.hand.json` beside it.
+std::string handDescriptionPath(const std::string& path);
+
+/// The hand a description file describes (docs/simulation.md, "Hand
+/// description files"): the URDF it names (relative to the file), read with
+/// its fingertips, finger names, root and palm links, couplings and contact
+/// spheres, carried by its mount into the harness's palm frame, and its grasp
+/// (fingers, thumb, start posture, pad directions, palm face, search ranges).
+/// @p path is the description or its URDF (handDescriptionPath()). False, and
+/// @p error names the file and what is wrong, when it cannot be read, is not
+/// a description, names what the model lacks, or describes an unusable hand
+/// (SimHand::validate()); @p hand is then unchanged.
+bool loadSimHand(const std::string& path, SimHand& hand, std::string& error);
+
+/// The hand @p name names: a built-in hand's name (builtInHands()), else a
+/// description file or its URDF (loadSimHand()). False, and @p error says
+/// why, when it is neither.
 bool findSimHand(const std::string& name, SimHand& hand, std::string& error);
 
 }  // namespace inhand_sim
