@@ -740,6 +740,7 @@ PYBIND11_MODULE(inhand, m) {
   py::class_<OEO>(m, "ObjectEstimationOptions", "The object estimator for time-stamped (camera) poses.")
       .def(py::init<>())
       .def_readwrite("gain", &OEO::gain)
+      .def_readwrite("point_smoothing", &OEO::point_smoothing)
       .def_readwrite("max_position_jump", &OEO::max_position_jump, "[m]")
       .def_readwrite("max_rotation_jump", &OEO::max_rotation_jump, "[rad]")
       .def_readwrite("outliers_to_reset", &OEO::outliers_to_reset)

@@ -541,6 +541,17 @@ std::vector<OptionSpec> buildTable() {
     return c.sensing.camera.enabled && !c.sensing.tactile_only ? std::string() : std::string("needs --camera");
   };
   t.push_back(numberOption(
+      "--estimator-smoothing", kController, "S",
+      "object estimator: the share of each cycle's measured contact point (in its fingertip's frame) taken into "
+      "the point the fingertip carries (1: as measured)",
+      {{"S", 0.001, 1, ""}}, [](C& c, const V& v) { c.controller.estimator_smoothing = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.estimator_smoothing}}; }));
+  t.back().applies = "--camera or --tactile-only";
+  t.back().condition = [](const C& c) {
+    return c.sensing.camera.enabled || c.sensing.tactile_only ? std::string()
+                                                              : std::string("needs --camera or --tactile-only");
+  };
+  t.push_back(numberOption(
       "--kpp", kController, "K", "composite controller position gain (1 follows the micro-step in one cycle)",
       {{"K", 0, 1, ""}}, [](C& c, const V& v) { c.controller.kPp = v.numbers()[0]; },
       [](const C& c) { return Groups{{c.controller.kPp}}; }));

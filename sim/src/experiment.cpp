@@ -294,6 +294,7 @@ ExperimentResult runExperimentOn(const Model& model, const SimHand& hand, const 
   cc.velocity_feedforward = config.controller.velocity_feedforward;
   cc.load = config.controller.load;
   cc.estimation.gain = config.controller.estimator_gain;
+  cc.estimation.point_smoothing = config.controller.estimator_smoothing;
   {
     double sum = 0, largest = 0;
     for (double d : cc.desired_force) sum += d, largest = std::max(largest, d);
@@ -794,6 +795,7 @@ Json parametersJson(const ExperimentOptions& c) {
                   {"integral_gain", k.load.integral_gain},
                   {"max_force", k.load.max_force}}},
                 {"estimator_gain", k.estimator_gain},
+                {"estimator_smoothing", k.estimator_smoothing},
                 {"cold_start", k.cold_start}}},
               {"faults",
                {{"stale_start", f.stale_start},

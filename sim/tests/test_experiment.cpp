@@ -551,9 +551,8 @@ TEST(OffsetGrasp, AGraspForTheObjectsPoseRestoresTheThumbsOpposition) {
 // paper's contact noise, the controller fuses each delayed frame into its
 // object estimate (issue 32's targets, docs/results.md "With a camera"):
 // translate y RMS <= 1 mm, rotate RMS <= 0.02 rad, the estimate within 1 mm
-// and 0.01 rad RMS of the truth (the frames are ~1.7 mm / 0.035 rad off);
-// on the cylinder the estimate's angle is 0.0112 rad RMS, over the target,
-// and is held to that. 30 frames a second after the grasp.
+// and 0.01 rad RMS of the truth (the frames are ~1.7 mm / 0.035 rad off).
+// 30 frames a second after the grasp.
 class CameraTargets : public ::testing::TestWithParam<inhand_sim::ObjectShape> {};
 
 TEST_P(CameraTargets, TrackAndEstimateWithTheDelayedNoisyFrames) {
@@ -572,8 +571,7 @@ TEST_P(CameraTargets, TrackAndEstimateWithTheDelayedNoisyFrames) {
   EXPECT_LE(r.phases[2].rms_task, 0.02);
   EXPECT_GT(r.camera_position_rms, 0.0);
   EXPECT_LE(r.camera_position_rms, 1e-3);
-  const bool cylinder = GetParam() == inhand_sim::ObjectShape::kCylinder;
-  EXPECT_LE(r.camera_angle_rms, cylinder ? 0.0125 : 0.01);
+  EXPECT_LE(r.camera_angle_rms, 0.01);
   const double after_grasp = r.phases.back().end - r.phases.front().start;
   EXPECT_NEAR(double(r.camera_frames), 30 * after_grasp, 3);
   EXPECT_EQ(r.camera_occluded_cycles, 0);

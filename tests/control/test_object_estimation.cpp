@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "test_support.hpp"
@@ -146,6 +147,58 @@ TYPED_TEST(ObjectEstimation, TwoContactsRecoverWhatIsObservable) {
   }
 }
 
+// The object turns while the fingertips only translate (they roll on it:
+// each fingertip's material point at its contact moves with the object, its
+// other points do not), and the tactile points carry 8 mm of white noise.
+// Noisy lever arms shrink the rotation the fit sees (errors in variables);
+// point_smoothing averages the noise out in the fingertips' frames, so the
+// default sees the rotation whole.
+TYPED_TEST(ObjectEstimation, NoisyContactPointsDoNotShrinkTheRotationSeen) {
+  using S = TypeParam;
+  using V3 = inhand::Vector3<S>;
+  const V3 omega(S(0.3), S(-0.2), S(0.25));  // [rad/s]
+  const auto turned = [&](double smoothing) {
+    this->options.point_smoothing = S(smoothing);
+    this->state.reset();
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.008);
+    inhand::Pose<S> object = this->truth;
+    std::vector<inhand::Pose<S>> tips;
+    for (int f = 0; f < 5; ++f) tips.push_back(object * this->tip_local[std::size_t(f)]);
+    const int cycles = 2000;
+    for (int k = 0; k <= cycles; ++k) {
+      for (int f = 0; f < 5; ++f) {
+        auto& fd = this->data.finger[std::size_t(f)];
+        fd.in_contact = true;
+        const V3 contact = object.act(this->local[std::size_t(f)]);
+        fd.contact_point = contact + V3(S(noise(rng)), S(noise(rng)), S(noise(rng)));
+        fd.link.back() = tips[std::size_t(f)];
+      }
+      const S nan = std::numeric_limits<S>::quiet_NaN();
+      EXPECT_EQ(inhand::updateObjectEstimate(this->options, this->data, this->time(k), object, nan, k == 0, this->state,
+                                             this->pose_out),
+                0u);
+      inhand::Pose<S> d;  // one cycle of the turn about the object's centre
+      d.rotation = inhand::expSO3<S>(V3(omega * S(0.001)));
+      d.translation = object.translation - d.rotation * object.translation;
+      for (int f = 0; f < 5; ++f) {  // each tip moves with its contact point, without turning
+        const V3 contact = object.act(this->local[std::size_t(f)]);
+        tips[std::size_t(f)].translation += d.act(contact) - contact;
+      }
+      object = d * object;
+    }
+    // The turn seen over the run, along the true one's axis, as a share of it.
+    const V3 seen = inhand::logSO3<S>(inhand::Matrix3<S>(this->pose_out.rotation * this->truth.rotation.transpose()));
+    const V3 whole = omega * S(0.001 * cycles);
+    return double(seen.dot(whole) / whole.squaredNorm());
+  };
+  const double raw = turned(1.0);
+  const double smoothed = turned(double(inhand::ObjectEstimationOptions<S>().point_smoothing));
+  EXPECT_LT(raw, 0.93) << "the noise shrinks the rotation seen (by ~10 % here)";
+  EXPECT_GT(smoothed, 0.99);
+  EXPECT_LT(smoothed, 1.01);
+}
+
 // A frame of the exact pose 12 cycles late: the estimate at its stamp is
 // replaced by it and the contact motions since are re-applied, so the
 // estimate is the truth now — from no estimate at all and from a wrong one.
@@ -195,6 +248,33 @@ TYPED_TEST(ObjectEstimation, GainBlendsTheFrame) {
   EXPECT_EQ(this->frame(2, off, 1), 0u);
   EXPECT_NEAR(this->distance(this->pose_out, this->truth), 0.002, 1e-6);
   EXPECT_NEAR(this->angle(this->pose_out, this->truth), 0.05, 1e-5);
+}
+
+// Without an exact pose the estimate is made of frames alone: it starts as
+// their running mean (the n-th frame taken with share 1/n while that is more
+// than the gain), then blends each with the gain.
+TYPED_TEST(ObjectEstimation, AnEstimateOfFramesAloneStartsAsTheirMean) {
+  using S = TypeParam;
+  using V3 = inhand::Vector3<S>;
+  EXPECT_EQ(this->none(0), 0u);
+  const double offsets[] = {0.004, -0.002, 0.001, 0.003};
+  double sum = 0;
+  int k = 1;
+  for (int n = 1; n <= 4; ++n, ++k) {
+    auto off = this->truth;
+    off.translation += V3(S(offsets[n - 1]), S(0), S(0));
+    EXPECT_EQ(this->frame(k, off, k - 1), 0u);
+    sum += offsets[n - 1];
+    EXPECT_NEAR(double(this->pose_out.translation.x() - this->truth.translation.x()), sum / n, 1e-6) << n;
+  }
+  // Frame 11 on: the gain (0.1), not 1/11.
+  for (int n = 5; n <= 10; ++n, ++k) EXPECT_EQ(this->frame(k, this->truth, k - 1), 0u);
+  const double before = double(this->pose_out.translation.x() - this->truth.translation.x());
+  auto off = this->truth;
+  off.translation += V3(S(0.01), S(0), S(0));
+  EXPECT_EQ(this->frame(k, off, k - 1), 0u);
+  EXPECT_NEAR(double(this->pose_out.translation.x() - this->truth.translation.x()), before + 0.1 * (0.01 - before),
+              1e-6);
 }
 
 // Frames older than the history, or than the last exact pose, are stale; a

@@ -36,7 +36,9 @@ struct ObjectEstimationOptions {
   /// replaces the estimate at the stamp by the frame; less blends toward it
   /// (translation linearly, rotation along the geodesic). The default, 0.1,
   /// averages a 30 Hz camera's noise over ~10 frames while the contacts carry
-  /// the motion between them (docs/controller.md).
+  /// the motion between them (docs/controller.md). An estimate made of frames
+  /// alone starts as their running mean: its n-th frame is taken with share
+  /// max(gain, 1/n).
   Scalar gain = Scalar(0.1);
   /// A frame farther than this from the estimate at its stamp is an outlier
   /// (kFlagPoseFrameRejected) [m].
@@ -56,6 +58,14 @@ struct ObjectEstimationOptions {
   /// Points that move with the object: by default the fingertips' material
   /// points (right under rolling, blind to the tactile noise of the point).
   ContactMotionPoints points = ContactMotionPoints::kFingertipPoints;
+  /// With kFingertipPoints: the share of each cycle's measured contact point,
+  /// in its distal link frame, taken into the point the fingertip carries, in
+  /// (0, 1] (1: the point as measured). The contact moves over the fingertip
+  /// slowly (rolling) while tactile noise is white, and noise in the lever
+  /// arms shrinks the rotation the fit sees (errors in variables: 16 % about
+  /// one axis with the paper's 5 mm on the cylinder); the default, 0.05,
+  /// averages it over ~40 cycles.
+  Scalar point_smoothing = Scalar(0.05);
 };
 
 /// One cycle's object motion in R, x -> motion x, and the cycle's time.
@@ -68,7 +78,8 @@ struct ObjectMotionSample {
 /// A finger's contact of the last cycle.
 template <typename Scalar>
 struct EstimatorContact {
-  Vector3<Scalar> point = Vector3<Scalar>::Zero();  ///< Contact point in R [m].
+  Vector3<Scalar> point = Vector3<Scalar>::Zero();  ///< Contact point in R [m] (smoothed: point_smoothing).
+  Vector3<Scalar> local = Vector3<Scalar>::Zero();  ///< The smoothed point in the distal link frame [m].
   Pose<Scalar> tip;                                 ///< Distal link pose in R.
   bool valid = false;                               ///< In contact last cycle.
 };
@@ -90,6 +101,9 @@ struct ObjectEstimateState {
   Scalar base_time = Scalar(0);
   bool started = false;  ///< A cycle has run since the reset.
   int outliers = 0;      ///< Outliers in a row.
+  /// Frames the estimate is made of (it is their running mean while fewer
+  /// than 1 / gain); infinite when an exact pose set it.
+  Scalar frames = Scalar(0);
 
   /// Sized for @p fingers fingers (only needed for a run-time count).
   explicit ObjectEstimateState(int fingers = Fingers == Dynamic ? 0 : Fingers) {
@@ -102,6 +116,7 @@ struct ObjectEstimateState {
     valid = started = false;
     for (auto& c : previous) c = EstimatorContact<Scalar>();
     next = count = outliers = 0;
+    frames = Scalar(0);
   }
 };
 
@@ -277,12 +292,19 @@ std::uint32_t fuseObjectFrame(const ObjectEstimationOptions<Scalar>& options, co
       ++state.outliers;
       return kFlagPoseFrameRejected;
     }
-    const Scalar g = clamp(options.gain, Scalar(0), Scalar(1));
-    if (!reset && g < Scalar(1)) {  // NaN gain: replaced
+    if (reset) state.frames = Scalar(0);
+    // The running mean's share of this frame, never below the gain (NaN gain: replaced).
+    const Scalar mean_share = Scalar(1) / (state.frames + Scalar(1));
+    const Scalar gain = clamp(options.gain, Scalar(0), Scalar(1));
+    const Scalar g = gain < mean_share ? mean_share : gain;
+    if (!reset && g < Scalar(1)) {
       at.translation = old.translation + g * dp;
       at.rotation = expSO3<Scalar>(Vector3<Scalar>(g * dr)) * old.rotation;
     }
+  } else {
+    state.frames = Scalar(0);
   }
+  state.frames += Scalar(1);
   state.outliers = 0;
   state.pose = since * at;
   state.valid = true;
@@ -343,15 +365,25 @@ std::uint32_t updateObjectEstimate(const ObjectEstimationOptions<Scalar>& option
   for (std::size_t f = 0; f < state.previous.size(); ++f) {
     const auto& fd = data.finger[f];
     EstimatorContact<Scalar>& c = state.previous[f];
+    const bool was_valid = c.valid;
     c.valid = fd.in_contact && !fd.link.empty() && allFinite(fd.contact_point);
     if (!c.valid) continue;
-    c.point = fd.contact_point;
     c.tip = fd.link.back();
+    const Scalar share = clamp(options.point_smoothing, Scalar(0), Scalar(1));
+    if (options.points == ContactMotionPoints::kFingertipPoints && was_valid && share < Scalar(1) &&
+        allFinite(c.local) && allFinite(c.tip.translation) && allFinite(c.tip.rotation)) {  // NaN share: as measured
+      c.local += share * (c.tip.actInverse(fd.contact_point) - c.local);
+      c.point = c.tip.act(c.local);
+    } else {
+      c.point = fd.contact_point;
+      c.local = c.tip.actInverse(fd.contact_point);
+    }
   }
   std::uint32_t flags = 0;
   if (exact) {
     state.valid = allFinite(pose.translation) && isRotation<Scalar>(pose.rotation);
     state.pose = state.valid ? pose : Pose<Scalar>();
+    state.frames = state.valid ? std::numeric_limits<Scalar>::infinity() : Scalar(0);
     state.outliers = 0;
     pose_out = pose;
     return 0;

@@ -191,6 +191,9 @@ struct ExperimentControllerOptions {
   /// The object estimator with the camera (inhand::ObjectEstimationOptions::
   /// gain): the share of a frame's correction taken at its stamp.
   double estimator_gain = libraryControllerDefaults().estimation.gain;
+  /// The object estimator's smoothing of the contact points it moves with
+  /// the fingertips (inhand::ObjectEstimationOptions::point_smoothing).
+  double estimator_smoothing = libraryControllerDefaults().estimation.point_smoothing;
   /// Start the controller from the measured joint angles instead of the
   /// squeeze's servo targets (HierarchicalController::setStartCommand), which
   /// drops the grip's preload at the hand-over.
