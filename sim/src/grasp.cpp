@@ -391,12 +391,13 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
   const double centre_x = finger_x.size() % 2 ? finger_x[mid] : 0.5 * (finger_x[mid - 1] + finger_x[mid]);
 
   // One candidate: object centre height cz, gap to the palm, grasp angle
-  // theta of the normals in the y-z plane, finger spread, thumb shift along x;
+  // theta of the normals in the y-z plane, finger spread, thumb shift along x,
+  // shift of the object (and of the contacts with it) along x;
   // the rays to the fingers' contacts start ray_dz along z_r from the centre,
   // the thumb's thumb_dz (a fixed object: cz, gap and theta are those of
   // `around`, and these shifts find where its normals oppose).
   struct Params {
-    double cz, gap, theta, spread, thumb_dx, ray_dz, thumb_dz;
+    double cz, gap, theta, spread, thumb_dx, ray_dz, thumb_dz, shift;
   };
   // Why candidates were rejected (for the message when none is left).
   enum Reason { kMissed, kUnreachable, kPadAway, kLinkTouches, kPregrasp, kReasons };
@@ -421,7 +422,7 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
       plan.object_pose.rotation = plan.reference * r_object;
       const double ext_y = extentAlongY(object, plan.object_pose.rotation);
       plan.object_pose.translation =
-          Eigen::Vector3d(centre_x, hand.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
+          Eigen::Vector3d(centre_x + k.shift, hand.palm_face_y - options.min_clearance - k.gap - ext_y, k.cz);
     }
     ObjectOptions placed = object;
     placed.pose = plan.object_pose;
@@ -440,11 +441,14 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
     plan.contact_point.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     plan.contact_normal.assign(std::size_t(nf), Eigen::Vector3d::Zero());
     std::vector<Eigen::Vector3d> tip(std::size_t(nf), Eigen::Vector3d::Zero()), pre = tip;
+    // The fingers' rays: their knuckles' x about centre_x, scaled by the
+    // spread and carried along with the object's shift (base_x - centre_x).
+    const auto finger_x = [&](int f) { return base_x + k.spread * (knuckle_x[std::size_t(f)] - centre_x); };
     double mean_x = 0;
-    for (int f : fingers) mean_x += (base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x)) / double(fingers.size());
+    for (int f : fingers) mean_x += finger_x(f) / double(fingers.size());
     for (int f : hand.fingers) {
       const bool is_thumb = f == thumb;
-      const double x = is_thumb ? mean_x + k.thumb_dx : base_x + k.spread * (knuckle_x[std::size_t(f)] - base_x);
+      const double x = is_thumb ? mean_x + k.thumb_dx : finger_x(f);
       const Eigen::Vector3d start =
           around ? Eigen::Vector3d(c + (x - base_x) * rays.col(0) + (is_thumb ? k.thumb_dz : k.ray_dz) * rays.col(2))
                  : Eigen::Vector3d(x, c.y(), c.z());
@@ -533,7 +537,7 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
       for (double thumb_dx : {-0.005, 0.0, 0.005, 0.01})
         for (double ray_dz = -0.006; ray_dz <= 0.00601; ray_dz += 0.002)
           for (double thumb_dz = -0.006; thumb_dz <= 0.00601; thumb_dz += 0.002)
-            consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz});
+            consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz, 0});
     if (!best.ok) {
       best = GraspPlan();
       best.message =
@@ -561,12 +565,13 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
     if (0.6 * reach > 0.8 * half_width) spreads.push_back(0.8 * half_width / reach);
   }
   const auto grid = [&](double h) {
-    for (double spread : spreads)
-      for (double thumb_dx : {0.0, 0.005, 0.01})
-        for (double cz = hand.object_z_min; cz <= hand.object_z_max + 1e-4; cz += 0.015 * h)
-          for (double gap = hand.object_gap_min; gap <= hand.object_gap_max + 1e-4; gap += 0.007 * h)
-            for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h)
-              consider({cz, gap, theta, spread, thumb_dx, 0, 0});
+    for (double shift : hand.object_x_shifts)
+      for (double spread : spreads)
+        for (double thumb_dx : hand.thumb_x_shifts)
+          for (double cz = hand.object_z_min; cz <= hand.object_z_max + 1e-4; cz += 0.015 * h)
+            for (double gap = hand.object_gap_min; gap <= hand.object_gap_max + 1e-4; gap += 0.007 * h)
+              for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h)
+                consider({cz, gap, theta, spread, thumb_dx, 0, 0, shift});
   };
   grid(1.0);
   if (!best.ok) grid(0.5);
@@ -579,7 +584,7 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
   for (double dz = -0.0075; dz <= 0.00751; dz += 0.0025)
     for (double dg = -0.0035; dg <= 0.00351; dg += 0.00175)
       for (double dt = -0.1; dt <= 0.1001; dt += 0.05)
-        if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx, 0, 0});
+        if (c.gap + dg >= 0) consider({c.cz + dz, c.gap + dg, c.theta + dt, c.spread, c.thumb_dx, 0, 0, c.shift});
   best.q_through = throughPosture(model, best);
   return best;
 }

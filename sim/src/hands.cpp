@@ -34,6 +34,11 @@ std::string SimHand::validate() const {
   if (!(0 <= grasp.object_gap_min && grasp.object_gap_min <= grasp.object_gap_max) ||
       !std::isfinite(grasp.object_gap_max))
     return "hand '" + name + "': the object gaps to search need 0 <= min <= max";
+  if (grasp.object_x_shifts.empty() || grasp.thumb_x_shifts.empty())
+    return "hand '" + name + "': the object's and the thumb's shifts along x to search need one value or more";
+  for (const auto* shifts : {&grasp.object_x_shifts, &grasp.thumb_x_shifts})
+    for (double s : *shifts)
+      if (!std::isfinite(s)) return "hand '" + name + "': the shifts along x to search must be finite";
   return {};
 }
 
@@ -107,6 +112,14 @@ SimHand threeFingerSimHand() {
   hand.grasp.start_posture = q0;
   hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(0, -1, 0));
   hand.grasp.palm_face_y = -0.011;
+  // The thumb (base 59 mm beyond F1's knuckle in x) meets the fingers' midline
+  // only with the object moved toward it: search the object's x up to 1 cm
+  // toward the thumb and keep the thumb on the fingers' midline. A thumb off
+  // it (the planner's 5 and 10 mm otherwise) leaves a moment on a box or a
+  // cylinder, a net force on a sphere, that the contacts' friction carries
+  // on top of the weight.
+  hand.grasp.object_x_shifts = {0.0, 0.005, 0.01};
+  hand.grasp.thumb_x_shifts = {0.0};
   return hand;
 }
 

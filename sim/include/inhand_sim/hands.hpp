@@ -35,6 +35,15 @@ struct GraspHand {
   /// The gaps between the object and the palm's face (beyond
   /// GraspPlanOptions::min_clearance) the planner searches [m].
   double object_gap_min = 0.002, object_gap_max = 0.03;
+  /// The shifts along palm x of the object's centre, and with it of the
+  /// contacts, from the middle finger's knuckle that the planner searches [m]
+  /// (+x toward the thumb): for a thumb that reaches the fingers' midline only
+  /// with the object moved toward it.
+  std::vector<double> object_x_shifts{0.0};
+  /// The shifts along palm x of the thumb's contact from the fingers' mean
+  /// that the planner searches [m] (a thumb off the fingers' midline leaves
+  /// a moment, on a round object a net force, that friction has to carry).
+  std::vector<double> thumb_x_shifts{0.0, 0.005, 0.01};
 };
 
 /// A hand the harness simulates.
