@@ -113,12 +113,13 @@ SimHand threeFingerSimHand() {
   hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(0, -1, 0));
   hand.grasp.palm_face_y = -0.011;
   // The thumb (base 59 mm beyond F1's knuckle in x) meets the fingers' midline
-  // only with the object moved toward it: search the object's x up to 1 cm
-  // toward the thumb and keep the thumb on the fingers' midline. A thumb off
+  // only with the object moved toward it: search the object's x up to 5 mm
+  // toward the thumb (10 mm stretches the fingers back to their J1 limits)
+  // and keep the thumb on the fingers' midline. A thumb off
   // it (the planner's 5 and 10 mm otherwise) leaves a moment on a box or a
   // cylinder, a net force on a sphere, that the contacts' friction carries
   // on top of the weight.
-  hand.grasp.object_x_shifts = {0.0, 0.005, 0.01};
+  hand.grasp.object_x_shifts = {0.0, 0.005};
   hand.grasp.thumb_x_shifts = {0.0};
   return hand;
 }
