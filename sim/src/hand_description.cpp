@@ -165,7 +165,9 @@ inhand::UrdfHandSpec urdfSpec(const Json& d) {
 
 /// GraspHand from the description's "grasp" object.
 GraspHand graspHand(const Json& g, const SimModel& model) {
-  onlyKeys(g, "grasp", {"fingers", "thumb", "start_posture", "pad_normal", "palm_face_y", "object_z", "object_gap"});
+  onlyKeys(g, "grasp",
+           {"fingers", "thumb", "start_posture", "pad_normal", "palm_face_y", "object_z", "object_gap",
+            "object_x_shifts", "thumb_x_shifts"});
   if (!g.contains("fingers") || !g.contains("thumb")) bad("grasp", "needs fingers and thumb");
   GraspHand out;
   const Json& fingers = g["fingers"];
@@ -218,6 +220,8 @@ GraspHand graspHand(const Json& g, const SimModel& model) {
     out.object_gap_min = gap[0];
     out.object_gap_max = gap[1];
   }
+  if (g.contains("object_x_shifts")) out.object_x_shifts = numbers(g["object_x_shifts"], "grasp.object_x_shifts", 0);
+  if (g.contains("thumb_x_shifts")) out.thumb_x_shifts = numbers(g["thumb_x_shifts"], "grasp.thumb_x_shifts", 0);
   return out;
 }
 

@@ -182,6 +182,8 @@ TEST(SimHands, TheShippedDescriptionsDescribeTheBuiltInHands) {
     EXPECT_EQ(h.grasp.object_z_max, ref.grasp.object_z_max) << name;
     EXPECT_EQ(h.grasp.object_gap_min, ref.grasp.object_gap_min) << name;
     EXPECT_EQ(h.grasp.object_gap_max, ref.grasp.object_gap_max) << name;
+    EXPECT_EQ(h.grasp.object_x_shifts, ref.grasp.object_x_shifts) << name;
+    EXPECT_EQ(h.grasp.thumb_x_shifts, ref.grasp.thumb_x_shifts) << name;
     EXPECT_LT((h.mount.rotation - ref.mount.rotation).cwiseAbs().maxCoeff(), 1e-15) << name;
     ASSERT_EQ(h.model.numFingers(), ref.model.numFingers()) << name;
     ASSERT_EQ(h.model.nq(), ref.model.nq()) << name;
@@ -250,6 +252,7 @@ TEST(SimHands, ABadDescriptionIsRefusedWithWhatIsWrong) {
        "grasp.pad_normal: needs a non-zero direction"},
       {edited("\"fingers\": [\"F1\", \"F2\", \"TH\"]", "\"fingers\": [\"TH\"]"), "fewer than two grasping fingers"},
       {edited("\"inhand-hand 1\"", "\"inhand-hand 2\""), "format: needs to be"},
+      {edited("\"thumb_x_shifts\": [0]", "\"thumb_x_shifts\": []"), "need one value or more"},
   };
   int k = 0;
   for (const auto& [contents, expected] : cases) {
