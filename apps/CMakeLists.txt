@@ -102,6 +102,7 @@ inhand_refusal_tests(paper_experiment paper_experiment_
     "refuses_tactile_only_with_camera|--tactile-only --camera|--tactile-only excludes the camera"
     "refuses_estimator_gain_without_camera|--estimator-gain 0.2|--estimator-gain needs --camera"
     "refuses_tiny_finger_force|--max-finger-force 0.01|--max-finger-force: F = 0.01 is outside"
+    "refuses_stuck_finger_beyond_the_hand|--hand allegro --stuck 4,0.5,0.5|--stuck F = 4 is not a finger of the allegro hand"
     "refuses_hand_without_description|--hand ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt|--hand hand description .*is not valid JSON"
     "refuses_urdf_without_description|--hand nowhere/my_hand.urdf|--hand unknown hand .*none at nowhere/my_hand.hand.json")
 
@@ -176,6 +177,10 @@ set(_urdf_hand "${CMAKE_CURRENT_BINARY_DIR}/demo_urdf_hand")
 add_test(NAME app.paper_experiment_hand_from_urdf
          COMMAND bash -c "set -e; $<TARGET_FILE:paper_experiment> --hand '${PROJECT_SOURCE_DIR}/models/urdf/three_finger_hand.urdf' --object box --task hold --duration 0.3 --engine mujoco --out '${_urdf_hand}'; grep -q '\"hand\": \"${PROJECT_SOURCE_DIR}/models/urdf/three_finger_hand.urdf\"' '${_urdf_hand}/summary.json'")
 set_tests_properties(app.paper_experiment_hand_from_urdf PROPERTIES LABELS "app;sim")
+# The campaign with that hand: every trial runs it (its command line names the path).
+add_test(NAME app.campaign_hand_from_urdf
+         COMMAND bash -c "set -e; $<TARGET_FILE:campaign> --hand '${PROJECT_SOURCE_DIR}/models/urdf/allegro_hand.urdf' --trials 2 --engine mujoco --render-failures 0 --out '${_urdf_hand}_campaign'; test $(grep -c -- '--hand ${PROJECT_SOURCE_DIR}/models/urdf/allegro_hand.urdf' '${_urdf_hand}_campaign/trials.csv') -eq 2")
+set_tests_properties(app.campaign_hand_from_urdf PROPERTIES LABELS "app;sim")
 # scripts/render_run.py on a short run: keyframes and the animation exist
 # and are pictures, not blank canvases (hundreds of colours).
 set(_render "${CMAKE_CURRENT_BINARY_DIR}/demo_render")

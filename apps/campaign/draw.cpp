@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "campaign.hpp"
+#include "inhand_sim/hands.hpp"
 
 namespace inhand_campaign {
 
@@ -124,9 +125,14 @@ Trial drawTrial(const Options& o, int index) {
     add("--add-mass", fmt(uni(0.2, 1.5), "%.3f") + "," + fmt(t.mass * uni(0.2, 1.0)));
     t.added_mass = std::atof(a.back().substr(a.back().find(',') + 1).c_str());  // as written (rounded)
   } else if (t.fault == "stuck") {
-    const int fingers[] = {0, 1, 2, 4};
-    add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * 4) % 4]) + "," + fmt(uni(0.2, 1.0), "%.3f") + "," +
-                       fmt(uni(0.2, 1.0), "%.3f"));
+    // One of the hand's grasping fingers (the Shadow's FF, MF, RF, TH: 0, 1, 2, 4).
+    inhand_sim::SimHand hand;
+    std::string error;
+    std::vector<int> fingers{0, 1, 2, 4};
+    if (inhand_sim::findSimHand(o.hand, hand, error)) fingers = hand.grasp.fingers;
+    const std::size_t n = fingers.size();
+    add("--stuck", std::to_string(fingers[std::size_t(u01(rng) * double(n)) % n]) + "," + fmt(uni(0.2, 1.0), "%.3f") +
+                       "," + fmt(uni(0.2, 1.0), "%.3f"));
   }
   t.camera = pick(o.camera) == "on";  // drawn last: the draws before it do not depend on --camera
   if (t.camera) a.push_back("--camera");

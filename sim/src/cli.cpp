@@ -828,8 +828,8 @@ std::vector<OptionSpec> buildTable() {
       }));
   t.push_back(numberOption(
       "--stuck", kFaults, "F,T,D",
-      "finger F's servos (0 FF .. 4 TH) keep their targets from T (from the start of "
-      "phase 2) for D",
+      "finger F's servos (the hand's finger index; the Shadow's 0 FF .. 4 TH) keep their targets from T (from the "
+      "start of phase 2) for D",
       {{"F", 0, 4, "", true, true}, faultTime(), {"D", 0.001, 600, "s"}},
       [](C& c, const V& v) {
         c.faults.stuck_finger = int(v.numbers()[0]);
@@ -840,6 +840,15 @@ std::vector<OptionSpec> buildTable() {
         const auto& f = c.faults;
         return f.stuck_finger >= 0 ? Groups{{double(f.stuck_finger), f.stuck_start, f.stuck_duration}} : Groups{};
       }));
+  t.back().condition = [](const C& c) {
+    SimHand hand;
+    std::string error;
+    if (!findSimHand(c.hand.name, hand, error)) return std::string();  // (--hand reports it)
+    const int n = hand.model.numFingers();
+    return c.faults.stuck_finger < n ? std::string()
+                                     : "F = " + std::to_string(c.faults.stuck_finger) + " is not a finger of the " +
+                                           c.hand.name + " hand (0 .. " + std::to_string(n - 1) + ")";
+  };
   t.push_back(flagOption(
       "--allow-extreme", kFaults,
       "accept values outside the rig ranges (anywhere on the line; values keep their form and sign): "

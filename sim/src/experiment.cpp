@@ -597,6 +597,11 @@ ExperimentResult runExperimentUnguarded(const SimHand& given, const ExperimentOp
     result.message = problem;
     return result;
   }
+  if (config.faults.stuck_finger >= given.model.numFingers()) {
+    result.message = "stuck finger " + std::to_string(config.faults.stuck_finger) + ": the hand has " +
+                     std::to_string(given.model.numFingers()) + " fingers";
+    return result;
+  }
   // ExperimentOptions::hand.joint_limits: a copy of the hand with those limits.
   std::unique_ptr<SimHand> changed;
   for (const JointLimitOverride& o : config.hand.joint_limits) {
