@@ -263,6 +263,22 @@ OptionSpec wordOption(const char* name, const char* group, const char* metavar, 
   return s;
 }
 
+/// An option whose value is any non-empty text (a path, a name checked by
+/// its condition).
+OptionSpec textOption(const char* name, const char* group, const char* metavar, const char* help,
+                      std::function<void(ExperimentOptions&, ParsedArgs&, const Value&)> apply,
+                      std::function<std::string(const ExperimentOptions&)> show) {
+  OptionSpec s;
+  s.name = name;
+  s.group = group;
+  s.metavar = metavar;
+  s.help = help;
+  s.kind = Kind::kText;
+  s.apply = std::move(apply);
+  s.show = std::move(show);
+  return s;
+}
+
 OptionSpec numberOption(const char* name, const char* group, const char* metavar, const char* help,
                         std::vector<Field> fields, Apply apply, Current current) {
   OptionSpec s;
@@ -749,13 +765,12 @@ std::vector<OptionSpec> buildTable() {
       {"simbody", "mujoco"},
       [](C& c, const V& v) { c.sim.engine = v.word == "mujoco" ? EngineKind::kMujoco : EngineKind::kSimbody; },
       [](const C& c) { return std::string(toString(c.sim.engine)); }));
-  t.push_back(wordOption(
+  t.push_back(textOption(
       "--hand", kController, "NAME|FILE",
       "the hand: shadow (the Shadow Dexterous Hand, the paper's), allegro (the Allegro hand v3), three_finger "
       "(two fingers and a thumb, inhand::threeFingerHand()), or a hand description file (JSON) or the URDF "
       "X.urdf with its description X.hand.json beside it (docs/simulation.md, hand description files)",
-      builtInHands(), [](C& c, const V& v) { c.hand.name = v.word; }, [](const C& c) { return c.hand.name; }));
-  t.back().kind = Kind::kText;
+      [](C& c, ParsedArgs&, const V& v) { c.hand.name = v.word; }, [](const C& c) { return c.hand.name; }));
   t.back().condition = [](const C& c) {
     SimHand hand;
     std::string error;
@@ -855,34 +870,23 @@ std::vector<OptionSpec> buildTable() {
       "stress tests of the simulator, whose watchdog ends a run it cannot resolve",
       [](C&) {}, [](const C&) { return false; }));
   // output
-  OptionSpec out;
-  out.name = "--out";
-  out.group = kOutput;
-  out.metavar = "DIR";
-  out.help = "write DIR/log.csv (every cycle) and DIR/summary.json (DIR and its missing parents are created)";
-  out.kind = Kind::kText;
-  out.apply = [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; };
-  out.show = [](const C&) { return ParsedArgs{}.out_dir; };
-  t.push_back(out);
+  t.push_back(textOption(
+      "--out", kOutput, "DIR",
+      "write DIR/log.csv (every cycle) and DIR/summary.json (DIR and its missing parents are created)",
+      [](C&, ParsedArgs& r, const V& v) { r.out_dir = v.word; }, [](const C&) { return ParsedArgs{}.out_dir; }));
   t.push_back(numberOption(
       "--geometry-every", kOutput, "K",
       "write DIR/geometry.csv (the hand's link frames, the object, the contacts) every K cycles and "
       "DIR/geometry.json, for scripts/render_run.py; 0: not",
       {{"K", 0, 10000, "cycles", true, true}}, [](C& c, const V& v) { c.geometry_every = int(v.numbers()[0]); },
       [](const C& c) { return Groups{{double(c.geometry_every)}}; }));
-  OptionSpec replay;
-  replay.name = "--from-summary";
-  replay.group = kOutput;
-  replay.metavar = "FILE";
-  replay.help =
+  t.push_back(textOption(
+      "--from-summary", kOutput, "FILE",
       "replay the run a summary.json records: its command line first, then the other options given (they win); "
-      "read by paper_experiment before the other options, so not inside a summary or a campaign's --demo-args";
-  replay.kind = Kind::kText;
-  replay.apply = [](C&, ParsedArgs&, const V&) {};
-  replay.applies = "paper_experiment's own command line";
-  replay.condition = [](const C&) { return std::string("is read by paper_experiment itself, before the others"); };
-  replay.show = [](const C&) { return std::string("off"); };
-  t.push_back(replay);
+      "read by paper_experiment before the other options, so not inside a summary or a campaign's --demo-args",
+      [](C&, ParsedArgs&, const V&) {}, [](const C&) { return std::string("off"); }));
+  t.back().applies = "paper_experiment's own command line";
+  t.back().condition = [](const C&) { return std::string("is read by paper_experiment itself, before the others"); };
   t.push_back(flagOption(
       "--visualize", kOutput,
       "show the run in Simbody's visualizer (needs a display; without one the run goes on without "
