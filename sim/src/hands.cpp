@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace inhand_sim {
 
@@ -53,6 +55,19 @@ SimModel mountedModel(const SimModel& model, const inhand::Pose<double>& mount) 
   return out;
 }
 
+namespace {
+
+/// @p m's neutral configuration with each listed finger's joint angles set,
+/// from its first joint on (the form of a description file's start_posture).
+Eigen::VectorXd startPosture(const SimModel& m, const std::vector<std::pair<int, std::vector<double>>>& fingers) {
+  Eigen::VectorXd q = m.neutralConfiguration();
+  for (const auto& [f, angles] : fingers)
+    for (std::size_t k = 0; k < angles.size(); ++k) q[m.fingerOffset(f) + Eigen::Index(k)] = angles[k];
+  return q;
+}
+
+}  // namespace
+
 SimHand shadowSimHand() {
   SimHand hand;
   hand.name = "shadow";
@@ -60,11 +75,10 @@ SimHand shadowSimHand() {
   const SimModel& m = hand.model;
   hand.grasp.fingers = {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF, inhand::kShadowTH};
   hand.grasp.thumb = inhand::kShadowTH;
-  Eigen::VectorXd q0 = m.neutralConfiguration();
-  for (int f : {inhand::kShadowFF, inhand::kShadowMF, inhand::kShadowRF})
-    q0.segment(m.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
-  q0.segment(m.fingerOffset(inhand::kShadowTH), 5) << 0.3, 1.0, 0.0, 0.3, 0.4;
-  hand.grasp.start_posture = q0;
+  hand.grasp.start_posture = startPosture(m, {{inhand::kShadowFF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kShadowMF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kShadowRF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kShadowTH, {0.3, 1.0, 0.0, 0.3, 0.4}}});
   // The pads face -y of every distal link (the thumb's included).
   hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(0, -1, 0));
   hand.grasp.palm_face_y = -0.011;  // the knuckles' radius in front of the joint axes
@@ -82,11 +96,10 @@ SimHand allegroSimHand() {
   const SimModel& m = hand.model;
   hand.grasp.fingers = {inhand::kAllegroFF, inhand::kAllegroMF, inhand::kAllegroRF, inhand::kAllegroTH};
   hand.grasp.thumb = inhand::kAllegroTH;
-  Eigen::VectorXd q0 = m.neutralConfiguration();
-  for (int f : {inhand::kAllegroFF, inhand::kAllegroMF, inhand::kAllegroRF})
-    q0.segment(m.fingerOffset(f) + 1, 3) << 0.6, 0.8, 0.6;
-  q0.segment(m.fingerOffset(inhand::kAllegroTH), 4) << 1.2, 0.6, 0.4, 0.4;
-  hand.grasp.start_posture = q0;
+  hand.grasp.start_posture = startPosture(m, {{inhand::kAllegroFF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kAllegroMF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kAllegroRF, {0, 0.6, 0.8, 0.6}},
+                                              {inhand::kAllegroTH, {1.2, 0.6, 0.4, 0.4}}});
   // The flexion joints turn about the links' y: the pads face +x of the distal links.
   hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(1, 0, 0));
   // The palm's collision box ends 11.1 mm in front of the knuckle axes.
@@ -106,10 +119,9 @@ SimHand threeFingerSimHand() {
   const SimModel& m = hand.model;
   hand.grasp.fingers = {inhand::kThreeFingerF1, inhand::kThreeFingerF2, inhand::kThreeFingerTH};
   hand.grasp.thumb = inhand::kThreeFingerTH;
-  Eigen::VectorXd q0 = m.neutralConfiguration();
-  for (int f : {inhand::kThreeFingerF1, inhand::kThreeFingerF2}) q0.segment(m.fingerOffset(f) + 1, 3) << 0.0, 1.0, 0.8;
-  q0.segment(m.fingerOffset(inhand::kThreeFingerTH), 4) << 1.2, -0.6, 1.0, 0.0;
-  hand.grasp.start_posture = q0;
+  hand.grasp.start_posture = startPosture(m, {{inhand::kThreeFingerF1, {0, 0.0, 1.0, 0.8}},
+                                              {inhand::kThreeFingerF2, {0, 0.0, 1.0, 0.8}},
+                                              {inhand::kThreeFingerTH, {1.2, -0.6, 1.0, 0.0}}});
   hand.grasp.pad_normal.assign(std::size_t(m.numFingers()), Eigen::Vector3d(0, -1, 0));
   hand.grasp.palm_face_y = -0.011;
   // The thumb (base 59 mm beyond F1's knuckle in x) meets the fingers' midline
