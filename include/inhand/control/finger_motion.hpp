@@ -32,12 +32,12 @@ struct ObjectStep {
   bool clipped = false;  ///< The error was larger than the speed limits allow in one cycle.
 };
 
-/// The object motion for one cycle of period @p dt [s]: from the measured pose
-/// to the desired pose, clipped to the speed limits of @p options.
+/// The object motion for one cycle of period @p dt [s] from the pose error
+/// @p e (poseError() of the desired against the measured pose), clipped to
+/// the speed limits of @p options.
 template <typename Scalar>
-ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& measured, const Scalar& dt,
+ObjectStep<Scalar> objectStep(const PoseError<Scalar>& e, const Scalar& dt,
                               const FingerMotionOptions<Scalar>& options) {
-  const PoseError<Scalar> e = poseError(desired, measured);
   ObjectStep<Scalar> step;
   if (!allFinite(e.translation) || !allFinite(e.rotation)) {  // poses metres apart beyond overflow
     step.clipped = true;                                      // no motion: nothing sensible to clip to
@@ -59,6 +59,14 @@ ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& m
   }
   step.rotation_matrix = expSO3<Scalar>(step.rotation);
   return step;
+}
+
+/// The object motion for one cycle of period @p dt [s]: from the measured pose
+/// to the desired pose, clipped to the speed limits of @p options.
+template <typename Scalar>
+ObjectStep<Scalar> objectStep(const Pose<Scalar>& desired, const Pose<Scalar>& measured, const Scalar& dt,
+                              const FingerMotionOptions<Scalar>& options) {
+  return objectStep(poseError(desired, measured), dt, options);
 }
 
 /// New target of a contact point @p contact (in R) fixed on the object at its

@@ -243,7 +243,7 @@ class HierarchicalController {
       out.planned_step = objectStep(out.desired.pose, goal, dt, options_.motion);
     }
     out.object_error = poseError(goal, pose);
-    out.object_step = objectStep(goal, pose, dt, options_.motion);
+    out.object_step = objectStep(out.object_error, dt, options_.motion);
     if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
   }
 
