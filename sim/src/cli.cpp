@@ -236,13 +236,20 @@ std::string parseValue(const OptionSpec& spec, const std::string& text, OptionBo
 using Apply = std::function<void(ExperimentOptions&, const Value&)>;
 using Current = std::function<Groups(const ExperimentOptions&)>;
 
-OptionSpec flagOption(const char* name, const char* group, const char* help,
-                      std::function<void(ExperimentOptions&)> apply, std::function<bool(const ExperimentOptions&)> on) {
+/// The fields every option has; the builders below add their kind's.
+OptionSpec specOf(const char* name, const char* group, const char* metavar, const char* help, Kind kind) {
   OptionSpec s;
   s.name = name;
   s.group = group;
+  s.metavar = metavar;
   s.help = help;
-  s.kind = Kind::kFlag;
+  s.kind = kind;
+  return s;
+}
+
+OptionSpec flagOption(const char* name, const char* group, const char* help,
+                      std::function<void(ExperimentOptions&)> apply, std::function<bool(const ExperimentOptions&)> on) {
+  OptionSpec s = specOf(name, group, "", help, Kind::kFlag);
   s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value&) { apply(c); };
   s.show = [on](const ExperimentOptions& c) { return std::string(on(c) ? "on" : "off"); };
   return s;
@@ -251,12 +258,7 @@ OptionSpec flagOption(const char* name, const char* group, const char* help,
 OptionSpec wordOption(const char* name, const char* group, const char* metavar, const char* help,
                       std::vector<std::string> words, Apply apply,
                       std::function<std::string(const ExperimentOptions&)> show) {
-  OptionSpec s;
-  s.name = name;
-  s.group = group;
-  s.metavar = metavar;
-  s.help = help;
-  s.kind = Kind::kWord;
+  OptionSpec s = specOf(name, group, metavar, help, Kind::kWord);
   s.words = std::move(words);
   s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value& v) { apply(c, v); };
   s.show = std::move(show);
@@ -268,12 +270,7 @@ OptionSpec wordOption(const char* name, const char* group, const char* metavar, 
 OptionSpec textOption(const char* name, const char* group, const char* metavar, const char* help,
                       std::function<void(ExperimentOptions&, ParsedArgs&, const Value&)> apply,
                       std::function<std::string(const ExperimentOptions&)> show) {
-  OptionSpec s;
-  s.name = name;
-  s.group = group;
-  s.metavar = metavar;
-  s.help = help;
-  s.kind = Kind::kText;
+  OptionSpec s = specOf(name, group, metavar, help, Kind::kText);
   s.apply = std::move(apply);
   s.show = std::move(show);
   return s;
@@ -281,11 +278,7 @@ OptionSpec textOption(const char* name, const char* group, const char* metavar, 
 
 OptionSpec numberOption(const char* name, const char* group, const char* metavar, const char* help,
                         std::vector<Field> fields, Apply apply, Current current) {
-  OptionSpec s;
-  s.name = name;
-  s.group = group;
-  s.metavar = metavar;
-  s.help = help;
+  OptionSpec s = specOf(name, group, metavar, help, Kind::kNumbers);
   s.fields = std::move(fields);
   s.apply = [apply](ExperimentOptions& c, ParsedArgs&, const Value& v) { apply(c, v); };
   s.current = current;
