@@ -3,6 +3,7 @@
 // force planners, the composite P/PI controller and the state monitor.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -221,6 +222,22 @@ TYPED_TEST(ControlParts, ForcePlannersBalanceAndAgreeOnCollinearNormals) {
   EXPECT_NEAR(double(plan_out.target[4]), 3.0, 1e-3);
   EXPECT_NEAR(double(plan_out.target[1]), 1.0, 1e-3);
   EXPECT_LT(toDouble(plan_out.residual_force).norm(), 1e-3);
+  // Where the targets sit: the fingers on their lower bound (their desired
+  // force), the thumb between its bounds, the contact without force at 0.
+  // Planned again from that warm start, and from an invalid one: the same targets.
+  const std::array<int, 5> where{-1, -1, -1, 0, 0};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(plan_out.bound[i], where[i]) << i;
+  const auto cold = plan_out.target;
+  ASSERT_EQ(inhand::planContactForces(general, plan, plan_out), Status::kOk);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(double(plan_out.target[i]), double(cold[i])) << i;
+  for (auto& b : plan_out.bound) b = 9;
+  ASSERT_EQ(inhand::planContactForces(general, plan, plan_out), Status::kOk);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(double(plan_out.target[i]), double(cold[i])) << i;
+    EXPECT_EQ(plan_out.bound[i], where[i]) << i;
+  }
+  ASSERT_EQ(inhand::planContactForces(paper, plan, plan_out), Status::kOk);  // no box QP: no bounds
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(plan_out.bound[i], 0) << i;
 
   // Arbitrary normals (three contacts around an object): zero resultant, f >= f_min, as close as possible.
   std::mt19937 rng(5);

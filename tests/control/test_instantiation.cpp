@@ -99,10 +99,10 @@ template bool ldltSolve<AD, 3>(const Eigen::MatrixBase<Eigen::Matrix<AD, 3, 3>>&
 template AD principalMinorSum3<AD>(const Matrix3<AD>&);
 template bool psdEigenvalues3<AD>(const Matrix3<AD>&, Vector3<AD>&);
 template void hestenesSvd<AD, 3, 5>(BoundedColsMatrix<AD, 3, 5>&, Eigen::Matrix<AD, 3, 3>&, Eigen::Matrix<AD, 3, 1>&);
-template void boxQp<AD, 5>(const Eigen::MatrixBase<BoundedMatrix<AD, 5, 5>>&,
-                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
-                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
-                           const Eigen::MatrixBase<BoundedVector<AD, 5>>&, BoundedVector<AD, 5>&);
+template int boxQp<AD, 5>(const Eigen::MatrixBase<BoundedMatrix<AD, 5, 5>>&,
+                          const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
+                          const Eigen::MatrixBase<BoundedVector<AD, 5>>&,
+                          const Eigen::MatrixBase<BoundedVector<AD, 5>>&, BoundedVector<AD, 5>&);
 
 template class HierarchicalController<float, 5, 5>;
 template class HierarchicalController<double, 5, 5>;

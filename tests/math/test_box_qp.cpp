@@ -1,4 +1,5 @@
-// boxQp: the KKT conditions of its answer hold, interior and on the bounds.
+// boxQp: the KKT conditions of its answer hold, interior and on the bounds;
+// a warm start gives the cold start's answer.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -6,14 +7,14 @@
 #include <inhand/math/box_qp.hpp>
 
 namespace inhand {
-template void boxQp<float, 5>(const Eigen::MatrixBase<BoundedMatrix<float, 5, 5>>&,
-                              const Eigen::MatrixBase<BoundedVector<float, 5>>&,
-                              const Eigen::MatrixBase<BoundedVector<float, 5>>&,
-                              const Eigen::MatrixBase<BoundedVector<float, 5>>&, BoundedVector<float, 5>&);
-template void boxQp<double, 5>(const Eigen::MatrixBase<BoundedMatrix<double, 5, 5>>&,
-                               const Eigen::MatrixBase<BoundedVector<double, 5>>&,
-                               const Eigen::MatrixBase<BoundedVector<double, 5>>&,
-                               const Eigen::MatrixBase<BoundedVector<double, 5>>&, BoundedVector<double, 5>&);
+template int boxQp<float, 5>(const Eigen::MatrixBase<BoundedMatrix<float, 5, 5>>&,
+                             const Eigen::MatrixBase<BoundedVector<float, 5>>&,
+                             const Eigen::MatrixBase<BoundedVector<float, 5>>&,
+                             const Eigen::MatrixBase<BoundedVector<float, 5>>&, BoundedVector<float, 5>&);
+template int boxQp<double, 5>(const Eigen::MatrixBase<BoundedMatrix<double, 5, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<double, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<double, 5>>&,
+                              const Eigen::MatrixBase<BoundedVector<double, 5>>&, BoundedVector<double, 5>&);
 }  // namespace inhand
 
 namespace {
@@ -87,6 +88,56 @@ TEST(BoxQp, FloatClampsToTheBounds) {
   inhand::boxQp<float, 5>(h, c, lo, hi, x);
   EXPECT_EQ(x[0], 1.0f);
   EXPECT_EQ(x[1], -1.0f);
+}
+
+TEST(BoxQp, AWarmStartGivesTheColdAnswer) {
+  // Problems and their neighbours (c moved a little): the neighbour from the
+  // first one's active set has the cold answer and active set, in one solve
+  // where the active set is the same; a start from every variable held at its
+  // upper bound, or from an invalid set, has the cold answer too.
+  std::mt19937 rng(29);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int one_solve = 0, same_set = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + trial % 5;
+    Eigen::MatrixXd a(n, n);
+    for (int i = 0; i < n * n; ++i) a(i) = g(rng);
+    const Mat h = a * a.transpose() + 0.5 * Eigen::MatrixXd::Identity(n, n);
+    Vec c(n), c2(n), lo(n), hi(n);
+    for (int i = 0; i < n; ++i) {
+      c[i] = 3 * g(rng);
+      c2[i] = c[i] + 0.01 * g(rng);
+      lo[i] = -std::abs(g(rng));
+      hi[i] = std::abs(g(rng));
+    }
+    Vec x, x_cold, x_warm;
+    inhand::BoxQpActiveSet<5> first, cold, warm;
+    inhand::boxQp<double, 5>(h, c, lo, hi, x, first);
+    const int cold_solves = inhand::boxQp<double, 5>(h, c2, lo, hi, x_cold, cold);
+    warm = first;
+    const int warm_solves = inhand::boxQp<double, 5>(h, c2, lo, hi, x_warm, warm);
+    ASSERT_GE(cold_solves, 1);
+    ASSERT_EQ(warm, cold) << trial;
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(x_warm[i], x_cold[i], 1e-12) << trial;
+    if (first == cold) {
+      ++same_set;
+      EXPECT_EQ(warm_solves, 1) << trial;
+      one_solve += cold_solves == 1 ? 0 : 1;  // where the warm start saved solves
+    }
+    inhand::BoxQpActiveSet<5> upper = inhand::BoxQpActiveSet<5>::Ones(n),
+                              invalid = inhand::BoxQpActiveSet<5>::Constant(n, 7);
+    Vec x_upper, x_invalid;
+    inhand::boxQp<double, 5>(h, c2, lo, hi, x_upper, upper);
+    inhand::boxQp<double, 5>(h, c2, lo, hi, x_invalid, invalid);
+    EXPECT_EQ(upper, cold) << trial;
+    EXPECT_EQ(invalid, cold) << trial;
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(x_upper[i], x_cold[i], 1e-12) << trial;
+      EXPECT_NEAR(x_invalid[i], x_cold[i], 1e-12) << trial;
+    }
+  }
+  EXPECT_GT(same_set, 200);   // a small change of c mostly keeps the active set
+  EXPECT_GT(one_solve, 100);  // and there the cold start takes more solves than one
 }
 
 }  // namespace

@@ -90,14 +90,22 @@ struct ForcePlanResult {
   FixedOrDynamicArray<Scalar, MaxContacts> target{};          ///< Target force per contact [N] (0 if inactive).
   Vector3<Scalar> residual_force = Vector3<Scalar>::Zero();   ///< sum f_i^t n_i - resultant [N].
   Vector3<Scalar> residual_moment = Vector3<Scalar>::Zero();  ///< sum (c_i - p) x f_i^t n_i [N m].
+  /// kGeneral: per contact, where its target sits: -1 on its lower bound, +1
+  /// on its upper bound, 0 between them (and for an inactive contact, and
+  /// after the other planner). planContactForces() also reads it, as the
+  /// warm start of its box QP: a result passed back in makes the next plan of
+  /// a similar grasp one solve (the targets are the same, to rounding).
+  FixedOrDynamicArray<int, MaxContacts> bound{};
 
   /// Sized for @p n contacts (only needed for a run-time count).
   explicit ForcePlanResult(int n = MaxContacts == Dynamic ? 0 : MaxContacts) {
     if constexpr (MaxContacts == Dynamic) {
       target.assign(std::size_t(n), Scalar(0));
+      bound.assign(std::size_t(n), 0);
     } else {
       (void)n;
       for (auto& d : target) d = Scalar(0);
+      for (auto& b : bound) b = 0;
     }
   }
 };
@@ -117,6 +125,7 @@ template <typename Scalar, int MaxContacts>
   const int n = plan.size();
   if constexpr (MaxContacts == Dynamic) {
     if (result.target.size() != std::size_t(n)) result.target.assign(std::size_t(n), Scalar(0));
+    if (result.bound.size() != std::size_t(n)) result.bound.assign(std::size_t(n), 0);
   }
   int active = 0;
   const auto lower = [&](int i) {
@@ -131,6 +140,8 @@ template <typename Scalar, int MaxContacts>
   const bool resultant_ok = allFinite(plan.resultant);
   const Vector3<Scalar> r = resultant_ok ? Vector3<Scalar>(plan.resultant) : Vector3<Scalar>::Zero();
   const auto finish = [&](Status s) {
+    if (s != Status::kOk || options.type != ForcePlannerType::kGeneral)
+      for (auto& b : result.bound) b = 0;
     result.residual_force = -r;  // (zero for a rejected resultant)
     result.residual_moment.setZero();
     for (int i = 0; i < n; ++i) {
@@ -171,8 +182,10 @@ template <typename Scalar, int MaxContacts>
     if (plan.active[std::size_t(i)]) index[k++] = i;
   BoundedColsMatrix<Scalar, 6, kMax> a = BoundedColsMatrix<Scalar, 6, kMax>::Zero(6, k);
   BoundedVector<Scalar, kMax> fd(k), lo(k), hi(k), c(k), f(k);
+  BoxQpActiveSet<kMax> set(k);  // the previous plan's, where its entries are valid
   for (int j = 0; j < k; ++j) {
     const auto iu = std::size_t(index[j]);
+    set[j] = result.bound[iu];
     a.col(j).template head<3>() = plan.normal[iu];
     if (options.balance_moment)
       a.col(j).template tail<3>() =
@@ -184,10 +197,12 @@ template <typename Scalar, int MaxContacts>
   BoundedMatrix<Scalar, kMax, kMax> h = options.balance_weight * (a.transpose() * a);
   h.diagonal().array() += Scalar(1);
   c = -fd - options.balance_weight * (a.template topRows<3>().transpose() * r);
-  boxQp<Scalar, kMax>(h, c, lo, hi, f);
+  boxQp<Scalar, kMax>(h, c, lo, hi, f, set);
+  for (auto& b : result.bound) b = 0;
   for (int j = 0; j < k; ++j) {
     const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];
     result.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
+    result.bound[std::size_t(index[j])] = set[j];
   }
   return finish(Status::kOk);
 }

@@ -85,6 +85,7 @@ class HierarchicalController {
     load_.reset();
     slip_.reset();
     estimate_.reset();
+    for (auto& b : plan_result_.bound) b = 0;  // the force planner starts cold again
     clock_.initialized = false;
     has_start_command_ = false;
     has_trajectory_ = false;

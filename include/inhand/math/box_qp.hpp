@@ -49,6 +49,11 @@ bool reducedCholeskySolve(const Eigen::MatrixBase<DerivedH>& h, const Eigen::Ind
 
 }  // namespace detail
 
+/// Per variable of a box QP: -1 held at its lower bound, +1 held at its upper
+/// bound, 0 free (boxQp()'s warm start and its answer's active set).
+template <int Max>
+using BoxQpActiveSet = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>;
+
 /// min 1/2 x^T H x + c^T x  s.t.  lo <= x <= hi  (H positive definite, n <= Max)
 /// by a primal active-set method; exact, allocation-free, at most 4n + 4
 /// iterations, each a Cholesky solve of the free variables' system. Only the
@@ -56,18 +61,29 @@ bool reducedCholeskySolve(const Eigen::MatrixBase<DerivedH>& h, const Eigen::Ind
 /// @p hi (n each) may be any Eigen expressions of the scalar type; @p x is
 /// resized to n. A non-positive pivot (H not positive definite) stops the
 /// iteration at the last feasible point.
+///
+/// @p state is the warm start: in, the active set to start from (e.g. the
+/// answer's of a similar problem solved before: a problem whose solution has
+/// that active set takes one solve); a size other than n or an entry other
+/// than -1, 0, +1 starts with every variable free. Out, the active set of the
+/// answer. The answer is the solve of its active set's system, whichever set
+/// the iteration started from.
+/// @return the number of solves the iteration took (0 when the first failed).
 template <typename Scalar, int Max, typename DerivedH, typename DerivedC, typename DerivedLo, typename DerivedHi>
-void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<DerivedC>& c,
-           const Eigen::MatrixBase<DerivedLo>& lo, const Eigen::MatrixBase<DerivedHi>& hi,
-           BoundedVector<Scalar, Max>& x) {
+int boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<DerivedC>& c,
+          const Eigen::MatrixBase<DerivedLo>& lo, const Eigen::MatrixBase<DerivedHi>& hi, BoundedVector<Scalar, Max>& x,
+          BoxQpActiveSet<Max>& state) {
   const Eigen::Index n = c.size();
-  // state: 0 free, -1 at lower, +1 at upper
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1> state = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Max, 1>::Zero(n);
+  bool warm = state.size() == n;
+  for (Eigen::Index i = 0; warm && i < n; ++i) warm = state[i] >= -1 && state[i] <= 1;
+  if (!warm) state.setZero(n);
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1, 0, Max, 1> free_idx(n);
   BoundedMatrix<Scalar, Max, Max> l(n, n);
   BoundedVector<Scalar, Max> rhs(n), y(n);
   x.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = clamp(Scalar(0), lo[i], hi[i]);  // a feasible start
+  for (Eigen::Index i = 0; i < n; ++i)  // a feasible start: held variables on their bounds
+    x[i] = state[i] < 0 ? Scalar(lo[i]) : state[i] > 0 ? Scalar(hi[i]) : clamp(Scalar(0), lo[i], hi[i]);
+  int solves = 0;
   for (int iter = 0; iter < 4 * int(n) + 4; ++iter) {
     // Solve for the free variables with the bound ones fixed.
     Eigen::Index m = 0;
@@ -85,7 +101,8 @@ void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<Derived
         if (state[i] != 0) v -= h(fr, i) * y[i];
       rhs[r] = v;
     }
-    if (!detail::reducedCholeskySolve<Scalar, Max>(h, free_idx.data(), m, l, rhs)) return;
+    if (!detail::reducedCholeskySolve<Scalar, Max>(h, free_idx.data(), m, l, rhs)) return solves;
+    ++solves;
     for (Eigen::Index r = 0; r < m; ++r) y[free_idx[r]] = rhs[r];
     // Step from x toward y until the first free variable hits a bound.
     Scalar alpha = Scalar(1);
@@ -109,12 +126,13 @@ void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<Derived
         }
       }
     }
-    for (Eigen::Index i = 0; i < n; ++i) x[i] += alpha * (y[i] - x[i]);
     if (blocking >= 0) {
+      for (Eigen::Index i = 0; i < n; ++i) x[i] += alpha * (y[i] - x[i]);
       state[blocking] = side;
       x[blocking] = side < 0 ? lo[blocking] : hi[blocking];
       continue;
     }
+    x = y;  // the full step: the active set's solution itself
     // Optimal on this active set: release the bound variable whose multiplier has the wrong sign.
     Eigen::Index release = -1;
     Scalar worst = Scalar(0);
@@ -128,9 +146,19 @@ void boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<Derived
         release = i;
       }
     }
-    if (release < 0) return;
+    if (release < 0) return solves;
     state[release] = 0;
   }
+  return solves;
+}
+
+/// boxQp() from a cold start (every variable free). @return the number of solves.
+template <typename Scalar, int Max, typename DerivedH, typename DerivedC, typename DerivedLo, typename DerivedHi>
+int boxQp(const Eigen::MatrixBase<DerivedH>& h, const Eigen::MatrixBase<DerivedC>& c,
+          const Eigen::MatrixBase<DerivedLo>& lo, const Eigen::MatrixBase<DerivedHi>& hi,
+          BoundedVector<Scalar, Max>& x) {
+  BoxQpActiveSet<Max> state;
+  return boxQp<Scalar, Max>(h, c, lo, hi, x, state);
 }
 
 }  // namespace inhand
