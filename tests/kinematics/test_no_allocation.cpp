@@ -135,4 +135,21 @@ TEST(NoAllocation, CounterSeesAllocations) {
   EXPECT_GE(guard.allocations(), 1);
 }
 
+// ... and so is a dynamic Eigen vector's (through malloc), once.
+TEST(NoAllocation, CounterSeesEigensHeap) {
+#if INHAND_TEST_COUNTS_MALLOC
+  long allocations = 0;
+  {
+    CountAllocations guard;
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(100);
+    v[0] = 1;
+    allocations = guard.allocations();
+    EXPECT_EQ(v.sum(), 1.0);
+  }
+  EXPECT_EQ(allocations, 1);
+#else
+  GTEST_SKIP() << "a sanitizer owns malloc in this build: only operator new is counted";
+#endif
+}
+
 }  // namespace
