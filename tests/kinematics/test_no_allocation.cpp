@@ -74,20 +74,23 @@ TEST(NoAllocation, ThreeFingerHandDouble) {
 // With @p camera, the object pose comes as a camera would send it: a frame
 // every 33 cycles, stamped 50 cycles earlier, and none in between; now and
 // then a stale frame and a NaN one (the estimator's every path).
+// Fingers and MaxJoints: the controller's sizes (Dynamic: the run-time-sized one).
+template <int Fingers = 5, int MaxJoints = 5>
 void controllerAllocations(bool coupled, bool camera = false) {
-  using Controller = inhand::HierarchicalController<double, 5, 5>;
-  const auto model = inhand::shadowHand<double>();
-  SpringGrasp grasp(model, shadowGraspPose(model), {0, 1, 2, 4}, 0.5);
-  Controller::Options config(model);
+  using Controller = inhand::HierarchicalController<double, Fingers, MaxJoints>;
+  const auto shadow = inhand::shadowHand<double>();
+  const auto model = shadow.template resized<Fingers, MaxJoints>();
+  SpringGrasp grasp(shadow, shadowGraspPose(shadow), {0, 1, 2, 4}, 0.5);
+  typename Controller::Options config(model);
   config.ik.use_couplings = coupled;
   config.grip.enabled = true;  // the extensions' paths too
   config.load.enabled = true;
   Controller controller(model, config);
-  std::vector<Controller::Input> inputs;
+  std::vector<typename Controller::Input> inputs;
   std::vector<inhand::Pose<double>> poses;  // the recorded object poses
-  Controller::Output out(model);
+  typename Controller::Output out(model);
   for (int k = 0; k < 500; ++k) {
-    Controller::Input in(model);
+    typename Controller::Input in(model);
     grasp.measure(in, 0.001 * k);
     inputs.push_back(in);
     poses.push_back(in.object_pose);
@@ -105,7 +108,7 @@ void controllerAllocations(bool coupled, bool camera = false) {
     CountAllocations guard;
     Eigen::internal::set_is_malloc_allowed(false);
     for (int k = 0; k < 10000; ++k) {
-      Controller::Input& in = inputs[std::size_t(k % 500)];
+      typename Controller::Input& in = inputs[std::size_t(k % 500)];
       in.time = 0.001 * k;
       if (k % 1000 == 999) in.contact[1].valid = !in.contact[1].valid;  // losses and re-acquisitions too
       if (camera) {
@@ -122,10 +125,33 @@ void controllerAllocations(bool coupled, bool camera = false) {
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(usable, 10000);
+  // A fresh controller's first cycles as well: nothing is sized on first use.
+  Controller fresh(model, config);
+  typename Controller::Output fresh_out(model);
+  long first = 0;
+  {
+    CountAllocations guard;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (std::size_t k = 0; k < 10; ++k) {
+      inputs[k].time = 0.001 * double(k);
+      (void)fresh.step(inputs[k], fresh_out);
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+    first = guard.allocations();
+  }
+  EXPECT_EQ(first, 0);
 }
 TEST(NoAllocation, HierarchicalControllerStep) { controllerAllocations(false); }
 TEST(NoAllocation, HierarchicalControllerStepCoupled) { controllerAllocations(true); }
 TEST(NoAllocation, HierarchicalControllerStepWithCameraFrames) { controllerAllocations(false, true); }
+// Run-time sizes: step() works in inline storage too (chains of up to 16
+// joints, up to 16 contacts), once the model, the options, the input and the
+// output are built.
+TEST(NoAllocation, RuntimeSizedControllerStep) { controllerAllocations<inhand::Dynamic, inhand::Dynamic>(false); }
+TEST(NoAllocation, RuntimeSizedControllerStepCoupled) { controllerAllocations<inhand::Dynamic, inhand::Dynamic>(true); }
+TEST(NoAllocation, RuntimeSizedControllerStepWithCameraFrames) {
+  controllerAllocations<inhand::Dynamic, inhand::Dynamic>(false, true);
+}
 
 // The counter itself works: a std::vector allocation is seen.
 TEST(NoAllocation, CounterSeesAllocations) {

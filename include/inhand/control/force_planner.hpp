@@ -110,6 +110,53 @@ struct ForcePlanResult {
   }
 };
 
+namespace detail {
+
+/// Run-time-sized plans of up to this many active contacts use inline work
+/// space (no heap use); larger ones size it on the heap.
+inline constexpr int kInlineContacts = 16;
+
+/// The general planner's box QP over the @p active contacts of @p plan, with
+/// work space of capacity @p Cap (>= active, or Dynamic), into @p result's
+/// targets and bounds: min ||f - f_d||^2 + rho ||A f - r||^2, lower <= f <= max;
+/// A = [n_1 ... n_k] (3 x k), or with moments [n_i ; (c_i - p) x n_i / L] (6 x k).
+template <int Cap, typename Scalar, int MaxContacts, typename Lower>
+void planGeneralForces(const ForcePlannerOptions<Scalar>& options, const ForcePlanInput<Scalar, MaxContacts>& plan,
+                       const Vector3<Scalar>& r, int active, const Lower& lower,
+                       ForcePlanResult<Scalar, MaxContacts>& result) {
+  const int n = plan.size();
+  int k = 0;
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, Cap, 1> index(active);
+  for (int i = 0; i < n; ++i)
+    if (plan.active[std::size_t(i)]) index[k++] = i;
+  BoundedColsMatrix<Scalar, 6, Cap> a = BoundedColsMatrix<Scalar, 6, Cap>::Zero(6, k);
+  BoundedVector<Scalar, Cap> fd(k), lo(k), hi(k), c(k), f(k);
+  BoxQpActiveSet<Cap> set(k);  // the previous plan's, where its entries are valid
+  for (int j = 0; j < k; ++j) {
+    const auto iu = std::size_t(index[j]);
+    set[j] = result.bound[iu];
+    a.col(j).template head<3>() = plan.normal[iu];
+    if (options.balance_moment)
+      a.col(j).template tail<3>() =
+          (plan.point[iu] - plan.reference_point).cross(plan.normal[iu]) / options.moment_length;
+    fd[j] = plan.desired[iu];
+    lo[j] = lower(index[j]);
+    hi[j] = options.max_force;
+  }
+  BoundedMatrix<Scalar, Cap, Cap> h = options.balance_weight * (a.transpose() * a);
+  h.diagonal().array() += Scalar(1);
+  c = -fd - options.balance_weight * (a.template topRows<3>().transpose() * r);
+  boxQp<Scalar, Cap>(h, c, lo, hi, f, set);
+  for (auto& b : result.bound) b = 0;
+  for (int j = 0; j < k; ++j) {
+    const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];
+    result.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
+    result.bound[std::size_t(index[j])] = set[j];
+  }
+}
+
+}  // namespace detail
+
 /// Plans target normal forces for the active contacts of @p plan into
 /// @p result (its targets and residuals). Never allocates for a compile-time
 /// MaxContacts (a run-time-sized result is resized to the plan's size when it
@@ -173,36 +220,13 @@ template <typename Scalar, int MaxContacts>
     return finish(Status::kOk);
   }
 
-  // General: min ||f - f_d||^2 + rho ||A f - r||^2, lower <= f <= max, over the active contacts;
-  // A = [n_1 ... n_k] (3 x k), or with moments [n_i ; (c_i - p) x n_i / L] (6 x k).
-  constexpr int kMax = MaxContacts;
-  int k = 0;
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMax, 1> index(active);
-  for (int i = 0; i < n; ++i)
-    if (plan.active[std::size_t(i)]) index[k++] = i;
-  BoundedColsMatrix<Scalar, 6, kMax> a = BoundedColsMatrix<Scalar, 6, kMax>::Zero(6, k);
-  BoundedVector<Scalar, kMax> fd(k), lo(k), hi(k), c(k), f(k);
-  BoxQpActiveSet<kMax> set(k);  // the previous plan's, where its entries are valid
-  for (int j = 0; j < k; ++j) {
-    const auto iu = std::size_t(index[j]);
-    set[j] = result.bound[iu];
-    a.col(j).template head<3>() = plan.normal[iu];
-    if (options.balance_moment)
-      a.col(j).template tail<3>() =
-          (plan.point[iu] - plan.reference_point).cross(plan.normal[iu]) / options.moment_length;
-    fd[j] = plan.desired[iu];
-    lo[j] = lower(index[j]);
-    hi[j] = options.max_force;
-  }
-  BoundedMatrix<Scalar, kMax, kMax> h = options.balance_weight * (a.transpose() * a);
-  h.diagonal().array() += Scalar(1);
-  c = -fd - options.balance_weight * (a.template topRows<3>().transpose() * r);
-  boxQp<Scalar, kMax>(h, c, lo, hi, f, set);
-  for (auto& b : result.bound) b = 0;
-  for (int j = 0; j < k; ++j) {
-    const Scalar fj = isFinite(f[j]) ? f[j] : lo[j];
-    result.target[std::size_t(index[j])] = clamp(fj, lo[j], hi[j]);
-    result.bound[std::size_t(index[j])] = set[j];
+  if constexpr (MaxContacts == Dynamic) {
+    if (active <= detail::kInlineContacts)
+      detail::planGeneralForces<detail::kInlineContacts>(options, plan, r, active, lower, result);
+    else
+      detail::planGeneralForces<Dynamic>(options, plan, r, active, lower, result);
+  } else {
+    detail::planGeneralForces<MaxContacts>(options, plan, r, active, lower, result);
   }
   return finish(Status::kOk);
 }

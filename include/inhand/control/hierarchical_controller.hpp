@@ -62,8 +62,10 @@ class HierarchicalController {
         slip_(model.numFingers()),
         estimate_(model.numFingers()),
         q_cmd_(model.neutralConfiguration()),
+        q_(model.neutralConfiguration()),  // sized here: the first step() does not allocate
         lower_(model.lowerLimits()),
-        upper_(model.upperLimits()) {
+        upper_(model.upperLimits()),
+        u_(BoundedVector<Scalar, Model::kMaxContactRows>::Zero(3 * model.numFingers())) {
     if constexpr (Fingers == Dynamic) {
       state_.resize(model.fingers.size());
       was_active_.resize(model.fingers.size());

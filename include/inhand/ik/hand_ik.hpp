@@ -55,6 +55,93 @@ struct HandIkResult {
   }
 };
 
+namespace detail {
+
+/// Run-time-sized hands solve chains of up to this many joints with inline
+/// work vectors (no heap use); a longer chain's are sized on the heap.
+inline constexpr int kInlineFingerJoints = 16;
+
+/// One enabled finger in contact of solveHandIk(), with work vectors of
+/// capacity @p Cap (>= the finger's joints, or Dynamic): its WDLS, then its
+/// q_dot and clamped targets into @p result. @return the WDLS status.
+template <int Cap, typename Scalar, int Fingers, int MaxJoints, typename DerivedQ>
+Status solveFingerIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                     const HandData<Scalar, Fingers, MaxJoints>& data, int f, const Vector3<Scalar>& uf,
+                     const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
+                     const HandIkOptions<Scalar, Fingers, MaxJoints>& params,
+                     const Actuation<Scalar, Fingers, MaxJoints>& act, bool coupled,
+                     HandIkResult<Scalar, Fingers, MaxJoints>& result) {
+  const auto fs = static_cast<std::size_t>(f);
+  const auto& chain = model.fingers[fs];
+  const auto& fd = data.finger[fs];
+  auto& report = result.finger[fs];
+  const int n = chain.numJoints();
+  const int off = model.fingerOffset(f);
+  WdlsJoints<Scalar, Cap> joints;
+  BoundedVector<Scalar, Cap> qdot_f, adot_f;
+  BoundedColsMatrix<Scalar, 3, Cap> jact;
+  BoundedVector<int, Cap> column, actuator;  // per joint: its actuator's column; per column: the actuator
+  Status s = Status::kOk;
+  if (!coupled) {
+    joints.q = q.segment(off, n);
+    joints.weight = params.joint_weights.segment(off, n);
+    joints.lower.resize(n);
+    joints.upper.resize(n);
+    joints.velocity_limit.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+      joints.lower[j] = jt.lower;
+      joints.upper[j] = jt.upper;
+      joints.velocity_limit[j] = jt.velocity_limit;
+    }
+    s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
+  } else {
+    // The finger's actuators (all joints of a coupling are in one finger).
+    column.resize(n);
+    actuator.resize(n);
+    int m = 0;
+    for (int j = 0; j < n; ++j) {
+      const int a = act.actuatorOf(off + j);
+      int c = 0;
+      while (c < m && actuator[c] != a) ++c;
+      if (c == m) actuator[m++] = a;
+      column[j] = c;
+    }
+    jact.setZero(3, m);
+    joints.q.setZero(m);
+    joints.weight.setZero(m);
+    joints.lower.resize(m);
+    joints.upper.resize(m);
+    joints.velocity_limit.resize(m);
+    for (int c = 0; c < m; ++c) {
+      joints.lower[c] = act.lowerLimits()[actuator[c]];
+      joints.upper[c] = act.upperLimits()[actuator[c]];
+      joints.velocity_limit[c] = act.velocityLimits()[actuator[c]];
+    }
+    for (int j = 0; j < n; ++j) {
+      const Scalar sj = act.split(off + j);
+      jact.col(column[j]) += sj * fd.jacobian.col(j);
+      joints.q[column[j]] += act.coefficient(off + j) * q[off + j];
+      joints.weight[column[j]] += sj * sj * params.joint_weights[off + j];
+    }
+    s = solveWdls(jact, uf, joints, params.task_weights[fs], params.options, adot_f, report);
+    qdot_f.resize(n);
+    for (int j = 0; j < n; ++j) qdot_f[j] = act.split(off + j) * adot_f[column[j]];
+  }
+  if (isFailure(s)) return s;
+  result.qdot.segment(off, n) = qdot_f;
+  for (int j = 0; j < n; ++j) {
+    const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+    const Scalar target = q[off + j] + qdot_f[j] * dt;
+    const Scalar clamped = clamp(target, jt.lower, jt.upper);
+    if (clamped != target) report.joint_limited = true;
+    result.q_target[off + j] = clamped;
+  }
+  return s;
+}
+
+}  // namespace detail
+
 /// Resolved-rate inverse kinematics of the whole hand.
 ///
 /// For every finger f that is enabled and in contact (HandData::Finger::in_contact,
@@ -117,83 +204,27 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
   const auto& act = actuation;
   const bool coupled = params.use_couplings && act.coupled();
   Status overall = Status::kInactive;
-  WdlsJoints<Scalar, MaxJoints> joints;
-  BoundedVector<Scalar, MaxJoints> qdot_f, adot_f;
-  BoundedColsMatrix<Scalar, 3, MaxJoints> jact;
-  BoundedVector<int, MaxJoints> column,
-      actuator;  // per joint: its actuator's column; per column: the actuator
   for (int f = 0; f < nf; ++f) {
     const auto fs = static_cast<std::size_t>(f);
-    const auto& chain = model.fingers[fs];
-    const auto& fd = data.finger[fs];
-    auto& report = result.finger[fs];
-    if (!enabled[fs] || !fd.in_contact) {
-      report.status = Status::kInactive;
+    if (!enabled[fs] || !data.finger[fs].in_contact) {
+      result.finger[fs].status = Status::kInactive;
       continue;
     }
-    const int n = chain.numJoints();
-    const int off = model.fingerOffset(f);
     const Vector3<Scalar> uf = u.template segment<3>(3 * f);
     Status s = Status::kOk;
-    if (!coupled) {
-      joints.q = q.segment(off, n);
-      joints.weight = params.joint_weights.segment(off, n);
-      joints.lower.resize(n);
-      joints.upper.resize(n);
-      joints.velocity_limit.resize(n);
-      for (int j = 0; j < n; ++j) {
-        const auto& jt = chain.joints[static_cast<std::size_t>(j)];
-        joints.lower[j] = jt.lower;
-        joints.upper[j] = jt.upper;
-        joints.velocity_limit[j] = jt.velocity_limit;
-      }
-      s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
+    if constexpr (MaxJoints == Dynamic) {
+      s = model.fingers[fs].numJoints() <= detail::kInlineFingerJoints
+              ? detail::solveFingerIk<detail::kInlineFingerJoints>(model, data, f, uf, q, dt, params, act, coupled,
+                                                                   result)
+              : detail::solveFingerIk<Dynamic>(model, data, f, uf, q, dt, params, act, coupled, result);
     } else {
-      // The finger's actuators (all joints of a coupling are in one finger).
-      column.resize(n);
-      actuator.resize(n);
-      int m = 0;
-      for (int j = 0; j < n; ++j) {
-        const int a = act.actuatorOf(off + j);
-        int c = 0;
-        while (c < m && actuator[c] != a) ++c;
-        if (c == m) actuator[m++] = a;
-        column[j] = c;
-      }
-      jact.setZero(3, m);
-      joints.q.setZero(m);
-      joints.weight.setZero(m);
-      joints.lower.resize(m);
-      joints.upper.resize(m);
-      joints.velocity_limit.resize(m);
-      for (int c = 0; c < m; ++c) {
-        joints.lower[c] = act.lowerLimits()[actuator[c]];
-        joints.upper[c] = act.upperLimits()[actuator[c]];
-        joints.velocity_limit[c] = act.velocityLimits()[actuator[c]];
-      }
-      for (int j = 0; j < n; ++j) {
-        const Scalar sj = act.split(off + j);
-        jact.col(column[j]) += sj * fd.jacobian.col(j);
-        joints.q[column[j]] += act.coefficient(off + j) * q[off + j];
-        joints.weight[column[j]] += sj * sj * params.joint_weights[off + j];
-      }
-      s = solveWdls(jact, uf, joints, params.task_weights[fs], params.options, adot_f, report);
-      qdot_f.resize(n);
-      for (int j = 0; j < n; ++j) qdot_f[j] = act.split(off + j) * adot_f[column[j]];
+      s = detail::solveFingerIk<MaxJoints>(model, data, f, uf, q, dt, params, act, coupled, result);
     }
     if (isFailure(s)) {
       if (!isFailure(overall)) overall = s;
       continue;
     }
     if (overall == Status::kInactive) overall = Status::kOk;
-    result.qdot.segment(off, n) = qdot_f;
-    for (int j = 0; j < n; ++j) {
-      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
-      const Scalar target = q[off + j] + qdot_f[j] * dt;
-      const Scalar clamped = clamp(target, jt.lower, jt.upper);
-      if (clamped != target) report.joint_limited = true;
-      result.q_target[off + j] = clamped;
-    }
   }
   return overall;
 }
