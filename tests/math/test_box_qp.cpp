@@ -97,7 +97,7 @@ TEST(BoxQp, AWarmStartGivesTheColdAnswer) {
   // upper bound, or from an invalid set, has the cold answer too.
   std::mt19937 rng(29);
   std::normal_distribution<double> g(0.0, 1.0);
-  int one_solve = 0, same_set = 0;
+  int saved = 0, same_set = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 1 + trial % 5;
     Eigen::MatrixXd a(n, n);
@@ -122,7 +122,7 @@ TEST(BoxQp, AWarmStartGivesTheColdAnswer) {
     if (first == cold) {
       ++same_set;
       EXPECT_EQ(warm_solves, 1) << trial;
-      one_solve += cold_solves == 1 ? 0 : 1;  // where the warm start saved solves
+      saved += cold_solves > 1 ? 1 : 0;  // where the warm start saved solves
     }
     inhand::BoxQpActiveSet<5> upper = inhand::BoxQpActiveSet<5>::Ones(n),
                               invalid = inhand::BoxQpActiveSet<5>::Constant(n, 7);
@@ -136,8 +136,8 @@ TEST(BoxQp, AWarmStartGivesTheColdAnswer) {
       EXPECT_NEAR(x_invalid[i], x_cold[i], 1e-12) << trial;
     }
   }
-  EXPECT_GT(same_set, 200);   // a small change of c mostly keeps the active set
-  EXPECT_GT(one_solve, 100);  // and there the cold start takes more solves than one
+  EXPECT_GT(same_set, 200);  // a small change of c mostly keeps the active set
+  EXPECT_GT(saved, 100);     // and there the cold start takes more solves than one
 }
 
 }  // namespace
