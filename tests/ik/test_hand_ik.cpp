@@ -95,6 +95,79 @@ TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
   }
 }
 
+// The hand IK solves its fingers together (the fixed-size kernel phase by
+// phase across them); each finger's answer must be its own solveWdls()'s, to
+// the bit, for compile-time and run-time sizes, over grasps near their
+// limits and singular, with velocity limits binding and every finger in contact.
+template <int Fingers, int MaxJoints, typename S>
+void compareFingersWithTheirOwnSolves() {
+  const auto shadow = inhand::shadowHand<S>();
+  const auto model = shadow.template resized<Fingers, MaxJoints>();
+  inhand::HandData<S, Fingers, MaxJoints> data(model);
+  inhand::HandIkOptions<S, Fingers, MaxJoints> params(model);
+  inhand::HandIkResult<S, Fingers, MaxJoints> result(model);
+  params.options.singular_region = S(0.02);  // damped in some draws
+  const Eigen::VectorXd q0 = shadowGraspPose(inhand::shadowHand<double>());
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> d(-0.4, 0.4), speed(0.001, 2.0);
+  int damped = 0, limited = 0, compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd qd = q0;
+    for (int i = 0; i < qd.size(); ++i) qd[i] += d(rng);
+    qd = qd.cwiseMax(toDouble(model.lowerLimits())).cwiseMin(toDouble(model.upperLimits()));
+    const auto q = castVector<S>(qd);
+    ASSERT_EQ(inhand::forwardKinematics(model, data, q), Status::kOk);
+    for (int f = 0; f < 5; ++f) {
+      const auto& c = model.fingers[std::size_t(f)];
+      const auto& distal = data.finger[std::size_t(f)].link.back();
+      const inhand::Vector3<S> local = c.fingertip.center - c.fingertip.radius * inhand::Vector3<S>::UnitY();
+      ASSERT_EQ(inhand::setContact(model, data, f, distal.act(local), (-distal.rotation.col(1)).eval()), Status::kOk);
+    }
+    ASSERT_TRUE(inhand::isUsable(inhand::computeContactJacobians(model, data)));
+    Eigen::Matrix<S, Eigen::Dynamic, 1> u(15);
+    for (int f = 0; f < 5; ++f) u.template segment<3>(3 * f) = (randomUnitVector(rng) * speed(rng) * 0.05).cast<S>();
+    ASSERT_TRUE(inhand::isUsable(inhand::solveHandIk(model, data, u, q, S(0.001), params, result)));
+    for (int f = 0; f < 5; ++f) {
+      const auto fs = std::size_t(f);
+      const int off = model.fingerOffset(f), n = model.fingers[fs].numJoints();
+      inhand::WdlsJoints<S, 5> joints;
+      joints.q = q.segment(off, n);
+      joints.weight.setOnes(n);
+      joints.lower.resize(n);
+      joints.upper.resize(n);
+      joints.velocity_limit.resize(n);
+      for (int j = 0; j < n; ++j) {
+        joints.lower[j] = model.fingers[fs].joints[std::size_t(j)].lower;
+        joints.upper[j] = model.fingers[fs].joints[std::size_t(j)].upper;
+        joints.velocity_limit[j] = model.fingers[fs].joints[std::size_t(j)].velocity_limit;
+      }
+      const Eigen::Matrix<S, 3, Eigen::Dynamic, 0, 3, 5> jac = data.finger[fs].jacobian;
+      inhand::BoundedVector<S, 5> qdot;
+      inhand::WdlsResult<S, 3> own;
+      const inhand::Vector3<S> uf = u.template segment<3>(3 * f);
+      const Status s = inhand::solveWdls(jac, uf, joints, inhand::Vector3<S>::Ones().eval(), params.options, qdot, own);
+      const auto& rep = result.finger[fs];
+      ASSERT_EQ(rep.status, s) << "trial " << trial << " finger " << f;
+      EXPECT_EQ(toDouble(qdot), toDouble(result.qdot.segment(off, n))) << "trial " << trial << " finger " << f;
+      EXPECT_EQ(toDouble(rep.singular_values), toDouble(own.singular_values));
+      EXPECT_EQ(double(rep.lambda), double(own.lambda));
+      EXPECT_EQ(double(rep.velocity_scale), double(own.velocity_scale));
+      EXPECT_EQ(double(rep.residual), double(own.residual));
+      damped += rep.damped;
+      limited += rep.velocity_limited;
+      compared += 1;
+    }
+  }
+  EXPECT_EQ(compared, 1000);
+  EXPECT_GT(damped, 10);
+  EXPECT_GT(limited, 10);
+}
+
+TYPED_TEST(HandIkTest, TheFingersSolvedTogetherGiveTheirOwnSolvesAnswers) {
+  compareFingersWithTheirOwnSolves<5, 5, TypeParam>();
+  compareFingersWithTheirOwnSolves<inhand::Dynamic, inhand::Dynamic, TypeParam>();
+}
+
 TYPED_TEST(HandIkTest, TargetsAreClampedIntoTheLimits) {
   using S = TypeParam;
   auto q = this->setUpGrasp();

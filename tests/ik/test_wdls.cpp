@@ -324,6 +324,69 @@ TYPED_TEST(WdlsTest, CholeskyAndSvdAgreeIncludingSingularValues) {
   }
 }
 
+TYPED_TEST(WdlsTest, TheFixedSizeKernelGivesTheGeneralPathsAnswer) {
+  // A compile-time joint bound runs the fixed-size Cholesky kernel (unrolled
+  // up to six joints, a loop beyond); a run-time bound runs the general path.
+  // Both must agree on every report field for blocks of 1 to 8 joints, with
+  // the damping, joint-limit and velocity-limit schemes all taking part.
+  using S = TypeParam;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int damped = 0, limited = 0, raised = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + trial % 8;
+    std::uniform_real_distribution<double> d(-0.1, 0.1);
+    Eigen::Matrix<S, 3, Eigen::Dynamic> jac(3, n);
+    for (int c = 0; c < n; ++c)
+      for (int r = 0; r < 3; ++r) jac(r, c) = S(d(rng));
+    if (trial % 4 == 0) jac.col(0) = jac.col(n - 1) * S(0.999);  // near rank-deficient
+    const Eigen::Matrix<S, 3, 1> u = (randomUnitVector(rng) * (0.01 + 0.5 * unit(rng))).cast<S>();
+    const Eigen::Matrix<S, 3, 1> wx(S(1), S(trial % 3 == 0 ? 4 : 1), S(1));
+    inhand::WdlsJoints<S, 8> fixed;
+    inhand::WdlsJoints<S, Eigen::Dynamic> general;
+    for (auto* j : {&fixed.q, &fixed.lower, &fixed.upper, &fixed.velocity_limit, &fixed.weight}) j->resize(n);
+    for (auto* j : {&general.q, &general.lower, &general.upper, &general.velocity_limit, &general.weight}) j->resize(n);
+    for (int c = 0; c < n; ++c) {
+      fixed.lower[c] = S(-1);
+      fixed.upper[c] = S(1);
+      fixed.q[c] = S(1.9 * unit(rng) - 0.95);
+      fixed.velocity_limit[c] = S(0.5 + 2 * unit(rng));
+      fixed.weight[c] = S(c % 2 == 0 ? 1.0 : 0.5 + unit(rng));
+    }
+    general.q = fixed.q;
+    general.lower = fixed.lower;
+    general.upper = fixed.upper;
+    general.velocity_limit = fixed.velocity_limit;
+    general.weight = fixed.weight;
+    inhand::WdlsOptions<S> opt;  // adaptive damping, joint-limit weights, velocity limits
+    opt.singular_region = S(0.02);
+    inhand::BoundedVector<S, 8> a;
+    Eigen::Matrix<S, Eigen::Dynamic, 1> b;
+    inhand::WdlsResult<S, 3> ra, rb;
+    const Status sa = inhand::solveWdls(jac, u, fixed, wx, opt, a, ra);
+    const Status sb = inhand::solveWdls(jac, u, general, wx, opt, b, rb);
+    ASSERT_EQ(sa, sb) << "n " << n << " trial " << trial;
+    ASSERT_EQ(a.size(), n);
+    const double scale = toDouble(b).norm() + 1e-12;
+    EXPECT_LE((toDouble(a) - toDouble(b)).norm(), tolRel<S>() * scale) << "n " << n << " trial " << trial;
+    EXPECT_EQ(ra.damped, rb.damped);
+    EXPECT_EQ(ra.velocity_limited, rb.velocity_limited);
+    EXPECT_NEAR(double(ra.lambda), double(rb.lambda), 1e-6 * opt.lambda_max);
+    EXPECT_NEAR(double(ra.velocity_scale), double(rb.velocity_scale), tolRel<S>());
+    EXPECT_LE((toDouble(ra.singular_values) - toDouble(rb.singular_values)).norm(),
+              tolRel<S>() * toDouble(rb.singular_values).norm());
+    EXPECT_NEAR(double(ra.manipulability), double(rb.manipulability), tolRel<S>() * 1e-3);
+    EXPECT_NEAR(double(ra.residual), double(rb.residual), tolRel<S>() * (u.norm() + 1e-6));
+    damped += ra.damped;
+    limited += ra.velocity_limited;
+    for (int c = 0; c < n; ++c) raised += double(fixed.q[c]) * double(a[c]) > 0 ? 1 : 0;
+  }
+  // The draws exercise every scheme.
+  EXPECT_GT(damped, 20);
+  EXPECT_GT(limited, 20);
+  EXPECT_GT(raised, 200);
+}
+
 TYPED_TEST(WdlsTest, BadInputGivesZeroAndANamedStatus) {
   using S = TypeParam;
   std::mt19937 rng(7);

@@ -8,6 +8,14 @@
 
 #include <Eigen/Core>
 
+/// Asks the compiler to inline a small hot function into each caller (GCC,
+/// Clang); plain `inline` elsewhere.
+#if defined(__GNUC__)
+#define INHAND_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define INHAND_ALWAYS_INLINE inline
+#endif
+
 namespace inhand {
 
 /// Customisation point: the plain floating-point value of a scalar. The primary

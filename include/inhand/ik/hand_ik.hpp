@@ -61,6 +61,41 @@ namespace detail {
 /// work vectors (no heap use); a longer chain's are sized on the heap.
 inline constexpr int kInlineFingerJoints = 16;
 
+/// The WDLS inputs of the joints of an uncoupled finger (@p n joints from @p off).
+template <typename Scalar, int MaxJoints, int Cap, typename DerivedQ, typename DerivedW>
+void fingerJoints(const Chain<Scalar, MaxJoints>& chain, int off, const Eigen::MatrixBase<DerivedQ>& q,
+                  const Eigen::MatrixBase<DerivedW>& joint_weights, WdlsJoints<Scalar, Cap>& joints) {
+  const int n = chain.numJoints();
+  joints.q = q.segment(off, n);
+  joints.weight = joint_weights.segment(off, n);
+  joints.lower.resize(n);
+  joints.upper.resize(n);
+  joints.velocity_limit.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+    joints.lower[j] = jt.lower;
+    joints.upper[j] = jt.upper;
+    joints.velocity_limit[j] = jt.velocity_limit;
+  }
+}
+
+/// A solved finger's q_dot and its targets q + q_dot dt clamped into the
+/// limits into @p result (report.joint_limited marks a clamp).
+template <typename Scalar, int Fingers, int MaxJoints, typename DerivedQ, typename DerivedV>
+void writeFingerTargets(const Chain<Scalar, MaxJoints>& chain, int off, const Eigen::MatrixBase<DerivedV>& qdot_f,
+                        const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt, WdlsResult<Scalar, 3>& report,
+                        HandIkResult<Scalar, Fingers, MaxJoints>& result) {
+  const int n = chain.numJoints();
+  result.qdot.segment(off, n) = qdot_f;
+  for (int j = 0; j < n; ++j) {
+    const auto& jt = chain.joints[static_cast<std::size_t>(j)];
+    const Scalar target = q[off + j] + qdot_f[j] * dt;
+    const Scalar clamped = clamp(target, jt.lower, jt.upper);
+    if (clamped != target) report.joint_limited = true;
+    result.q_target[off + j] = clamped;
+  }
+}
+
 /// One enabled finger in contact of solveHandIk(), with work vectors of
 /// capacity @p Cap (>= the finger's joints, or Dynamic): its WDLS, then its
 /// q_dot and clamped targets into @p result. @return the WDLS status.
@@ -83,17 +118,7 @@ Status solveFingerIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
   BoundedVector<int, Cap> column, actuator;  // per joint: its actuator's column; per column: the actuator
   Status s = Status::kOk;
   if (!coupled) {
-    joints.q = q.segment(off, n);
-    joints.weight = params.joint_weights.segment(off, n);
-    joints.lower.resize(n);
-    joints.upper.resize(n);
-    joints.velocity_limit.resize(n);
-    for (int j = 0; j < n; ++j) {
-      const auto& jt = chain.joints[static_cast<std::size_t>(j)];
-      joints.lower[j] = jt.lower;
-      joints.upper[j] = jt.upper;
-      joints.velocity_limit[j] = jt.velocity_limit;
-    }
+    fingerJoints(chain, off, q, params.joint_weights, joints);
     s = solveWdls(fd.jacobian, uf, joints, params.task_weights[fs], params.options, qdot_f, report);
   } else {
     // The finger's actuators (all joints of a coupling are in one finger).
@@ -129,15 +154,95 @@ Status solveFingerIk(const HandModel<Scalar, Fingers, MaxJoints>& model,
     for (int j = 0; j < n; ++j) qdot_f[j] = act.split(off + j) * adot_f[column[j]];
   }
   if (isFailure(s)) return s;
-  result.qdot.segment(off, n) = qdot_f;
-  for (int j = 0; j < n; ++j) {
-    const auto& jt = chain.joints[static_cast<std::size_t>(j)];
-    const Scalar target = q[off + j] + qdot_f[j] * dt;
-    const Scalar clamped = clamp(target, jt.lower, jt.upper);
-    if (clamped != target) report.joint_limited = true;
-    result.q_target[off + j] = clamped;
-  }
+  writeFingerTargets(chain, off, qdot_f, q, dt, report, result);
   return s;
+}
+
+/// Fingers solved together by solveHandIk(): at most this many at a time.
+inline constexpr int kIkBatch = 6;
+
+/// The uncoupled fingers [first, last) (enabled, in contact, 1 to Cap
+/// joints) of solveHandIk() by the fixed-size WDLS kernel in phases across
+/// the fingers: each finger's first phase (wdls3Begin()), the singular values
+/// of all of them together (their Newton iterations interleave), then each of
+/// the later phases (wdls3Finish()'s) for every finger before the next, and
+/// the targets. The same operations per finger as solveWdls(), so the same
+/// results. Sets done[f - first] for each finger
+/// solved; the others (the kernel's refusals) are the caller's.
+template <int Cap, typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
+void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
+                          const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
+                          const Eigen::MatrixBase<DerivedQ>& q, const Scalar& dt,
+                          const HandIkOptions<Scalar, Fingers, MaxJoints>& params,
+                          const FixedOrDynamicArray<bool, Fingers>& enabled, int first, int last, bool* done,
+                          HandIkResult<Scalar, Fingers, MaxJoints>& result) {
+  constexpr int kUnrolled = kWdlsUnrolledCols<Cap>;
+  WdlsJoints<Scalar, Cap> joints[kIkBatch];
+  Wdls3Block<Scalar, Cap> blk[kIkBatch];
+  Vector3<Scalar> uf[kIkBatch];
+  int finger[kIkBatch];
+  int count = 0;
+  for (int f = first; f < last && f < first + kIkBatch; ++f) {
+    const auto fs = static_cast<std::size_t>(f);
+    const auto& chain = model.fingers[fs];
+    const int n = chain.numJoints();
+    if (!enabled[fs] || !data.finger[fs].in_contact || n == 0 || n > Cap || data.finger[fs].jacobian.cols() != n)
+      continue;
+    fingerJoints(chain, model.fingerOffset(f), q, params.joint_weights, joints[count]);
+    uf[count] = u.template segment<3>(3 * f);
+    const bool begun = dispatchColumnCount<1, kUnrolled>(n, [&](auto cols) {
+      return wdls3Begin<decltype(cols)::value>(blk[count], data.finger[fs].jacobian, uf[count], joints[count],
+                                               params.task_weights[fs], params.options);
+    });
+    if (begun) finger[count++] = f;
+  }
+  const Matrix3<Scalar>* gram[kIkBatch] = {};
+  Vector3<Scalar> sv[kIkBatch];
+  for (int i = 0; i < count; ++i) gram[i] = &blk[i].gram;
+  singularValuesFromGram3Batch<Scalar>(gram, count, sv);
+  // The kernel's phases a finger at a time, so that the fingers' chains of
+  // divisions (the LDL^T solves) overlap; ok[i] false drops a finger.
+  bool ok[kIkBatch];
+  int pass2[kIkBatch];
+  const auto phase = [&](int i, auto&& run) {
+    const int n = model.fingers[static_cast<std::size_t>(finger[i])].numJoints();
+    return dispatchColumnCount<1, kUnrolled>(n, [&](auto cols) { return run(decltype(cols)()); });
+  };
+  for (int i = 0; i < count; ++i) {
+    const auto fs = static_cast<std::size_t>(finger[i]);
+    ok[i] = wdls3Damping(blk[i], sv[i], model.fingers[fs].numJoints(), params.options, result.finger[fs]);
+  }
+  for (int i = 0; i < count; ++i)
+    if (ok[i])
+      ok[i] =
+          phase(i, [&](auto cols) { return wdls3Solve<decltype(cols)::value>(blk[i], int(joints[i].q.size()), true); });
+  for (int i = 0; i < count; ++i) {
+    if (!ok[i]) continue;
+    const auto fs = static_cast<std::size_t>(finger[i]);
+    pass2[i] = phase(i, [&](auto cols) {
+      return wdls3JointLimits<decltype(cols)::value>(blk[i], joints[i], params.options, result.finger[fs]);
+    });
+    ok[i] = pass2[i] != 0;
+  }
+  for (int i = 0; i < count; ++i)
+    if (ok[i] && pass2[i] == 2)
+      ok[i] = phase(
+          i, [&](auto cols) { return wdls3Solve<decltype(cols)::value>(blk[i], int(joints[i].q.size()), false); });
+  for (int i = 0; i < count; ++i) {
+    if (!ok[i]) continue;
+    const int f = finger[i];
+    const auto fs = static_cast<std::size_t>(f);
+    const auto& chain = model.fingers[fs];
+    auto& report = result.finger[fs];
+    BoundedVector<Scalar, Cap> qdot_f;
+    const bool solved = phase(i, [&](auto cols) {
+      return wdls3End<decltype(cols)::value>(blk[i], data.finger[fs].jacobian, uf[i], joints[i], params.options, qdot_f,
+                                             report);
+    });
+    if (!solved) continue;
+    writeFingerTargets(chain, model.fingerOffset(f), qdot_f, q, dt, report, result);
+    done[f - first] = true;
+  }
 }
 
 }  // namespace detail
@@ -203,16 +308,28 @@ template <typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typena
 
   const auto& act = actuation;
   const bool coupled = params.use_couplings && act.coupled();
+  // The common case, uncoupled fingers by the Cholesky kernel, goes through
+  // solveFingersTogether() a group at a time; the rest one by one.
+  const bool together = !coupled && params.options.method == WdlsMethod::kCholesky && validWdlsOptions(params.options);
+  constexpr int kCap = MaxJoints == Dynamic ? detail::kInlineFingerJoints : MaxJoints;
   Status overall = Status::kInactive;
+  bool done[detail::kIkBatch] = {};
   for (int f = 0; f < nf; ++f) {
     const auto fs = static_cast<std::size_t>(f);
+    const int group = f % detail::kIkBatch;
+    if (group == 0) {
+      for (bool& d : done) d = false;
+      if (together) detail::solveFingersTogether<kCap>(model, data, u, q, dt, params, enabled, f, nf, done, result);
+    }
     if (!enabled[fs] || !data.finger[fs].in_contact) {
       result.finger[fs].status = Status::kInactive;
       continue;
     }
     const Vector3<Scalar> uf = u.template segment<3>(3 * f);
     Status s = Status::kOk;
-    if constexpr (MaxJoints == Dynamic) {
+    if (done[group]) {
+      s = result.finger[fs].status;
+    } else if constexpr (MaxJoints == Dynamic) {
       s = model.fingers[fs].numJoints() <= detail::kInlineFingerJoints
               ? detail::solveFingerIk<detail::kInlineFingerJoints>(model, data, f, uf, q, dt, params, act, coupled,
                                                                    result)

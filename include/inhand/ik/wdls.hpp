@@ -105,22 +105,29 @@ Scalar jointLimitGradient(const Scalar& q, const Scalar& lo, const Scalar& hi, c
 }
 
 /// The joint-limit pass's weights (Chan and Dubey 1995, with the direction
-/// test on the current solution instead of the history of |dH/dq|): @p w[j]
-/// is the base weight, raised by 1 + |dH/dq| for each joint that @p qdot
-/// drives toward its nearer limit. @return whether any weight was raised.
-template <typename Scalar, int MaxCols, typename QdotVector>
-bool jointLimitWeights(const WdlsJoints<Scalar, MaxCols>& joints, const QdotVector& qdot, const Scalar& cap,
-                       Scalar* w) {
+/// test on the current solution instead of the history of |dH/dq|) for @p n
+/// joints: @p w[j] is the base weight, raised by 1 + |dH/dq| for each joint
+/// that @p qdot drives toward its nearer limit. @return whether any weight was raised.
+template <typename Scalar>
+bool jointLimitWeights(int n, const Scalar* q, const Scalar* lower, const Scalar* upper, const Scalar* weight,
+                       const Scalar* qdot, const Scalar& cap, Scalar* w) {
   bool changed = false;
-  for (Eigen::Index j = 0; j < joints.weight.size(); ++j) {
-    w[j] = joints.weight[j];
-    const Scalar toward = Scalar(2) * joints.q[j] - joints.lower[j] - joints.upper[j];
+  for (int j = 0; j < n; ++j) {
+    w[j] = weight[j];
+    const Scalar toward = Scalar(2) * q[j] - lower[j] - upper[j];
     if (qdot[j] * toward > Scalar(0)) {
-      w[j] *= Scalar(1) + jointLimitGradient(joints.q[j], joints.lower[j], joints.upper[j], cap);
+      w[j] *= Scalar(1) + jointLimitGradient(q[j], lower[j], upper[j], cap);
       changed = true;
     }
   }
   return changed;
+}
+
+/// jointLimitWeights() for the joints of @p joints.
+template <typename Scalar, int MaxCols>
+bool jointLimitWeights(const WdlsJoints<Scalar, MaxCols>& joints, const Scalar* qdot, const Scalar& cap, Scalar* w) {
+  return jointLimitWeights(int(joints.weight.size()), joints.q.data(), joints.lower.data(), joints.upper.data(),
+                           joints.weight.data(), qdot, cap, w);
 }
 
 // The SVD path lives in its own function, so that the Cholesky path, the
@@ -275,87 +282,235 @@ void wdlsCore(const Eigen::MatrixBase<DerivedJ>& jacobian, const Eigen::Matrix<S
   qdot = winv_sqrt.cwiseProduct(qdot);
 }
 
-/// The common case of solveWdls() without its general machinery: three task
-/// rows, a compile-time bound on the joints, the Cholesky method, both passes
-/// (the base weights, then the joint-limit weights) on fixed-size storage. It
-/// computes what wdlsCore() computes in the same order of operations. @return
-/// false, with @p qdot and @p report to be overwritten, when a solve needs the
-/// SVD (an ill-conditioned block): the caller then runs the general path.
+/// One block of the fixed-size kernel between its phases (wdls3Begin(),
+/// the singular values of its gram, wdls3Finish()), for at most K joints.
+template <typename Scalar, int K>
+struct Wdls3Block {
+  Scalar sx[3];          ///< Square roots of the task weights.
+  Vector3<Scalar> b;     ///< W_x^1/2 u.
+  Scalar sj[3][K];       ///< W_x^1/2 J.
+  Scalar bm[3][K];       ///< B = W_x^1/2 J W_q^-1/2 of the current pass.
+  Scalar winv[K];        ///< W_q^-1/2 of the current pass.
+  Scalar qd[K];          ///< q_dot of the current pass.
+  Scalar wjl[K];         ///< The joint-limit weights.
+  Matrix3<Scalar> gram;  ///< B B^T of the first pass.
+  Matrix3<Scalar> m;     ///< The current pass's A + lambda^2 I.
+  Vector3<Scalar> y;     ///< Its solution A^-1 b.
+};
+
+/// B, W_q^-1/2 and B B^T of @p blk for the joint weights @p w; false for a
+/// non-finite B B^T (every entry of J and W^-1/2 is in a diagonal sum: a NaN
+/// or Inf in J shows there).
+template <int N, typename Scalar, int K>
+INHAND_ALWAYS_INLINE bool wdls3Gram(Wdls3Block<Scalar, K>& blk, int n_runtime, const Scalar* w, Matrix3<Scalar>& m) {
+  using std::sqrt;
+  const int n = N > 0 ? N : n_runtime;
+  for (int j = 0; j < n; ++j) {
+    blk.winv[j] = w[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(w[j])));
+    for (int r = 0; r < 3; ++r) blk.bm[r][j] = blk.sj[r][j] * blk.winv[j];
+  }
+  Scalar g00 = Scalar(0), g01 = Scalar(0), g02 = Scalar(0), g11 = Scalar(0), g12 = Scalar(0), g22 = Scalar(0);
+  for (int j = 0; j < n; ++j) {
+    const Scalar b0 = blk.bm[0][j], b1 = blk.bm[1][j], b2 = blk.bm[2][j];
+    g00 += b0 * b0;
+    g01 += b0 * b1;
+    g02 += b0 * b2;
+    g11 += b1 * b1;
+    g12 += b1 * b2;
+    g22 += b2 * b2;
+  }
+  if (!isFinite(g00) || !isFinite(g11) || !isFinite(g22)) return false;
+  m << g00, g01, g02, g01, g11, g12, g02, g12, g22;
+  return true;
+}
+
+/// The first phase of the fixed-size kernel for a block of N joints (N > 0:
+/// every loop has a fixed trip count and unrolls; N = 0: the block's
+/// n <= K joints at run time): checks the inputs as it reads them, scales J
+/// and u by the task weights, and forms the first pass's B B^T in blk.gram.
+/// @return false for anything the general path treats otherwise (a NaN, a
+/// weight not > 0). The caller has checked the sizes and validWdlsOptions().
+template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+INHAND_ALWAYS_INLINE bool wdls3Begin(Wdls3Block<Scalar, K>& blk, const Eigen::MatrixBase<DerivedJ>& jacobian,
+                                     const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
+                                     const Vector3<Scalar>& task_weights, const WdlsOptions<Scalar>& options) {
+  using std::sqrt;
+  const int n = N > 0 ? N : int(jacobian.cols());
+  for (int r = 0; r < 3; ++r) {
+    const Scalar tw = task_weights[r];
+    if (!isFinite(tw) || !(tw > Scalar(0))) return false;
+    blk.sx[r] = tw == Scalar(1) ? Scalar(1) : Scalar(sqrt(tw));
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!isFinite(joints.weight[j]) || !(joints.weight[j] > Scalar(0))) return false;
+    if (options.joint_limit_weighting && !isFinite(joints.q[j])) return false;
+    if (options.velocity_limits && !(joints.velocity_limit[j] > Scalar(0))) return false;
+  }
+  blk.b = Vector3<Scalar>(blk.sx[0] * u[0], blk.sx[1] * u[1], blk.sx[2] * u[2]);
+  if (!isFinite(blk.b[0]) || !isFinite(blk.b[1]) || !isFinite(blk.b[2])) return false;
+  for (int j = 0; j < n; ++j)
+    for (int r = 0; r < 3; ++r) blk.sj[r][j] = blk.sx[r] * jacobian(r, j);
+  return wdls3Gram<N>(blk, n, joints.weight.data(), blk.gram);
+}
+
+// The phases after wdls3Begin(), given the singular values of blk.gram:
+// wdls3Damping(), wdls3Solve(), wdls3JointLimits() (and, when it asks for
+// the joint-limit pass, wdls3Solve() again), wdls3End(). Together they
+// compute what wdlsCore() and solveWdls() compute, in the same order of
+// operations (the residual to rounding), into @p report (reset by the
+// caller) and @p qdot. Each returns false, with @p qdot and @p report to be
+// overwritten, for the general path's cases: a solve that needs the SVD (an
+// ill-conditioned block) or a non-finite result.
+
+/// The singular values @p sv_in of blk.gram into @p report, the damping they
+/// call for, and blk.m = B B^T + lambda^2 I.
+template <typename Scalar, int K>
+INHAND_ALWAYS_INLINE bool wdls3Damping(Wdls3Block<Scalar, K>& blk, const Vector3<Scalar>& sv_in, int n,
+                                       const WdlsOptions<Scalar>& options, WdlsResult<Scalar, 3>& report) {
+  using std::sqrt;
+  const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
+  Vector3<Scalar> sv = sv_in;
+  for (int i = n; i < 3; ++i) sv[i] = Scalar(0);
+  report.singular_values = sv;
+  report.manipulability = sv[0] * sv[1] * sv[2];
+  report.damped = false;
+  Scalar lambda2 = Scalar(0);
+  if (options.damping == DampingMode::kConstant) {
+    lambda2 = options.lambda * options.lambda;
+  } else if (sv[2] < options.singular_region) {
+    const Scalar ratio = sv[2] / options.singular_region;
+    lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - ratio * ratio);
+    report.damped = lambda2 > Scalar(0);
+  }
+  report.lambda = sqrt(lambda2);
+  if (!(lambda2 + sv[2] * sv[2] > kappa * sv[0] * sv[0])) return false;
+  blk.m = blk.gram;
+  blk.m(0, 0) += lambda2;
+  blk.m(1, 1) += lambda2;
+  blk.m(2, 2) += lambda2;
+  return true;
+}
+
+/// blk.y = blk.m^-1 b and then q_dot = W^-1/2 B^T y into blk.qd; the
+/// joint-limit pass (@p first false) also checks the conditioning bound.
+template <int N, typename Scalar, int K>
+INHAND_ALWAYS_INLINE bool wdls3Solve(Wdls3Block<Scalar, K>& blk, int n_runtime, bool first) {
+  const int n = N > 0 ? N : n_runtime;
+  const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
+  Scalar det = Scalar(0);
+  if (!ldltSolve<Scalar, 3>(blk.m, blk.b, blk.y, det)) return false;
+  if (!first) {  // the conditioning bound of wdlsCore()'s joint-limit pass
+    const Scalar tr = blk.m(0, 0) + blk.m(1, 1) + blk.m(2, 2);
+    const Scalar c1 = principalMinorSum3<Scalar>(blk.m);
+    const Scalar bound = c1 > Scalar(0) ? Scalar(det / c1) : Scalar(0);
+    if (!(bound > kappa * tr)) return false;
+  }
+  const Vector3<Scalar>& y = blk.y;
+  for (int j = 0; j < n; ++j)
+    blk.qd[j] = blk.winv[j] * (blk.bm[0][j] * y[0] + blk.bm[1][j] * y[1] + blk.bm[2][j] * y[2]);
+  return true;
+}
+
+/// After the first pass: the joint-limit weights, and when one is raised
+/// blk.m of the joint-limit pass (with the first pass's damping).
+/// @return 0: a non-finite B B^T; 1: no joint-limit pass; 2: blk.m is ready for it.
+template <int N, typename Scalar, int K, int MaxCols>
+INHAND_ALWAYS_INLINE int wdls3JointLimits(Wdls3Block<Scalar, K>& blk, const WdlsJoints<Scalar, MaxCols>& joints,
+                                          const WdlsOptions<Scalar>& options, const WdlsResult<Scalar, 3>& report) {
+  const int n = N > 0 ? N : int(joints.weight.size());
+  if (!options.joint_limit_weighting ||
+      !jointLimitWeights(n, joints.q.data(), joints.lower.data(), joints.upper.data(), joints.weight.data(), blk.qd,
+                         options.max_joint_weight, blk.wjl))
+    return 1;
+  if (!wdls3Gram<N>(blk, n, blk.wjl, blk.m)) return 0;
+  const Scalar lambda2 = report.lambda * report.lambda;
+  blk.m(0, 0) += lambda2;
+  blk.m(1, 1) += lambda2;
+  blk.m(2, 2) += lambda2;
+  return 2;
+}
+
+/// The velocity scaling, the residual and the status; q_dot into @p qdot.
+template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+INHAND_ALWAYS_INLINE bool wdls3End(Wdls3Block<Scalar, K>& blk, const Eigen::MatrixBase<DerivedJ>& jacobian,
+                                   const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
+                                   const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
+                                   WdlsResult<Scalar, 3>& report) {
+  using std::abs;
+  using std::sqrt;
+  const int n = N > 0 ? N : int(jacobian.cols());
+  if (options.velocity_limits) {
+    Scalar ratio = Scalar(1);  // max_j |q_dot_j| / v_j where above 1 (divides only then)
+    for (int j = 0; j < n; ++j) {
+      const Scalar v = joints.velocity_limit[j];
+      if (isFinite(v) && abs(blk.qd[j]) > ratio * v) ratio = abs(blk.qd[j]) / v;
+    }
+    if (ratio > Scalar(1)) {
+      report.velocity_scale = Scalar(1) / ratio;
+      for (int j = 0; j < n; ++j) blk.qd[j] *= report.velocity_scale;
+      report.velocity_limited = true;
+    }
+  }
+  Scalar d[3];
+  for (int r = 0; r < 3; ++r) {
+    Scalar v = Scalar(0);
+    for (int j = 0; j < n; ++j) v += jacobian(r, j) * blk.qd[j];
+    d[r] = v - u[r];
+  }
+  const Scalar residual = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!isFinite(residual)) return false;  // a non-finite q_dot, or one the general path saturates
+  report.residual = residual;
+  qdot.resize(n);
+  for (int j = 0; j < n; ++j) qdot[j] = blk.qd[j];
+  report.status = report.velocity_limited ? Status::kVelocityLimited : (report.damped ? Status::kDamped : Status::kOk);
+  return true;
+}
+
+/// The phases after wdls3Begin() for one block, in order.
+template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+bool wdls3Finish(Wdls3Block<Scalar, K>& blk, const Vector3<Scalar>& sv, const Eigen::MatrixBase<DerivedJ>& jacobian,
+                 const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
+                 const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
+                 WdlsResult<Scalar, 3>& report) {
+  const int n = int(jacobian.cols());
+  if (!wdls3Damping(blk, sv, n, options, report) || !wdls3Solve<N>(blk, n, true)) return false;
+  const int limits = wdls3JointLimits<N>(blk, joints, options, report);
+  if (limits == 0 || (limits == 2 && !wdls3Solve<N>(blk, n, false))) return false;
+  return wdls3End<N>(blk, jacobian, u, joints, options, qdot, report);
+}
+
+/// Calls @p f with std::integral_constant<int, n> for n in [N, Last], else
+/// with std::integral_constant<int, 0>.
+template <int N, int Last, typename F>
+decltype(auto) dispatchColumnCount(int n, const F& f) {
+  if constexpr (N > Last) {
+    return f(std::integral_constant<int, 0>());
+  } else {
+    if (n == N) return f(std::integral_constant<int, N>());
+    return dispatchColumnCount<N + 1, Last>(n, f);
+  }
+}
+
+/// The joint counts the fixed-size kernel unrolls for a bound of MaxCols.
+template <int MaxCols>
+inline constexpr int kWdlsUnrolledCols = MaxCols < 6 ? MaxCols : 6;
+
+/// The common case of solveWdls() on fixed-size storage: three task rows, a
+/// compile-time bound on the joints, the Cholesky method; wdls3Begin(), the
+/// singular values, wdls3Finish(), unrolled up to six joints. @return false
+/// for the general path's cases (see those two).
 template <typename Scalar, int MaxCols, typename DerivedJ>
 bool wdlsCholesky3(const Eigen::MatrixBase<DerivedJ>& jacobian, const Vector3<Scalar>& u,
                    const WdlsJoints<Scalar, MaxCols>& joints, const Vector3<Scalar>& task_weights,
                    const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
                    WdlsResult<Scalar, 3>& report) {
-  using std::sqrt;
-  const int n = int(jacobian.cols());
-  const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
-  Scalar sx[3];
-  for (int r = 0; r < 3; ++r) sx[r] = task_weights[r] == Scalar(1) ? Scalar(1) : Scalar(sqrt(task_weights[r]));
-  const Vector3<Scalar> b(sx[0] * u[0], sx[1] * u[1], sx[2] * u[2]);
-  // J scaled by the task weights once; the joint weights per pass.
-  Eigen::Matrix<Scalar, 3, MaxCols> sj, bm;
-  for (int j = 0; j < n; ++j)
-    for (int r = 0; r < 3; ++r) sj(r, j) = sx[r] * jacobian(r, j);
-  Scalar winv[MaxCols];
-  // One pass: B = sj W^-1/2, A = B B^T (+ lambda^2 I), y = A^-1 b, q_dot = W^-1/2 B^T y.
-  const auto pass = [&](const Scalar* weight, bool first) {
-    for (int j = 0; j < n; ++j) {
-      winv[j] = weight[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(weight[j])));
-      for (int r = 0; r < 3; ++r) bm(r, j) = sj(r, j) * winv[j];
-    }
-    Scalar g00 = Scalar(0), g01 = Scalar(0), g02 = Scalar(0), g11 = Scalar(0), g12 = Scalar(0), g22 = Scalar(0);
-    for (int j = 0; j < n; ++j) {
-      const Scalar b0 = bm(0, j), b1 = bm(1, j), b2 = bm(2, j);
-      g00 += b0 * b0;
-      g01 += b0 * b1;
-      g02 += b0 * b2;
-      g11 += b1 * b1;
-      g12 += b1 * b2;
-      g22 += b2 * b2;
-    }
-    Matrix3<Scalar> m;
-    m << g00, g01, g02, g01, g11, g12, g02, g12, g22;
-    Scalar lambda2 = Scalar(0);
-    if (first) {
-      Vector3<Scalar> sv = singularValuesFromGram<Scalar, 3>(m);
-      for (int i = n; i < 3; ++i) sv[i] = Scalar(0);
-      report.singular_values = sv;
-      report.manipulability = sv[0] * sv[1] * sv[2];
-      report.damped = false;
-      if (options.damping == DampingMode::kConstant) {
-        lambda2 = options.lambda * options.lambda;
-      } else if (sv[2] < options.singular_region) {
-        const Scalar ratio = sv[2] / options.singular_region;
-        lambda2 = options.lambda_max * options.lambda_max * (Scalar(1) - ratio * ratio);
-        report.damped = lambda2 > Scalar(0);
-      }
-      report.lambda = sqrt(lambda2);
-      if (!(lambda2 + sv[2] * sv[2] > kappa * sv[0] * sv[0])) return false;
-    } else {
-      lambda2 = report.lambda * report.lambda;
-    }
-    m(0, 0) += lambda2;
-    m(1, 1) += lambda2;
-    m(2, 2) += lambda2;
-    Vector3<Scalar> y;
-    Scalar det = Scalar(0);
-    if (!ldltSolve<Scalar, 3>(m, b, y, det)) return false;
-    if (!first) {  // the conditioning bound of wdlsCore()'s joint-limit pass
-      const Scalar tr = m(0, 0) + m(1, 1) + m(2, 2);
-      const Scalar c1 = principalMinorSum3<Scalar>(m);
-      const Scalar bound = c1 > Scalar(0) ? Scalar(det / c1) : Scalar(0);
-      if (!(bound > kappa * tr)) return false;
-    }
-    for (int j = 0; j < n; ++j) qdot[j] = winv[j] * (bm(0, j) * y[0] + bm(1, j) * y[1] + bm(2, j) * y[2]);
-    return true;
-  };
-  qdot.resize(n);
-  if (!pass(joints.weight.data(), true)) return false;
-  if (options.joint_limit_weighting) {
-    Scalar w[MaxCols];
-    if (jointLimitWeights(joints, qdot, options.max_joint_weight, w) && !pass(w, false)) return false;
-  }
-  return true;
+  return dispatchColumnCount<1, kWdlsUnrolledCols<MaxCols>>(int(jacobian.cols()), [&](auto cols) {
+    constexpr int N = decltype(cols)::value;
+    Wdls3Block<Scalar, (N > 0 ? N : MaxCols)> blk;
+    if (!wdls3Begin<N>(blk, jacobian, u, joints, task_weights, options)) return false;
+    const Vector3<Scalar> sv = singularValuesFromGram<Scalar, 3>(blk.gram);
+    return wdls3Finish<N>(blk, sv, jacobian, u, joints, options, qdot, report);
+  });
 }
 
 }  // namespace detail
@@ -412,6 +567,18 @@ template <typename DerivedJ, typename DerivedU, typename DerivedW, typename Scal
   if (joints.weight.size() != n || joints.q.size() != n || joints.lower.size() != n || joints.upper.size() != n ||
       joints.velocity_limit.size() != n)
     return fail(Status::kInvalidParameter);
+
+  const Eigen::Matrix<Scalar, Rows, 1> u_fixed = u, wx = task_weights;
+  if constexpr (Rows == 3 && MaxCols != Eigen::Dynamic) {
+    // The common case whole, checking its inputs as it reads them; anything
+    // else (and every refusal's status) is the general path's below.
+    if (options.method == WdlsMethod::kCholesky && validWdlsOptions(options) &&
+        detail::wdlsCholesky3<Scalar, MaxCols>(jacobian, u_fixed, joints, wx, options, qdot, report))
+      return report.status;
+    report = WdlsResult<Scalar, Rows>();
+    qdot.setZero(n);
+  }
+
   if (!allFinite(jacobian) || !allFinite(u)) return fail(Status::kNonFiniteInput);
   if (!validWdlsOptions(options)) return fail(Status::kInvalidParameter);
   for (Eigen::Index j = 0; j < n; ++j)
@@ -420,23 +587,12 @@ template <typename DerivedJ, typename DerivedU, typename DerivedW, typename Scal
     if (!isFinite(task_weights[i]) || !(task_weights[i] > Scalar(0))) return fail(Status::kInvalidParameter);
   if (options.joint_limit_weighting && !allFinite(joints.q)) return fail(Status::kNonFiniteInput);
 
-  const Eigen::Matrix<Scalar, Rows, 1> u_fixed = u, wx = task_weights;
-  bool solved = false;
-  if constexpr (Rows == 3 && MaxCols != Eigen::Dynamic) {
-    if (options.method == WdlsMethod::kCholesky)
-      solved = detail::wdlsCholesky3<Scalar, MaxCols>(jacobian, u_fixed, joints, wx, options, qdot, report);
-    if (!solved) {
-      report = WdlsResult<Scalar, Rows>();
-      qdot.setZero(n);
-    }
-  }
-  if (!solved) detail::wdlsCore(jacobian, u_fixed, joints.weight, wx, options, qdot, report, false);
-
-  if (!solved && options.joint_limit_weighting) {
+  detail::wdlsCore(jacobian, u_fixed, joints.weight, wx, options, qdot, report, false);
+  if (options.joint_limit_weighting) {
     // Second pass: penalise the joints that the first solution drives toward
     // their nearer limit.
     BoundedVector<Scalar, MaxCols> w(n);
-    if (detail::jointLimitWeights(joints, qdot, options.max_joint_weight, w.data()))
+    if (detail::jointLimitWeights(joints, qdot.data(), options.max_joint_weight, w.data()))
       detail::wdlsCore(jacobian, u_fixed, w, wx, options, qdot, report, true);
   }
 

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "inhand/core/scalar.hpp"
+
 namespace inhand {
 
 /// Solves m x = b for a small symmetric positive definite @p m by an unpivoted
@@ -13,8 +15,8 @@ namespace inhand {
 /// when a pivot is not positive; @p det is the product of the pivots, det(m)
 /// (on failure: of the pivots before the first non-positive one).
 template <typename Scalar, int N, typename DerivedM, typename DerivedB>
-bool ldltSolve(const Eigen::MatrixBase<DerivedM>& m, const Eigen::MatrixBase<DerivedB>& b,
-               Eigen::Matrix<Scalar, N, 1>& x, Scalar& det) {
+INHAND_ALWAYS_INLINE bool ldltSolve(const Eigen::MatrixBase<DerivedM>& m, const Eigen::MatrixBase<DerivedB>& b,
+                                    Eigen::Matrix<Scalar, N, 1>& x, Scalar& det) {
   Eigen::Matrix<Scalar, N, N> l;  // strictly lower part used
   Eigen::Matrix<Scalar, N, 1> d, inv_d;
   det = Scalar(1);

@@ -65,14 +65,13 @@ void hestenesSvd(BoundedColsMatrix<Scalar, Rows, MaxCols>& m, Eigen::Matrix<Scal
   for (int i = 0; i < Rows; ++i) sigma[i] = m.row(i).norm();
 }
 
-/// Singular values (descending, padded with zeros) of B from the eigenvalues
-/// of A = B B^T (closed form for 2x2, psdEigenvalues3() for 3x3).
+namespace detail {
+
+/// singularValuesFromGram() given whether psdEigenvalues3() gave @p e.
 template <typename Scalar, int Rows>
-Eigen::Matrix<Scalar, Rows, 1> singularValuesFromGram(const Eigen::Matrix<Scalar, Rows, Rows>& a) {
+Eigen::Matrix<Scalar, Rows, 1> singularValuesFromEigenvalues(const Eigen::Matrix<Scalar, Rows, Rows>& a,
+                                                             Eigen::Matrix<Scalar, Rows, 1> e, bool done) {
   using std::sqrt;
-  Eigen::Matrix<Scalar, Rows, 1> e;
-  bool done = false;
-  if constexpr (Rows == 3) done = psdEigenvalues3<Scalar>(a, e);
   if (!done) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Scalar, Rows, Rows>> eig;
     if constexpr (Rows == 2 || Rows == 3) {
@@ -88,6 +87,30 @@ Eigen::Matrix<Scalar, Rows, 1> singularValuesFromGram(const Eigen::Matrix<Scalar
     s[i] = v > Scalar(0) ? Scalar(sqrt(v)) : Scalar(0);
   }
   return s;
+}
+
+}  // namespace detail
+
+/// Singular values (descending, padded with zeros) of B from the eigenvalues
+/// of A = B B^T (closed form for 2x2, psdEigenvalues3() for 3x3).
+template <typename Scalar, int Rows>
+Eigen::Matrix<Scalar, Rows, 1> singularValuesFromGram(const Eigen::Matrix<Scalar, Rows, Rows>& a) {
+  Eigen::Matrix<Scalar, Rows, 1> e;
+  bool done = false;
+  if constexpr (Rows == 3) done = psdEigenvalues3<Scalar>(a, e);
+  return detail::singularValuesFromEigenvalues<Scalar, Rows>(a, e, done);
+}
+
+/// singularValuesFromGram() of @p count 3x3 Gram matrices (at most 16) at
+/// once (psdEigenvalues3Batch()): the same values as one by one.
+template <typename Scalar>
+void singularValuesFromGram3Batch(const Matrix3<Scalar>* const* a, int count, Vector3<Scalar>* sv) {
+  Vector3<Scalar> e[16];
+  bool done[16];
+  const int n = count < 16 ? count : 16;
+  psdEigenvalues3Batch<Scalar>(a, n, e, done);
+  for (int i = 0; i < n; ++i) sv[i] = detail::singularValuesFromEigenvalues<Scalar, 3>(*a[i], e[i], done[i]);
+  for (int i = n; i < count; ++i) sv[i] = singularValuesFromGram<Scalar, 3>(*a[i]);
 }
 
 }  // namespace inhand
