@@ -61,7 +61,7 @@ namespace detail {
 /// work vectors (no heap use); a longer chain's are sized on the heap.
 inline constexpr int kInlineFingerJoints = 16;
 
-/// The WDLS inputs of the joints of an uncoupled finger (@p n joints from @p off).
+/// The WDLS inputs of an uncoupled finger's joints (from index @p off of q).
 template <typename Scalar, int MaxJoints, int Cap, typename DerivedQ, typename DerivedW>
 void fingerJoints(const Chain<Scalar, MaxJoints>& chain, int off, const Eigen::MatrixBase<DerivedQ>& q,
                   const Eigen::MatrixBase<DerivedW>& joint_weights, WdlsJoints<Scalar, Cap>& joints) {
@@ -167,8 +167,8 @@ inline constexpr int kIkBatch = 6;
 /// of all of them together (their Newton iterations interleave), then each of
 /// the later phases (wdls3Finish()'s) for every finger before the next, and
 /// the targets. The same operations per finger as solveWdls(), so the same
-/// results. Sets done[f - first] for each finger
-/// solved; the others (the kernel's refusals) are the caller's.
+/// results. Sets done[f - first] for each finger solved; the others (the
+/// kernel's refusals) are the caller's.
 template <int Cap, typename Scalar, int Fingers, int MaxJoints, typename DerivedU, typename DerivedQ>
 void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
                           const HandData<Scalar, Fingers, MaxJoints>& data, const Eigen::MatrixBase<DerivedU>& u,
@@ -200,8 +200,9 @@ void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
   Vector3<Scalar> sv[kIkBatch];
   for (int i = 0; i < count; ++i) gram[i] = &blk[i].gram;
   singularValuesFromGram3Batch<Scalar>(gram, count, sv);
-  // The kernel's phases a finger at a time, so that the fingers' chains of
-  // divisions (the LDL^T solves) overlap; ok[i] false drops a finger.
+  // Each later phase for every finger before the next phase, so that the
+  // fingers' chains of divisions (the LDL^T solves) overlap; ok[i] false
+  // leaves finger i to the caller.
   bool ok[kIkBatch];
   int pass2[kIkBatch];
   const auto phase = [&](int i, auto&& run) {
