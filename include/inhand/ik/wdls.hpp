@@ -491,13 +491,16 @@ decltype(auto) dispatchColumnCount(int n, const F& f) {
   }
 }
 
-/// The joint counts the fixed-size kernel unrolls for a bound of MaxCols.
+/// The joint counts the fixed-size kernel is instantiated for one by one
+/// (none: it takes the count at run time). Instantiations for 1 to 6 joints
+/// made the hand solve slower (more code between its phases) and the build
+/// 20 % longer; notes/performance_history.md.
 template <int MaxCols>
-inline constexpr int kWdlsUnrolledCols = MaxCols < 6 ? MaxCols : 6;
+inline constexpr int kWdlsUnrolledCols = 0;
 
 /// The common case of solveWdls() on fixed-size storage: three task rows, a
 /// compile-time bound on the joints, the Cholesky method; wdls3Begin(), the
-/// singular values, wdls3Finish(), unrolled up to six joints. @return false
+/// singular values, wdls3Finish(). @return false
 /// for the general path's cases (see those two).
 template <typename Scalar, int MaxCols, typename DerivedJ>
 bool wdlsCholesky3(const Eigen::MatrixBase<DerivedJ>& jacobian, const Vector3<Scalar>& u,
