@@ -325,8 +325,8 @@ TYPED_TEST(WdlsTest, CholeskyAndSvdAgreeIncludingSingularValues) {
 }
 
 TYPED_TEST(WdlsTest, TheFixedSizeKernelGivesTheGeneralPathsAnswer) {
-  // A compile-time joint bound runs the fixed-size Cholesky kernel (unrolled
-  // up to six joints, a loop beyond); a run-time bound runs the general path.
+  // A compile-time joint bound runs the fixed-size Cholesky kernel; a
+  // run-time bound runs the general path.
   // Both must agree on every report field for blocks of 1 to 8 joints, with
   // the damping, joint-limit and velocity-limit schemes all taking part.
   using S = TypeParam;
