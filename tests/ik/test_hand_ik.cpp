@@ -13,6 +13,27 @@ namespace {
 using inhand::Status;
 using namespace inhand_test;
 
+/// Finger @p f's joints as solveHandIk() gives them to its WDLS solve: the
+/// angles in @p q, unit weights and the model's limits.
+template <typename Model, typename Derived>
+inhand::WdlsJoints<typename Derived::Scalar, 5> fingerJoints(const Model& model, int f,
+                                                             const Eigen::MatrixBase<Derived>& q) {
+  const auto& chain = model.fingers[std::size_t(f)];
+  const int off = model.fingerOffset(f), n = chain.numJoints();
+  inhand::WdlsJoints<typename Derived::Scalar, 5> joints;
+  joints.q = q.segment(off, n);
+  joints.weight.setOnes(n);
+  joints.lower.resize(n);
+  joints.upper.resize(n);
+  joints.velocity_limit.resize(n);
+  for (int j = 0; j < n; ++j) {
+    joints.lower[j] = chain.joints[std::size_t(j)].lower;
+    joints.upper[j] = chain.joints[std::size_t(j)].upper;
+    joints.velocity_limit[j] = chain.joints[std::size_t(j)].velocity_limit;
+  }
+  return joints;
+}
+
 template <typename Scalar>
 class HandIkTest : public ::testing::Test {
  protected:
@@ -57,17 +78,7 @@ TYPED_TEST(HandIkTest, SolvesEachActiveFingerAndHoldsTheOthers) {
     EXPECT_TRUE(rep.status == Status::kOk || rep.status == Status::kDamped) << inhand::toString(rep.status);
     const int off = this->model.fingerOffset(f), n = this->model.fingers[std::size_t(f)].numJoints();
     // The block's own solve gives the same q_dot.
-    inhand::WdlsJoints<S, 5> joints;
-    joints.q = q.segment(off, n);
-    joints.weight.setOnes(n);
-    joints.lower.resize(n);
-    joints.upper.resize(n);
-    joints.velocity_limit.resize(n);
-    for (int j = 0; j < n; ++j) {
-      joints.lower[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].lower;
-      joints.upper[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].upper;
-      joints.velocity_limit[j] = this->model.fingers[std::size_t(f)].joints[std::size_t(j)].velocity_limit;
-    }
+    const inhand::WdlsJoints<S, 5> joints = fingerJoints(this->model, f, q);
     inhand::BoundedVector<S, 5> qdot;
     inhand::WdlsResult<S, 3> r;
     const inhand::Vector3<S> uf = u.template segment<3>(3 * f);
@@ -130,17 +141,7 @@ void compareFingersWithTheirOwnSolves() {
     for (int f = 0; f < 5; ++f) {
       const auto fs = std::size_t(f);
       const int off = model.fingerOffset(f), n = model.fingers[fs].numJoints();
-      inhand::WdlsJoints<S, 5> joints;
-      joints.q = q.segment(off, n);
-      joints.weight.setOnes(n);
-      joints.lower.resize(n);
-      joints.upper.resize(n);
-      joints.velocity_limit.resize(n);
-      for (int j = 0; j < n; ++j) {
-        joints.lower[j] = model.fingers[fs].joints[std::size_t(j)].lower;
-        joints.upper[j] = model.fingers[fs].joints[std::size_t(j)].upper;
-        joints.velocity_limit[j] = model.fingers[fs].joints[std::size_t(j)].velocity_limit;
-      }
+      const inhand::WdlsJoints<S, 5> joints = fingerJoints(model, f, q);
       const Eigen::Matrix<S, 3, Eigen::Dynamic, 0, 3, 5> jac = data.finger[fs].jacobian;
       inhand::BoundedVector<S, 5> qdot;
       inhand::WdlsResult<S, 3> own;

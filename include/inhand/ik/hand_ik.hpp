@@ -176,7 +176,6 @@ void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
                           const HandIkOptions<Scalar, Fingers, MaxJoints>& params,
                           const FixedOrDynamicArray<bool, Fingers>& enabled, int first, int last, bool* done,
                           HandIkResult<Scalar, Fingers, MaxJoints>& result) {
-  constexpr int kUnrolled = kWdlsUnrolledCols<Cap>;
   WdlsJoints<Scalar, Cap> joints[kIkBatch];
   Wdls3Block<Scalar, Cap> blk[kIkBatch];
   Vector3<Scalar> uf[kIkBatch];
@@ -190,11 +189,9 @@ void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
       continue;
     fingerJoints(chain, model.fingerOffset(f), q, params.joint_weights, joints[count]);
     uf[count] = u.template segment<3>(3 * f);
-    const bool begun = dispatchColumnCount<1, kUnrolled>(n, [&](auto cols) {
-      return wdls3Begin<decltype(cols)::value>(blk[count], data.finger[fs].jacobian, uf[count], joints[count],
-                                               params.task_weights[fs], params.options);
-    });
-    if (begun) finger[count++] = f;
+    if (wdls3Begin(blk[count], data.finger[fs].jacobian, uf[count], joints[count], params.task_weights[fs],
+                   params.options))
+      finger[count++] = f;
   }
   const Matrix3<Scalar>* gram[kIkBatch] = {};
   Vector3<Scalar> sv[kIkBatch];
@@ -205,30 +202,20 @@ void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
   // leaves finger i to the caller.
   bool ok[kIkBatch];
   int pass2[kIkBatch];
-  const auto phase = [&](int i, auto&& run) {
-    const int n = model.fingers[static_cast<std::size_t>(finger[i])].numJoints();
-    return dispatchColumnCount<1, kUnrolled>(n, [&](auto cols) { return run(decltype(cols)()); });
-  };
   for (int i = 0; i < count; ++i) {
     const auto fs = static_cast<std::size_t>(finger[i]);
     ok[i] = wdls3Damping(blk[i], sv[i], model.fingers[fs].numJoints(), params.options, result.finger[fs]);
   }
   for (int i = 0; i < count; ++i)
-    if (ok[i])
-      ok[i] =
-          phase(i, [&](auto cols) { return wdls3Solve<decltype(cols)::value>(blk[i], int(joints[i].q.size()), true); });
+    if (ok[i]) ok[i] = wdls3Solve(blk[i], int(joints[i].q.size()), true);
   for (int i = 0; i < count; ++i) {
     if (!ok[i]) continue;
     const auto fs = static_cast<std::size_t>(finger[i]);
-    pass2[i] = phase(i, [&](auto cols) {
-      return wdls3JointLimits<decltype(cols)::value>(blk[i], joints[i], params.options, result.finger[fs]);
-    });
+    pass2[i] = wdls3JointLimits(blk[i], joints[i], params.options, result.finger[fs]);
     ok[i] = pass2[i] != 0;
   }
   for (int i = 0; i < count; ++i)
-    if (ok[i] && pass2[i] == 2)
-      ok[i] = phase(
-          i, [&](auto cols) { return wdls3Solve<decltype(cols)::value>(blk[i], int(joints[i].q.size()), false); });
+    if (ok[i] && pass2[i] == 2) ok[i] = wdls3Solve(blk[i], int(joints[i].q.size()), false);
   for (int i = 0; i < count; ++i) {
     if (!ok[i]) continue;
     const int f = finger[i];
@@ -236,11 +223,7 @@ void solveFingersTogether(const HandModel<Scalar, Fingers, MaxJoints>& model,
     const auto& chain = model.fingers[fs];
     auto& report = result.finger[fs];
     BoundedVector<Scalar, Cap> qdot_f;
-    const bool solved = phase(i, [&](auto cols) {
-      return wdls3End<decltype(cols)::value>(blk[i], data.finger[fs].jacobian, uf[i], joints[i], params.options, qdot_f,
-                                             report);
-    });
-    if (!solved) continue;
+    if (!wdls3End(blk[i], data.finger[fs].jacobian, uf[i], joints[i], params.options, qdot_f, report)) continue;
     writeFingerTargets(chain, model.fingerOffset(f), qdot_f, q, dt, report, result);
     done[f - first] = true;
   }

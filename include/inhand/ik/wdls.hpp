@@ -301,10 +301,9 @@ struct Wdls3Block {
 /// B, W_q^-1/2 and B B^T of @p blk for the joint weights @p w; false for a
 /// non-finite B B^T (every entry of J and W^-1/2 is in a diagonal sum: a NaN
 /// or Inf in J shows there).
-template <int N, typename Scalar, int K>
-INHAND_ALWAYS_INLINE bool wdls3Gram(Wdls3Block<Scalar, K>& blk, int n_runtime, const Scalar* w, Matrix3<Scalar>& m) {
+template <typename Scalar, int K>
+INHAND_ALWAYS_INLINE bool wdls3Gram(Wdls3Block<Scalar, K>& blk, int n, const Scalar* w, Matrix3<Scalar>& m) {
   using std::sqrt;
-  const int n = N > 0 ? N : n_runtime;
   for (int j = 0; j < n; ++j) {
     blk.winv[j] = w[j] == Scalar(1) ? Scalar(1) : Scalar(Scalar(1) / Scalar(sqrt(w[j])));
     for (int r = 0; r < 3; ++r) blk.bm[r][j] = blk.sj[r][j] * blk.winv[j];
@@ -324,18 +323,17 @@ INHAND_ALWAYS_INLINE bool wdls3Gram(Wdls3Block<Scalar, K>& blk, int n_runtime, c
   return true;
 }
 
-/// The first phase of the fixed-size kernel for a block of N joints (N > 0:
-/// every loop has a fixed trip count and unrolls; N = 0: the block's
-/// n <= K joints at run time): checks the inputs as it reads them, scales J
+/// The first phase of the fixed-size kernel for a block of n = J.cols() <= K
+/// joints: checks the inputs as it reads them, scales J
 /// and u by the task weights, and forms the first pass's B B^T in blk.gram.
 /// @return false for anything the general path treats otherwise (a NaN, a
 /// weight not > 0). The caller has checked the sizes and validWdlsOptions().
-template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+template <typename Scalar, int K, int MaxCols, typename DerivedJ>
 INHAND_ALWAYS_INLINE bool wdls3Begin(Wdls3Block<Scalar, K>& blk, const Eigen::MatrixBase<DerivedJ>& jacobian,
                                      const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
                                      const Vector3<Scalar>& task_weights, const WdlsOptions<Scalar>& options) {
   using std::sqrt;
-  const int n = N > 0 ? N : int(jacobian.cols());
+  const int n = int(jacobian.cols());
   for (int r = 0; r < 3; ++r) {
     const Scalar tw = task_weights[r];
     if (!isFinite(tw) || !(tw > Scalar(0))) return false;
@@ -350,7 +348,7 @@ INHAND_ALWAYS_INLINE bool wdls3Begin(Wdls3Block<Scalar, K>& blk, const Eigen::Ma
   if (!isFinite(blk.b[0]) || !isFinite(blk.b[1]) || !isFinite(blk.b[2])) return false;
   for (int j = 0; j < n; ++j)
     for (int r = 0; r < 3; ++r) blk.sj[r][j] = blk.sx[r] * jacobian(r, j);
-  return wdls3Gram<N>(blk, n, joints.weight.data(), blk.gram);
+  return wdls3Gram(blk, n, joints.weight.data(), blk.gram);
 }
 
 // The phases after wdls3Begin(), given the singular values of blk.gram:
@@ -393,9 +391,8 @@ INHAND_ALWAYS_INLINE bool wdls3Damping(Wdls3Block<Scalar, K>& blk, const Vector3
 
 /// blk.y = blk.m^-1 b and then q_dot = W^-1/2 B^T y into blk.qd; the
 /// joint-limit pass (@p first false) also checks the conditioning bound.
-template <int N, typename Scalar, int K>
-INHAND_ALWAYS_INLINE bool wdls3Solve(Wdls3Block<Scalar, K>& blk, int n_runtime, bool first) {
-  const int n = N > 0 ? N : n_runtime;
+template <typename Scalar, int K>
+INHAND_ALWAYS_INLINE bool wdls3Solve(Wdls3Block<Scalar, K>& blk, int n, bool first) {
   const Scalar kappa = Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon();
   Scalar det = Scalar(0);
   if (!ldltSolve<Scalar, 3>(blk.m, blk.b, blk.y, det)) return false;
@@ -414,15 +411,15 @@ INHAND_ALWAYS_INLINE bool wdls3Solve(Wdls3Block<Scalar, K>& blk, int n_runtime, 
 /// After the first pass: the joint-limit weights, and when one is raised
 /// blk.m of the joint-limit pass (with the first pass's damping).
 /// @return 0: a non-finite B B^T; 1: no joint-limit pass; 2: blk.m is ready for it.
-template <int N, typename Scalar, int K, int MaxCols>
+template <typename Scalar, int K, int MaxCols>
 INHAND_ALWAYS_INLINE int wdls3JointLimits(Wdls3Block<Scalar, K>& blk, const WdlsJoints<Scalar, MaxCols>& joints,
                                           const WdlsOptions<Scalar>& options, const WdlsResult<Scalar, 3>& report) {
-  const int n = N > 0 ? N : int(joints.weight.size());
+  const int n = int(joints.weight.size());
   if (!options.joint_limit_weighting ||
       !jointLimitWeights(n, joints.q.data(), joints.lower.data(), joints.upper.data(), joints.weight.data(), blk.qd,
                          options.max_joint_weight, blk.wjl))
     return 1;
-  if (!wdls3Gram<N>(blk, n, blk.wjl, blk.m)) return 0;
+  if (!wdls3Gram(blk, n, blk.wjl, blk.m)) return 0;
   const Scalar lambda2 = report.lambda * report.lambda;
   blk.m(0, 0) += lambda2;
   blk.m(1, 1) += lambda2;
@@ -431,14 +428,14 @@ INHAND_ALWAYS_INLINE int wdls3JointLimits(Wdls3Block<Scalar, K>& blk, const Wdls
 }
 
 /// The velocity scaling, the residual and the status; q_dot into @p qdot.
-template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+template <typename Scalar, int K, int MaxCols, typename DerivedJ>
 INHAND_ALWAYS_INLINE bool wdls3End(Wdls3Block<Scalar, K>& blk, const Eigen::MatrixBase<DerivedJ>& jacobian,
                                    const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
                                    const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
                                    WdlsResult<Scalar, 3>& report) {
   using std::abs;
   using std::sqrt;
-  const int n = N > 0 ? N : int(jacobian.cols());
+  const int n = int(jacobian.cols());
   if (options.velocity_limits) {
     Scalar ratio = Scalar(1);  // max_j |q_dot_j| / v_j where above 1 (divides only then)
     for (int j = 0; j < n; ++j) {
@@ -467,36 +464,17 @@ INHAND_ALWAYS_INLINE bool wdls3End(Wdls3Block<Scalar, K>& blk, const Eigen::Matr
 }
 
 /// The phases after wdls3Begin() for one block, in order.
-template <int N, typename Scalar, int K, int MaxCols, typename DerivedJ>
+template <typename Scalar, int K, int MaxCols, typename DerivedJ>
 bool wdls3Finish(Wdls3Block<Scalar, K>& blk, const Vector3<Scalar>& sv, const Eigen::MatrixBase<DerivedJ>& jacobian,
                  const Vector3<Scalar>& u, const WdlsJoints<Scalar, MaxCols>& joints,
                  const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
                  WdlsResult<Scalar, 3>& report) {
   const int n = int(jacobian.cols());
-  if (!wdls3Damping(blk, sv, n, options, report) || !wdls3Solve<N>(blk, n, true)) return false;
-  const int limits = wdls3JointLimits<N>(blk, joints, options, report);
-  if (limits == 0 || (limits == 2 && !wdls3Solve<N>(blk, n, false))) return false;
-  return wdls3End<N>(blk, jacobian, u, joints, options, qdot, report);
+  if (!wdls3Damping(blk, sv, n, options, report) || !wdls3Solve(blk, n, true)) return false;
+  const int limits = wdls3JointLimits(blk, joints, options, report);
+  if (limits == 0 || (limits == 2 && !wdls3Solve(blk, n, false))) return false;
+  return wdls3End(blk, jacobian, u, joints, options, qdot, report);
 }
-
-/// Calls @p f with std::integral_constant<int, n> for n in [N, Last], else
-/// with std::integral_constant<int, 0>.
-template <int N, int Last, typename F>
-decltype(auto) dispatchColumnCount(int n, const F& f) {
-  if constexpr (N > Last) {
-    return f(std::integral_constant<int, 0>());
-  } else {
-    if (n == N) return f(std::integral_constant<int, N>());
-    return dispatchColumnCount<N + 1, Last>(n, f);
-  }
-}
-
-/// The joint counts the fixed-size kernel is instantiated for one by one
-/// (none: it takes the count at run time). Instantiations for 1 to 6 joints
-/// made the hand solve slower (more code between its phases) and the build
-/// 20 % longer; notes/performance_history.md.
-template <int MaxCols>
-inline constexpr int kWdlsUnrolledCols = 0;
 
 /// The common case of solveWdls() on fixed-size storage: three task rows, a
 /// compile-time bound on the joints, the Cholesky method; wdls3Begin(), the
@@ -507,13 +485,10 @@ bool wdlsCholesky3(const Eigen::MatrixBase<DerivedJ>& jacobian, const Vector3<Sc
                    const WdlsJoints<Scalar, MaxCols>& joints, const Vector3<Scalar>& task_weights,
                    const WdlsOptions<Scalar>& options, BoundedVector<Scalar, MaxCols>& qdot,
                    WdlsResult<Scalar, 3>& report) {
-  return dispatchColumnCount<1, kWdlsUnrolledCols<MaxCols>>(int(jacobian.cols()), [&](auto cols) {
-    constexpr int N = decltype(cols)::value;
-    Wdls3Block<Scalar, (N > 0 ? N : MaxCols)> blk;
-    if (!wdls3Begin<N>(blk, jacobian, u, joints, task_weights, options)) return false;
-    const Vector3<Scalar> sv = singularValuesFromGram<Scalar, 3>(blk.gram);
-    return wdls3Finish<N>(blk, sv, jacobian, u, joints, options, qdot, report);
-  });
+  Wdls3Block<Scalar, MaxCols> blk;
+  if (!wdls3Begin(blk, jacobian, u, joints, task_weights, options)) return false;
+  const Vector3<Scalar> sv = singularValuesFromGram<Scalar, 3>(blk.gram);
+  return wdls3Finish(blk, sv, jacobian, u, joints, options, qdot, report);
 }
 
 }  // namespace detail
