@@ -378,6 +378,12 @@ std::vector<OptionSpec> buildTable() {
       {{"V", 1e-6, 0.1, "m/s", false, true}},
       [](C& c, const V& v) { c.sim.contact.transition_velocity = v.numbers()[0]; },
       [](const C& c) { return Groups{{c.sim.contact.transition_velocity}}; }));
+  t.push_back(numberOption(
+      "--frozen-slip-velocity", kObject, "V",
+      "the transition velocity while the object is frozen for the grasp (Simbody; 0: --slip-velocity's)",
+      {{"V", 0, 0.1, "m/s", false, true}},
+      [](C& c, const V& v) { c.sim.contact.frozen_transition_velocity = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.sim.contact.frozen_transition_velocity}}; }));
   // task
   t.push_back(wordOption(
       "--task", kTask, "NAME", "phase 2's task", {"translate", "rotate", "translate+rotate", "hold", "waypoints"},

@@ -712,6 +712,7 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"dynamic_friction", ct.dynamic_friction},
                 {"viscous_friction", ct.viscous_friction},
                 {"transition_velocity", ct.transition_velocity},
+                {"frozen_transition_velocity", ct.frozen_transition_velocity},
                 {"mesh_layer", ct.mesh_layer},
                 {"soft_finger", ct.soft_finger}}},
               {"servo",
@@ -862,7 +863,8 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["load_compensation"] = parameters["controller"]["load_compensation"];
   o["servo"] = {{"kp", config.sim.servo.kp}, {"kd", config.sim.servo.kd}};
   o["contact"] = {{"soft_finger", config.sim.contact.soft_finger},
-                  {"transition_velocity", config.sim.contact.transition_velocity}};
+                  {"transition_velocity", config.sim.contact.transition_velocity},
+                  {"frozen_transition_velocity", config.sim.contact.frozen_transition_velocity}};
   o["faults"] = parameters["faults"];
   o["parameters"] = parameters;
   o["phase2_start"] = r.phase2_start;

@@ -320,7 +320,7 @@ struct HandSimulation::Impl {
       const double a = std::cbrt(3 * fn * chain.fingertip.radius / (4 * k));
       const double limit = p.soft_finger * (3 * Pi / 16) * mu * a * fn;
       const double w = dot(w_object - link.getBodyAngularVelocity(s), normal);
-      const double w_t = p.transition_velocity / a;
+      const double w_t = contact.getTransitionVelocity() / a;
       const double moment = -limit * w / std::sqrt(w * w + w_t * w_t);
       object.applyBodyTorque(s, moment * normal, body_forces);
       link.applyBodyTorque(s, -moment * normal, body_forces);
@@ -485,6 +485,8 @@ void HandSimulation::freezeObject() {
   State& s = impl_->editState();
   impl_->object.lock(s, Motion::Position);
   impl_->frozen = true;
+  if (impl_->config.contact.frozen_transition_velocity > 0)
+    impl_->contact.setTransitionVelocity(impl_->config.contact.frozen_transition_velocity);
   impl_->changed();
 }
 
@@ -493,6 +495,7 @@ void HandSimulation::unfreezeObject() {
   State& s = impl_->editState();
   impl_->object.unlock(s);
   impl_->frozen = false;
+  impl_->contact.setTransitionVelocity(impl_->config.contact.transition_velocity);
   impl_->changed();
 }
 

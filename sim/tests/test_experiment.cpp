@@ -589,24 +589,26 @@ INSTANTIATE_TEST_SUITE_P(Objects, CameraTargets,
 // ~0.2 mm/s, which is the drift (issue 32's target: 2 mm and 0.03 rad over
 // the task on the sphere, box and cylinder). The cylinder also tilts by
 // torsional creep at its contacts, 0.074 rad over the task: over the target,
-// held to that here; with a tenth of the transition velocity it drifts
-// 0.11 mm and 0.005 rad.
+// held to that here. At 0.2 mm/s (with 10 mm/s while frozen, so that the
+// release stays gentle) it drifts 0.23 mm and 0.012 rad.
 struct TactileOnlyCase {
   inhand_sim::ObjectShape shape;
-  double slip_velocity;  // the rig's friction transition velocity [m/s]
+  double slip_velocity;         // the rig's friction transition velocity [m/s]
+  double frozen_slip_velocity;  // the same while the object is frozen (0: slip_velocity)
   double max_position, max_angle;
 };
 
 class TactileOnly : public ::testing::TestWithParam<TactileOnlyCase> {};
 
 std::string tactileOnlyCaseName(const ::testing::TestParamInfo<TactileOnlyCase>& info) {
-  return std::string(inhand_sim::toString(info.param.shape)) + (info.param.slip_velocity < 1e-3 ? "_stiction" : "");
+  return std::string(inhand_sim::toString(info.param.shape)) + (info.param.slip_velocity < 1e-3 ? "_slow_creep" : "");
 }
 
 TEST_P(TactileOnly, TheEstimateDriftsByTheCreepAlone) {
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
   config.sim.contact.transition_velocity = GetParam().slip_velocity;
+  config.sim.contact.frozen_transition_velocity = GetParam().frozen_slip_velocity;
   config.sensing.tactile_only = true;
   const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
@@ -620,10 +622,33 @@ TEST_P(TactileOnly, TheEstimateDriftsByTheCreepAlone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, TactileOnly,
-                         ::testing::Values(TactileOnlyCase{inhand_sim::ObjectShape::kSphere, 1e-3, 2e-3, 0.03},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kBox, 1e-3, 2e-3, 0.03},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 1e-3, 2e-3, 0.085},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 1e-4, 0.3e-3, 0.01}),
+                         ::testing::Values(TactileOnlyCase{inhand_sim::ObjectShape::kSphere, 1e-3, 0, 2e-3, 0.03},
+                                           TactileOnlyCase{inhand_sim::ObjectShape::kBox, 1e-3, 0, 2e-3, 0.03},
+                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 1e-3, 0, 2e-3, 0.085},
+                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 2e-4, 1e-2, 0.4e-3,
+                                                           0.02}),
                          tactileOnlyCaseName);
+
+// The release after the grasp's squeeze on the frozen object: the fingertips
+// slide over it at ~0.1 mm/s, and below the transition velocity that slide
+// builds a friction the lock carries and the release lets go at once. At
+// 0.2 mm/s it kicks the cylinder 1.57 mm off its pose during the
+// stabilisation; with 10 mm/s while frozen (less friction stored) 0.15 mm.
+TEST(Release, AFasterFrozenTransitionVelocityKeepsItGentle) {
+  inhand_sim::ExperimentOptions config;
+  config.sim.object.shape = inhand_sim::ObjectShape::kCylinder;
+  config.task.kind = inhand_sim::Task::kHold;
+  config.task.hold_time = 0.1;  // the stabilisation (1 s) is what is measured
+  config.sim.contact.transition_velocity = 2e-4;
+  const auto kicked = inhand_sim::runExperiment(config);
+  config.sim.contact.frozen_transition_velocity = 1e-2;
+  const auto gentle = inhand_sim::runExperiment(config);
+  ASSERT_TRUE(kicked.ok) << kicked.message;
+  ASSERT_TRUE(gentle.ok) << gentle.message;
+  ASSERT_EQ(kicked.phases.front().name, "stabilise");
+  ASSERT_EQ(gentle.phases.front().name, "stabilise");
+  EXPECT_GT(kicked.phases.front().max_position, 1e-3);
+  EXPECT_LT(gentle.phases.front().max_position, 0.3e-3);
+}
 
 }  // namespace

@@ -58,7 +58,13 @@ struct ContactOptions {
   double dynamic_friction = 0.8;      ///< mu_d.
   double viscous_friction = 0.0;      ///< mu_v [s/m].
   double transition_velocity = 1e-3;  ///< Below this slip speed friction is smoothed [m/s].
-  double mesh_layer = 0.002;          ///< Elastic-foundation layer thickness of meshed objects [m].
+  /// The transition velocity while the object is frozen (phase 0, the
+  /// grasp's squeeze), Simbody only; 0: transition_velocity. The closing
+  /// fingertips slide over the frozen object, and the friction that slide
+  /// builds below the transition velocity is carried by the lock until the
+  /// release lets it go at once; a higher value here stores less of it.
+  double frozen_transition_velocity = 0;
+  double mesh_layer = 0.002;  ///< Elastic-foundation layer thickness of meshed objects [m].
   /// Soft-finger torsional friction at the fingertips, as a fraction of a
   /// Hertz patch's: each fingertip contact resists the object's spin about
   /// its normal with a moment of up to soft_finger * (3 pi / 16) mu_d a f_n,
