@@ -105,6 +105,14 @@ int main(int argc, char** argv) {
         "imbalance %.2f\n",
         r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
         std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
+  if (r.plan.ok && inhand_sim::thumbOnMidline(config)) {
+    const double thumb_shift = (r.pose_plan.ok ? r.pose_plan : r.plan).thumb_shift;  // the plan grasped
+    if (thumb_shift == 0)
+      std::printf("grasp: the thumb on the fingers' midline\n");
+    else
+      std::printf("grasp: none with the thumb on the fingers' midline; the thumb %.1f mm along them from it\n",
+                  1e3 * thumb_shift);
+  }
   if (r.plan.ok && config.grasp.task_aware)
     std::printf(
         "grasp with room for the task: joint margin %.3f rad, %.3f rad over the task, fingertips %.1f mm "

@@ -649,6 +649,22 @@ std::vector<OptionSpec> buildTable() {
       "plan the grasp with room for the task: the postures with the fingertips carried to the "
       "task's extremes count in the planner's joint margin",
       [](C& c) { c.grasp.task_aware = true; }, [](const C& c) { return c.grasp.task_aware; }));
+  t.push_back(wordOption(
+      "--thumb-midline", kController, "MODE",
+      "keep the grasp's thumb on the fingers' midline (the hand's thumb shifts only where no grasp is found "
+      "there): on, off, or auto (on with --tactile-only: the weight then leaves no moment about the grasp axis "
+      "for the contacts to creep under unseen)",
+      {"auto", "on", "off"},
+      [](C& c, const V& v) {
+        c.grasp.thumb_midline = v.word == "on"    ? ThumbMidline::kOn
+                                : v.word == "off" ? ThumbMidline::kOff
+                                                  : ThumbMidline::kAuto;
+      },
+      [](const C& c) {
+        return std::string(c.grasp.thumb_midline == ThumbMidline::kOn    ? "on"
+                           : c.grasp.thumb_midline == ThumbMidline::kOff ? "off"
+                                                                         : "auto");
+      }));
   t.push_back(flagOption(
       "--cold-start", kController,
       "the controller starts from the measured angles, not the squeeze's targets (drops the grip's "

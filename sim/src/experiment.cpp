@@ -131,6 +131,11 @@ void usePaperLaw(ExperimentOptions& config) {
   config.controller.motion = paper.motion;
 }
 
+bool thumbOnMidline(const ExperimentOptions& config) {
+  return config.grasp.thumb_midline == ThumbMidline::kOn ||
+         (config.grasp.thumb_midline == ThumbMidline::kAuto && config.sensing.tactile_only);
+}
+
 std::vector<inhand::Pose<double>> taskDisplacements(const ExperimentOptions& config) {
   std::vector<inhand::Pose<double>> moves;
   const auto translation = [&] {
@@ -180,6 +185,7 @@ ExperimentResult runExperimentOn(const Model& model, const SimHand& hand, const 
   GraspPlanOptions plan_options;
   plan_options.coupled = config.hand.coupled;
   if (config.grasp.task_aware) plan_options.task = taskDisplacements(config);
+  plan_options.thumb_midline = thumbOnMidline(config);
   result.plan = planGrasp(hand, config.sim.object, plan_options);
   if (!result.plan.ok) {
     result.message = "grasp planning failed: " + result.plan.message;
@@ -661,6 +667,10 @@ const char* graspOnPoseName(GraspOnPose g) {
   return g == GraspOnPose::kCarry ? "carry" : g == GraspOnPose::kReplan ? "replan" : "off";
 }
 
+const char* thumbMidlineName(ThumbMidline t) {
+  return t == ThumbMidline::kOn ? "on" : t == ThumbMidline::kOff ? "off" : "auto";
+}
+
 const char* integratorName(IntegratorKind k) {
   switch (k) {
     case IntegratorKind::kCPodesBdf:
@@ -767,6 +777,7 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"end_share", g.end_share},
                 {"on_pose", graspOnPoseName(c.grasp.on_pose)},
                 {"task_aware", c.grasp.task_aware},
+                {"thumb_midline", thumbMidlineName(c.grasp.thumb_midline)},
                 {"object_offset", poseJson(c.grasp.object_offset)}}},
               {"task",
                {{"kind", toString(c.task.kind)},
@@ -897,6 +908,9 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
                            {"joint_margin", r.plan.joint_margin},
                            {"task_margin", r.plan.task_margin},
                            {"task_shortfall", r.plan.task_shortfall}};
+  o["grasp_thumb"] = {{"midline", thumbMidlineName(config.grasp.thumb_midline)},
+                      {"on_midline", thumbOnMidline(config)},
+                      {"shift", (r.pose_plan.ok ? r.pose_plan : r.plan).thumb_shift}};
   o["grasp_imbalance"] = {
       {"planned", r.plan.imbalance}, {"actual", r.grasp.imbalance}, {"net_normal_force", r.grasp.net_normal_force}};
   Json phases = Json::array();

@@ -504,6 +504,7 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
     plan.task_shortfall = reach.shortfall;
     plan.clearance = clearance;
     plan.approach = options.approach;
+    plan.thumb_shift = k.thumb_dx;
     // Margin from the joint limits and clearance, normals near y.
     double misalignment = 0;  // normals away from the grasp axis (sphere, ellipsoid)
     for (int f : hand.fingers) misalignment += 1 - std::abs(plan.contact_normal[std::size_t(f)].dot(d));
@@ -533,11 +534,17 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
   };
   if (around) {  // the object is where it is: only the contacts move
     const double theta = std::atan2(around->reference(2, 1), around->reference(1, 1));
-    for (double spread : {1.0, 0.8, 0.6})
-      for (double thumb_dx : {-0.005, 0.0, 0.005, 0.01})
-        for (double ray_dz = -0.006; ray_dz <= 0.00601; ray_dz += 0.002)
-          for (double thumb_dz = -0.006; thumb_dz <= 0.00601; thumb_dz += 0.002)
-            consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz, 0});
+    const auto search = [&](const std::vector<double>& thumb_shifts) {
+      for (double spread : {1.0, 0.8, 0.6})
+        for (double thumb_dx : thumb_shifts)
+          for (double ray_dz = -0.006; ray_dz <= 0.00601; ray_dz += 0.002)
+            for (double thumb_dz = -0.006; thumb_dz <= 0.00601; thumb_dz += 0.002)
+              consider({0, 0, theta, spread, thumb_dx, ray_dz, thumb_dz, 0});
+    };
+    if (options.thumb_midline) search({0.0});
+    if (!best.ok)
+      search(options.thumb_midline ? std::vector<double>{-0.005, 0.005, 0.01}
+                                   : std::vector<double>{-0.005, 0.0, 0.005, 0.01});
     if (!best.ok) {
       best = GraspPlan();
       best.message =
@@ -564,17 +571,29 @@ GraspPlan planGraspImpl(const Model& model, const GraspHand& hand, const ObjectO
                                                                        : object.semi_axes.z();
     if (0.6 * reach > 0.8 * half_width) spreads.push_back(0.8 * half_width / reach);
   }
-  const auto grid = [&](double h) {
+  const auto grid = [&](double h, const std::vector<double>& thumb_shifts) {
     for (double shift : hand.object_x_shifts)
       for (double spread : spreads)
-        for (double thumb_dx : hand.thumb_x_shifts)
+        for (double thumb_dx : thumb_shifts)
           for (double cz = hand.object_z_min; cz <= hand.object_z_max + 1e-4; cz += 0.015 * h)
             for (double gap = hand.object_gap_min; gap <= hand.object_gap_max + 1e-4; gap += 0.007 * h)
               for (double theta = -0.8; theta <= 1.4001; theta += 0.2 * h)
                 consider({cz, gap, theta, spread, thumb_dx, 0, 0, shift});
   };
-  grid(1.0);
-  if (!best.ok) grid(0.5);
+  // The thumb on the fingers' midline first (GraspPlanOptions::thumb_midline),
+  // then the hand's shifts.
+  std::vector<std::vector<double>> thumb_searches{hand.thumb_x_shifts};
+  if (options.thumb_midline) {
+    std::vector<double>& others = thumb_searches.front();
+    others.erase(std::remove(others.begin(), others.end(), 0.0), others.end());
+    thumb_searches.insert(thumb_searches.begin(), std::vector<double>{0.0});
+  }
+  for (const auto& thumb_shifts : thumb_searches) {
+    if (thumb_shifts.empty()) continue;
+    grid(1.0, thumb_shifts);
+    if (!best.ok) grid(0.5, thumb_shifts);
+    if (best.ok) break;
+  }
   if (!best.ok) {
     best = GraspPlan();
     best.message = "no posture of the thumb and the fingers reaches the object with its links clear" + why();

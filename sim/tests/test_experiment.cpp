@@ -586,48 +586,74 @@ INSTANTIATE_TEST_SUITE_P(Objects, CameraTargets,
 // first pose by the fingertips' motion. It cannot see the object slide over
 // the fingertips, and the rig's friction lets it creep below its transition
 // velocity (1 mm/s; docs/simulation.md): the object sags under its weight at
-// ~0.2 mm/s, which is the drift (issue 32's target: 2 mm and 0.03 rad over
-// the task on the sphere, box and cylinder). The cylinder also tilts by
-// torsional creep at its contacts, 0.074 rad over the task: over the target,
-// held to that here. At 0.2 mm/s (with 10 mm/s while frozen, so that the
-// release stays gentle) it drifts 0.23 mm and 0.012 rad.
+// ~0.2 mm/s, which is the position drift.
 struct TactileOnlyCase {
   inhand_sim::ObjectShape shape;
-  double slip_velocity;         // the rig's friction transition velocity [m/s]
-  double frozen_slip_velocity;  // the same while the object is frozen (0: slip_velocity)
+  inhand_sim::ThumbMidline thumb;  // the grasp's thumb (kAuto: on the fingers' midline, tactile-only)
   double max_position, max_angle;
+  double min_angle;  // > 0: the drift is at least this [rad]
 };
 
 class TactileOnly : public ::testing::TestWithParam<TactileOnlyCase> {};
 
 std::string tactileOnlyCaseName(const ::testing::TestParamInfo<TactileOnlyCase>& info) {
-  return std::string(inhand_sim::toString(info.param.shape)) + (info.param.slip_velocity < 1e-3 ? "_slow_creep" : "");
+  return std::string(inhand_sim::toString(info.param.shape)) +
+         (info.param.thumb == inhand_sim::ThumbMidline::kOff ? "_thumb_shifted" : "");
 }
 
+// Issue 32's tactile-only targets (2 mm, 0.03 rad) on the four objects. The
+// cylinder with the thumb where the planner's search puts it otherwise (10 mm
+// along the fingers from their midline) tilts 0.075 rad: the weight's moment
+// about the balanced forces' friction centre, carried by the contacts'
+// friction in torsion, creeps at the rig's regularised friction unseen.
 TEST_P(TactileOnly, TheEstimateDriftsByTheCreepAlone) {
   inhand_sim::ExperimentOptions config;
   config.sim.object.shape = GetParam().shape;
-  config.sim.contact.transition_velocity = GetParam().slip_velocity;
-  config.sim.contact.frozen_transition_velocity = GetParam().frozen_slip_velocity;
+  config.grasp.thumb_midline = GetParam().thumb;
   config.sensing.tactile_only = true;
   const auto r = inhand_sim::runExperiment(config);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_EQ(r.camera_frames, 0);
+  EXPECT_EQ(r.plan.thumb_shift == 0, GetParam().thumb != inhand_sim::ThumbMidline::kOff);
   EXPECT_GT(r.estimate_max_position, 0.0);
   EXPECT_LE(r.estimate_max_position, GetParam().max_position);
   EXPECT_LE(r.estimate_max_angle, GetParam().max_angle);
+  if (GetParam().min_angle > 0) {
+    EXPECT_GE(r.estimate_max_angle, GetParam().min_angle);
+  }
   // The controller tracks its estimate: the object's true error is the drift.
   EXPECT_LE(r.phases[1].max_position, GetParam().max_position + 0.5e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Objects, TactileOnly,
-                         ::testing::Values(TactileOnlyCase{inhand_sim::ObjectShape::kSphere, 1e-3, 0, 2e-3, 0.03},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kBox, 1e-3, 0, 2e-3, 0.03},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 1e-3, 0, 2e-3, 0.085},
-                                           TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, 2e-4, 1e-2, 0.4e-3,
-                                                           0.02}),
-                         tactileOnlyCaseName);
+using inhand_sim::ThumbMidline;
+
+// --thumb-midline auto is on with --tactile-only only: the camera and the
+// exact pose keep the planner's search.
+TEST(ThumbMidline, AutoIsOnWithTactileOnlyAlone) {
+  inhand_sim::ExperimentOptions config;
+  EXPECT_EQ(config.grasp.thumb_midline, ThumbMidline::kAuto);
+  EXPECT_FALSE(inhand_sim::thumbOnMidline(config));
+  config.sensing.camera.enabled = true;
+  EXPECT_FALSE(inhand_sim::thumbOnMidline(config));
+  config.sensing.camera.enabled = false;
+  config.sensing.tactile_only = true;
+  EXPECT_TRUE(inhand_sim::thumbOnMidline(config));
+  config.grasp.thumb_midline = ThumbMidline::kOff;
+  EXPECT_FALSE(inhand_sim::thumbOnMidline(config));
+  config.sensing.tactile_only = false;
+  config.grasp.thumb_midline = ThumbMidline::kOn;
+  EXPECT_TRUE(inhand_sim::thumbOnMidline(config));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Objects, TactileOnly,
+    ::testing::Values(TactileOnlyCase{inhand_sim::ObjectShape::kSphere, ThumbMidline::kAuto, 2e-3, 0.03, 0},
+                      TactileOnlyCase{inhand_sim::ObjectShape::kBox, ThumbMidline::kAuto, 2e-3, 0.03, 0},
+                      TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, ThumbMidline::kAuto, 2e-3, 0.03, 0},
+                      TactileOnlyCase{inhand_sim::ObjectShape::kEllipsoid, ThumbMidline::kAuto, 2e-3, 0.03, 0},
+                      TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, ThumbMidline::kOff, 2e-3, 0.085, 0.05}),
+    tactileOnlyCaseName);
 
 // The release after the grasp's squeeze on the frozen object: the fingertips
 // slide over it at ~0.1 mm/s, and below the transition velocity that slide

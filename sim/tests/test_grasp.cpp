@@ -153,6 +153,44 @@ TEST(GraspPlanner, APlanForTheTaskKeepsMoreOfTheJointsRangeThroughIt) {
   EXPECT_GE(reach_aware.margin, reach_plain.margin);
 }
 
+// The thumb's position along the fingers' line, from their mean, in the
+// object's frame (its z is the cylinder's axis, the box's long edge).
+double thumbAlongTheFingers(const inhand_sim::GraspPlan& plan) {
+  const Eigen::Matrix3d r = plan.object_pose.rotation;
+  double fingers = 0;
+  int n = 0;
+  for (int f : plan.fingers)
+    if (f != plan.thumb) {
+      fingers += (r.transpose() * (plan.contact_point[std::size_t(f)] - plan.object_pose.translation)).z();
+      ++n;
+    }
+  const double thumb =
+      (r.transpose() * (plan.contact_point[std::size_t(plan.thumb)] - plan.object_pose.translation)).z();
+  return thumb - fingers / n;
+}
+
+// GraspPlanOptions::thumb_midline on the Shadow's cylinder and box: without
+// it the planner shifts the thumb 10 and 5 mm along the fingers (their
+// tactile-only drift 0.075 and 0.026 rad, docs/results.md); with it the
+// thumb's contact is on the fingers' midline, the plan otherwise as feasible.
+TEST(GraspPlanner, TheThumbOnTheMidlinePutsItsContactOppositeTheFingersMean) {
+  for (ObjectShape shape : {ObjectShape::kCylinder, ObjectShape::kBox}) {
+    const auto object = objectOf(shape);
+    const auto searched = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object);
+    inhand_sim::GraspPlanOptions options;
+    options.thumb_midline = true;
+    const auto midline = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object, options);
+    ASSERT_TRUE(searched.ok) << searched.message;
+    ASSERT_TRUE(midline.ok) << midline.message;
+    EXPECT_GE(searched.thumb_shift, 0.005) << inhand_sim::toString(shape);
+    EXPECT_GT(std::abs(thumbAlongTheFingers(searched)), 0.004) << inhand_sim::toString(shape);
+    EXPECT_EQ(midline.thumb_shift, 0.0) << inhand_sim::toString(shape);
+    EXPECT_LT(std::abs(thumbAlongTheFingers(midline)), 0.5e-3) << inhand_sim::toString(shape);
+    EXPECT_GE(midline.clearance, 0.002);
+    EXPECT_GT(midline.joint_margin, 0.02);
+  }
+}
+
 // A thin cylinder 3 mm off toward the fingers (campaign 1's trial 8): closing
 // past the planned contact in joint space ran the thumb into THJ5's and
 // THJ1's limits short of the object; closing on to q_through reaches it.

@@ -69,6 +69,9 @@ struct FaultOptions {
 /// ExperimentOptions::grasp.on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
+/// ExperimentOptions::grasp.thumb_midline.
+enum class ThumbMidline { kAuto, kOn, kOff };
+
 /// A joint's limits changed for a run (ExperimentOptions::hand.joint_limits).
 struct JointLimitOverride {
   std::string joint;  ///< Joint name, e.g. "THJ5".
@@ -131,6 +134,11 @@ struct ExperimentGraspOptions {
   /// taskDisplacements()): the postures with the fingertips carried to the
   /// task's extremes count in the planner's joint margin.
   bool task_aware = false;
+  /// Keep the thumb on the fingers' midline (GraspPlanOptions::thumb_midline):
+  /// kOn; kOff, the hand's thumb shifts searched alike; kAuto, on when
+  /// tactile-only (SensingOptions::tactile_only), where no camera sees the
+  /// creep that a moment of the weight about the grasp axis drives.
+  ThumbMidline thumb_midline = ThumbMidline::kAuto;
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.
   inhand::Pose<double> object_offset;
@@ -218,6 +226,10 @@ struct ExperimentOptions {
   /// With SimOptions::engine mujoco: the generated MJCF is written here (empty: not).
   std::string mjcf_path;
 };
+
+/// Whether @p config's grasp keeps the thumb on the fingers' midline
+/// (ExperimentGraspOptions::thumb_midline, kAuto resolved).
+bool thumbOnMidline(const ExperimentOptions& config);
 
 /// The paper's position law (inhand::ControllerOptions::paper()): its kPp,
 /// feed-forward and speed limits in @p config.

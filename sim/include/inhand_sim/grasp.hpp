@@ -72,6 +72,9 @@ struct GraspPlan {
   /// its carried target in them [m] (0 and joint_margin without a task).
   double task_margin = 0;
   double task_shortfall = 0;
+  /// The thumb's contact shift along the fingers' line from their mean
+  /// (GraspHand::thumb_x_shifts) [m]: 0 puts it on their midline.
+  double thumb_shift = 0;
 };
 
 /// Options of planGrasp().
@@ -98,6 +101,12 @@ struct GraspPlanOptions {
   /// fingertip falls short. Empty (the default): the grasp ignores the task.
   std::vector<inhand::Pose<double>> task;
   double task_shortfall_penalty = 20;  ///< Score cost per metre of shortfall in the task's postures.
+  /// Keep the thumb on the fingers' midline: search the thumb shift 0 alone,
+  /// and the other shifts (planGrasp(): the hand's GraspHand::thumb_x_shifts;
+  /// replanGrasp(): -5, 5 and 10 mm) only where no grasp is found with it. The friction centre of the balanced normal
+  /// forces then lies under the object's centre, and the weight leaves no moment about the grasp axis for the contacts'
+  /// friction to carry in torsion (a moment a compliant contact creeps under, unseen by the contacts' motion).
+  bool thumb_midline = false;
 };
 
 /// Chooses an object pose and the thumb-opposing-three-fingers postures for
