@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
         r.plan.reference(0, 1), r.plan.reference(1, 1), r.plan.reference(2, 1),
         std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1)), r.plan.imbalance);
   if (r.plan.ok && inhand_sim::thumbOnMidline(config)) {
-    const double thumb_shift = (r.pose_plan.ok ? r.pose_plan : r.plan).thumb_shift;  // the plan grasped
+    const double thumb_shift = r.graspedPlan().thumb_shift;
     if (thumb_shift == 0)
       std::printf("grasp: the thumb on the fingers' midline\n");
     else

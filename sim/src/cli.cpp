@@ -635,15 +635,10 @@ std::vector<OptionSpec> buildTable() {
       "replan (a new plan for the object where it is) or off (the plan as it is)",
       {"off", "carry", "replan"},
       [](C& c, const V& v) {
-        c.grasp.on_pose = v.word == "carry"    ? GraspOnPose::kCarry
-                          : v.word == "replan" ? GraspOnPose::kReplan
-                                               : GraspOnPose::kOff;
+        for (GraspOnPose g : {GraspOnPose::kOff, GraspOnPose::kCarry, GraspOnPose::kReplan})
+          if (v.word == toString(g)) c.grasp.on_pose = g;
       },
-      [](const C& c) {
-        return std::string(c.grasp.on_pose == GraspOnPose::kCarry    ? "carry"
-                           : c.grasp.on_pose == GraspOnPose::kReplan ? "replan"
-                                                                     : "off");
-      }));
+      [](const C& c) { return std::string(toString(c.grasp.on_pose)); }));
   t.push_back(flagOption(
       "--task-grasp", kController,
       "plan the grasp with room for the task: the postures with the fingertips carried to the "
@@ -656,15 +651,10 @@ std::vector<OptionSpec> buildTable() {
       "for the contacts to creep under unseen)",
       {"auto", "on", "off"},
       [](C& c, const V& v) {
-        c.grasp.thumb_midline = v.word == "on"    ? ThumbMidline::kOn
-                                : v.word == "off" ? ThumbMidline::kOff
-                                                  : ThumbMidline::kAuto;
+        for (ThumbMidline m : {ThumbMidline::kAuto, ThumbMidline::kOn, ThumbMidline::kOff})
+          if (v.word == toString(m)) c.grasp.thumb_midline = m;
       },
-      [](const C& c) {
-        return std::string(c.grasp.thumb_midline == ThumbMidline::kOn    ? "on"
-                           : c.grasp.thumb_midline == ThumbMidline::kOff ? "off"
-                                                                         : "auto");
-      }));
+      [](const C& c) { return std::string(toString(c.grasp.thumb_midline)); }));
   t.push_back(flagOption(
       "--cold-start", kController,
       "the controller starts from the measured angles, not the squeeze's targets (drops the grip's "

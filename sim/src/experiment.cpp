@@ -131,6 +131,14 @@ void usePaperLaw(ExperimentOptions& config) {
   config.controller.motion = paper.motion;
 }
 
+const char* toString(GraspOnPose g) {
+  return g == GraspOnPose::kCarry ? "carry" : g == GraspOnPose::kReplan ? "replan" : "off";
+}
+
+const char* toString(ThumbMidline t) {
+  return t == ThumbMidline::kOn ? "on" : t == ThumbMidline::kOff ? "off" : "auto";
+}
+
 bool thumbOnMidline(const ExperimentOptions& config) {
   return config.grasp.thumb_midline == ThumbMidline::kOn ||
          (config.grasp.thumb_midline == ThumbMidline::kAuto && config.sensing.tactile_only);
@@ -243,18 +251,15 @@ ExperimentResult runExperimentOn(const Model& model, const SimHand& hand, const 
   }
 
   // Phase 0: grasp the frozen object.
-  GraspPlan grasp_plan = plan;
-  if (config.grasp.on_pose != GraspOnPose::kOff) {  // the object's pose is measured: grasp it there
+  if (config.grasp.on_pose != GraspOnPose::kOff)  // the object's pose is measured: grasp it there
     result.pose_plan = config.grasp.on_pose == GraspOnPose::kCarry
                            ? moveGraspPlan(hand, plan, sim_config.object, plan_options)
                            : replanGrasp(hand, plan, sim_config.object, plan_options);
-    if (result.pose_plan.ok) grasp_plan = result.pose_plan;
-  }
   const double release_scale = config.controller.releaseScale();
   GraspOptions squeeze = config.grasp.options;
   squeeze.grip_force *= release_scale;  // the release grip: the controller relaxes it
   squeeze.max_finger_force = config.controller.max_finger_force;
-  result.grasp = runGrasp(sim, loop, hand, grasp_plan, squeeze, log.get());
+  result.grasp = runGrasp(sim, loop, hand, result.graspedPlan(), squeeze, log.get());
   if (!sim.error().empty()) {
     result.simulator_error = sim.error();
     result.message = "simulator: " + sim.error();
@@ -663,14 +668,6 @@ Json poseJson(const inhand::Pose<double>& p) {
   return Json{{"translation", vec(p.translation)}, {"rotation_vector", vec(inhand::logSO3<double>(p.rotation))}};
 }
 
-const char* graspOnPoseName(GraspOnPose g) {
-  return g == GraspOnPose::kCarry ? "carry" : g == GraspOnPose::kReplan ? "replan" : "off";
-}
-
-const char* thumbMidlineName(ThumbMidline t) {
-  return t == ThumbMidline::kOn ? "on" : t == ThumbMidline::kOff ? "off" : "auto";
-}
-
 const char* integratorName(IntegratorKind k) {
   switch (k) {
     case IntegratorKind::kCPodesBdf:
@@ -775,9 +772,9 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"balance_moment", g.balance_moment},
                 {"min_share", g.min_share},
                 {"end_share", g.end_share},
-                {"on_pose", graspOnPoseName(c.grasp.on_pose)},
+                {"on_pose", toString(c.grasp.on_pose)},
                 {"task_aware", c.grasp.task_aware},
-                {"thumb_midline", thumbMidlineName(c.grasp.thumb_midline)},
+                {"thumb_midline", toString(c.grasp.thumb_midline)},
                 {"object_offset", poseJson(c.grasp.object_offset)}}},
               {"task",
                {{"kind", toString(c.task.kind)},
@@ -903,14 +900,14 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
   o["reference"] = reference;
   o["grasp_theta"] = std::atan2(r.plan.reference(2, 1), r.plan.reference(1, 1));
   o["grasp_on_pose"] = {
-      {"mode", graspOnPoseName(config.grasp.on_pose)}, {"moved", r.pose_plan.ok}, {"carried", r.pose_plan.carried}};
+      {"mode", toString(config.grasp.on_pose)}, {"moved", r.pose_plan.ok}, {"carried", r.pose_plan.carried}};
   o["task_aware_grasp"] = {{"on", config.grasp.task_aware},
                            {"joint_margin", r.plan.joint_margin},
                            {"task_margin", r.plan.task_margin},
                            {"task_shortfall", r.plan.task_shortfall}};
-  o["grasp_thumb"] = {{"midline", thumbMidlineName(config.grasp.thumb_midline)},
+  o["grasp_thumb"] = {{"midline", toString(config.grasp.thumb_midline)},
                       {"on_midline", thumbOnMidline(config)},
-                      {"shift", (r.pose_plan.ok ? r.pose_plan : r.plan).thumb_shift}};
+                      {"shift", r.graspedPlan().thumb_shift}};
   o["grasp_imbalance"] = {
       {"planned", r.plan.imbalance}, {"actual", r.grasp.imbalance}, {"net_normal_force", r.grasp.net_normal_force}};
   Json phases = Json::array();

@@ -69,8 +69,14 @@ struct FaultOptions {
 /// ExperimentOptions::grasp.on_pose.
 enum class GraspOnPose { kOff, kCarry, kReplan };
 
+/// Name of a grasp-on-pose mode ("off", "carry", "replan").
+const char* toString(GraspOnPose g);
+
 /// ExperimentOptions::grasp.thumb_midline.
 enum class ThumbMidline { kAuto, kOn, kOff };
+
+/// Name of a thumb-midline mode ("auto", "on", "off").
+const char* toString(ThumbMidline t);
 
 /// A joint's limits changed for a run (ExperimentOptions::hand.joint_limits).
 struct JointLimitOverride {
@@ -270,6 +276,8 @@ struct ExperimentResult {
   /// used for the grasp (ok = false: off, or not possible, `message` says why;
   /// `carried` for kCarry).
   GraspPlan pose_plan;
+  /// The plan the fingers closed on: pose_plan where it was made, else plan.
+  const GraspPlan& graspedPlan() const { return pose_plan.ok ? pose_plan : plan; }
   GraspResult grasp;
   /// How far placeForGrasp() moved the object away from the palm, which the
   /// drawn offset put within kPalmGap of its face or into it [m] (0: as drawn).
