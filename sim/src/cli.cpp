@@ -655,6 +655,17 @@ std::vector<OptionSpec> buildTable() {
           if (v.word == toString(m)) c.grasp.thumb_midline = m;
       },
       [](const C& c) { return std::string(toString(c.grasp.thumb_midline)); }));
+  t.push_back(wordOption(
+      "--palm-room", kController, "MODE",
+      "which of the object's poses the harness keeps 1 mm clear of the palm's face, moving the placed object "
+      "back along palm -y: start (where the fingers close) or task (also every pose the task turns or moves it "
+      "to)",
+      {"start", "task"},
+      [](C& c, const V& v) {
+        for (PalmRoom p : {PalmRoom::kStart, PalmRoom::kTask})
+          if (v.word == toString(p)) c.grasp.palm_room = p;
+      },
+      [](const C& c) { return std::string(toString(c.grasp.palm_room)); }));
   t.push_back(flagOption(
       "--cold-start", kController,
       "the controller starts from the measured angles, not the squeeze's targets (drops the grip's "

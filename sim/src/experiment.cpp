@@ -139,6 +139,8 @@ const char* toString(ThumbMidline t) {
   return t == ThumbMidline::kOn ? "on" : t == ThumbMidline::kOff ? "off" : "auto";
 }
 
+const char* toString(PalmRoom p) { return p == PalmRoom::kTask ? "task" : "start"; }
+
 bool thumbOnMidline(const ExperimentOptions& config) {
   return config.grasp.thumb_midline == ThumbMidline::kOn ||
          (config.grasp.thumb_midline == ThumbMidline::kAuto && config.sensing.tactile_only);
@@ -202,8 +204,10 @@ ExperimentResult runExperimentOn(const Model& model, const SimHand& hand, const 
   const GraspPlan& plan = result.plan;
   SimOptions sim_config = config.sim;
   sim_config.palm_face_y = hand.grasp.palm_face_y;
-  result.palm_shift =
-      placeForGrasp(sim_config, plan, config.grasp.object_offset);  // (a grasp not where it was planned)
+  result.palm_shift =  // (an offset: a grasp not where it was planned)
+      placeForGrasp(
+          sim_config, plan, config.grasp.object_offset,
+          config.grasp.palm_room == PalmRoom::kTask ? taskDisplacements(config) : std::vector<inhand::Pose<double>>{});
   sim_config.coupled_joints = config.hand.coupled;
   const std::unique_ptr<Engine> engine = makeEngine(hand.model, sim_config);
   Engine& sim = *engine;
@@ -775,6 +779,7 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"on_pose", toString(c.grasp.on_pose)},
                 {"task_aware", c.grasp.task_aware},
                 {"thumb_midline", toString(c.grasp.thumb_midline)},
+                {"palm_room", toString(c.grasp.palm_room)},
                 {"object_offset", poseJson(c.grasp.object_offset)}}},
               {"task",
                {{"kind", toString(c.task.kind)},
@@ -884,6 +889,7 @@ std::string toJson(const ExperimentOptions& config, const ExperimentResult& r,
       {"total_mean", r.grip_total_mean}, {"max_force_target", r.max_force_target}, {"share_ratio", r.grip_share_ratio}};
   o["flags_seen"] = r.flags_seen;
   o["palm_shift"] = r.palm_shift;
+  o["palm_room"] = toString(config.grasp.palm_room);
   o["release_speed"] = r.release_speed;
   o["ok"] = r.ok;
   o["message"] = r.message;

@@ -252,15 +252,30 @@ double palmOverlap(const ObjectOptions& object, double palm_face_y) {
   return object.pose.translation.y() + extentAlongY(object, object.pose.rotation) - palm_face_y;
 }
 
-double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset) {
+double taskPalmOverlap(const ObjectOptions& object, double palm_face_y, const Eigen::Matrix3d& reference,
+                       const std::vector<inhand::Pose<double>>& task) {
+  double overlap = palmOverlap(object, palm_face_y);
+  for (const inhand::Pose<double>& move : task) {
+    ObjectOptions moved = object;
+    moved.pose.translation += reference * move.translation;
+    moved.pose.rotation = reference * move.rotation * reference.transpose() * object.pose.rotation;
+    overlap = std::max(overlap, palmOverlap(moved, palm_face_y));
+  }
+  return overlap;
+}
+
+double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset,
+                     const std::vector<inhand::Pose<double>>& task) {
   config.object.pose = plan.object_pose;
   config.object.pose.translation += plan.reference * offset.translation;
   config.object.pose.rotation =
       plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
   // Not inside the palm: frozen there, its face would kick the object away at
-  // the release (a box 7 mm in left at 0.9 m/s, before any finger could act).
-  const double shift = std::max(0.0, palmOverlap(config.object, config.palm_face_y) + kPalmGap);
+  // the release (a box 7 mm in left at 0.9 m/s, before any finger could act);
+  // nor, with the task, pressed against it where the task turns or moves it.
+  const double overlap = taskPalmOverlap(config.object, config.palm_face_y, plan.reference, task);
+  const double shift = std::max(0.0, overlap + kPalmGap);
   config.object.pose.translation.y() -= shift;
   return shift;
 }

@@ -4,6 +4,7 @@
 // experiments issue's accuracy targets where they are met.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -654,6 +655,54 @@ INSTANTIATE_TEST_SUITE_P(
                       TactileOnlyCase{inhand_sim::ObjectShape::kEllipsoid, ThumbMidline::kAuto, 2e-3, 0.03, 0},
                       TactileOnlyCase{inhand_sim::ObjectShape::kCylinder, ThumbMidline::kOff, 2e-3, 0.085, 0.05}),
     tactileOnlyCaseName);
+
+// One of the campaign's trials as paper_experiment's ARGS, with @p extra
+// after them, on MuJoCo (the Simbody rig's numbers are in the comments): the
+// task's angle RMS over its one phase after the stabilisation, and the
+// placement's palm shift.
+struct TrialRun {
+  double angle_rms = -1, palm_shift = -1;
+};
+TrialRun runTrial(std::vector<std::string> args, const std::vector<std::string>& extra) {
+  args.insert(args.end(), extra.begin(), extra.end());
+  args.insert(args.end(), {"--engine", "mujoco"});
+  inhand_sim::ExperimentOptions config;
+  const inhand_sim::ParsedArgs parsed = inhand_sim::parseExperimentArgs(args, config);
+  EXPECT_TRUE(parsed.ok) << parsed.error;
+  const auto r = inhand_sim::runExperiment(config);
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.phases.size(), 2u);  // stabilise, waypoints
+  TrialRun out;
+  if (r.ok && r.phases.size() == 2) out.angle_rms = r.phases[1].rms_angle;
+  out.palm_shift = r.palm_shift;
+  return out;
+}
+
+// --palm-room task: a 76 g box, 207 mm long, on the wider campaign's draws
+// (seed 101, trial 31, here without noise and with the demo's 1 N grip; the
+// Simbody rig gives 0.051 and 0.0043 rad). Placed 1 mm from the palm's face
+// where the fingers close (start), the waypoints' turns press an end of it
+// against the palm, whose friction holds it: the turn about z_r is not
+// followed (0.054 rad RMS). Moved back so that every pose of the task keeps
+// that gap, it follows them (0.0067 rad).
+TEST(PalmRoom, TheTasksTurnsFollowedOnlyClearOfThePalm) {
+  // clang-format off
+  const std::vector<std::string> trial = {
+      "--object", "box", "--box", "0.0702855,0.0345746,0.207111", "--mass", "0.0758959",
+      "--friction", "0.918399,0.73472",
+      "--offset", "-0.000239884,0.000639989,-0.00228865,0.0392347,-0.00362393,0.078108",
+      "--task", "waypoints", "--waypoints",
+      "-0.00103901,0.00130675,0.00279036,-0.017666,0.0838861,-0.0823844,1;"
+      "-0.000625982,0.00139239,-0.0024069,-0.015793,0.0958848,-0.0113987,1"};
+  // clang-format on
+  const TrialRun start = runTrial(trial, {"--palm-room", "start"});
+  const TrialRun task = runTrial(trial, {"--palm-room", "task"});
+  EXPECT_LT(start.palm_shift, 1e-3) << "the offset alone keeps it clear";
+  EXPECT_GT(task.palm_shift, 5e-3) << "the task's turns reach past the palm's face";
+  EXPECT_GT(start.angle_rms, 0.03) << "held by the palm";
+  EXPECT_GE(task.angle_rms, 0.0);
+  EXPECT_LT(task.angle_rms, 0.01) << "within the demo's tolerance";
+}
 
 // The release after the grasp's squeeze on the frozen object: the fingertips
 // slide over it at ~0.1 mm/s, and below the transition velocity that slide

@@ -420,6 +420,44 @@ TEST_P(GraspEachObject, AnOffsetIntoThePalmIsMovedBackToTheGap) {
   EXPECT_NEAR(out.object.pose.translation.y(), plan.object_pose.translation.y() - 0.005, 1e-12);
 }
 
+// placeForGrasp() with the task: the paper's box as planned keeps 14.5 mm
+// from the palm's face, but turned 0.2 rad about y_r either way (a task's
+// turns) one end reaches 3.6 mm past it; placed with that task it is moved
+// back until the nearest of its task poses is kPalmGap from the face, and
+// without the task not at all.
+TEST(GraspPlacement, TheTaskPosesKeepTheGapFromThePalm) {
+  const auto object = objectOf(ObjectShape::kBox);
+  const auto plan = inhand_sim::planGrasp(inhand_sim::shadowSimHand(), object);
+  ASSERT_TRUE(plan.ok) << plan.message;
+  std::vector<inhand::Pose<double>> task(2);
+  task[0].rotation = inhand::expSO3<double>(Eigen::Vector3d(0, 0.2, 0));
+  task[1].rotation = inhand::expSO3<double>(Eigen::Vector3d(0, -0.2, 0));
+  inhand_sim::SimOptions config;
+  config.object = objectOf(ObjectShape::kBox);
+  inhand_sim::SimOptions start = config;
+  ASSERT_EQ(inhand_sim::placeForGrasp(start, plan), 0.0);
+  const double at_start = inhand_sim::palmOverlap(start.object, start.palm_face_y);
+  const double over_task = inhand_sim::taskPalmOverlap(start.object, start.palm_face_y, plan.reference, task);
+  EXPECT_EQ(inhand_sim::taskPalmOverlap(start.object, start.palm_face_y, plan.reference, {}), at_start);
+  ASSERT_GT(over_task, 0.0) << "the turns press an end of the box into the palm";
+  // By hand: the turned box is the start's, its rotation carried into the palm frame.
+  for (const auto& move : task) {
+    inhand_sim::ObjectOptions turned = start.object;
+    turned.pose.rotation = plan.reference * move.rotation * plan.reference.transpose() * start.object.pose.rotation;
+    EXPECT_LE(inhand_sim::palmOverlap(turned, start.palm_face_y), over_task);
+  }
+
+  inhand_sim::SimOptions roomy = config;
+  const double shift = inhand_sim::placeForGrasp(roomy, plan, {}, task);
+  EXPECT_NEAR(shift, over_task + inhand_sim::kPalmGap, 1e-12);
+  EXPECT_NEAR(inhand_sim::taskPalmOverlap(roomy.object, roomy.palm_face_y, plan.reference, task), -inhand_sim::kPalmGap,
+              1e-12);
+  const Eigen::Vector3d moved = roomy.object.pose.translation - plan.object_pose.translation;
+  EXPECT_NEAR(moved.y(), -shift, 1e-12);
+  EXPECT_NEAR(moved.x(), 0.0, 1e-15);
+  EXPECT_NEAR(moved.z(), 0.0, 1e-15);
+}
+
 // palmOverlap() is the reach of the object's nearest point toward the palm:
 // for a turned box its corner, for a turned cylinder a point of a rim (both
 // found here by brute force), past the face.

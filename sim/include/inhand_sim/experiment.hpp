@@ -78,6 +78,16 @@ enum class ThumbMidline { kAuto, kOn, kOff };
 /// Name of a thumb-midline mode ("auto", "on", "off").
 const char* toString(ThumbMidline t);
 
+/// ExperimentOptions::grasp.palm_room: which of the object's poses
+/// placeForGrasp() keeps kPalmGap from the palm's face.
+enum class PalmRoom {
+  kStart,  ///< The pose the fingers close on.
+  kTask,   ///< That pose and each of the task's (taskDisplacements()).
+};
+
+/// Name of a palm-room mode ("start", "task").
+const char* toString(PalmRoom p);
+
 /// A joint's limits changed for a run (ExperimentOptions::hand.joint_limits).
 struct JointLimitOverride {
   std::string joint;  ///< Joint name, e.g. "THJ5".
@@ -145,6 +155,10 @@ struct ExperimentGraspOptions {
   /// tactile-only (SensingOptions::tactile_only), where no camera sees the
   /// creep that a moment of the weight about the grasp axis drives.
   ThumbMidline thumb_midline = ThumbMidline::kAuto;
+  /// Where the placed object keeps kPalmGap from the palm's face
+  /// (placeForGrasp()): kTask moves it back so that the task's turns and
+  /// moves do not press it into the palm.
+  PalmRoom palm_room = PalmRoom::kStart;
   /// Offset of the object from the planned grasp pose while it is grasped
   /// (reference frame, about the object's centre): a grasp that is not where planned.
   inhand::Pose<double> object_offset;

@@ -142,8 +142,19 @@ constexpr double kPalmGap = 0.001;
 /// the reference frame's -z. An offset that would put the object closer than
 /// kPalmGap to the palm's face (SimOptions::palm_face_y), or into it, moves it
 /// back along palm -y to that gap (a plan keeps GraspPlanOptions::min_clearance).
+/// With @p task (displacements from the placed pose as GraspPlanOptions::task
+/// has them: reference frame, rotations about the object's centre) the object
+/// keeps that gap in each of the task's poses too: it is moved back until the
+/// nearest of them is kPalmGap from the face.
 /// @return how far it was moved [m] (0: the offset as given).
-double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {});
+double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset = {},
+                     const std::vector<inhand::Pose<double>>& task = {});
+
+/// palmOverlap() of @p object at its pose and moved by each displacement of
+/// @p task (in the frame @p reference, rotations about the object's centre):
+/// the most any of these poses reaches past the palm's face [m].
+double taskPalmOverlap(const ObjectOptions& object, double palm_face_y, const Eigen::Matrix3d& reference,
+                       const std::vector<inhand::Pose<double>>& task);
 
 /// A grasp planned for @p object where it is (its pose, e.g. the measured
 /// pose of an object that is not where @p plan was planned), in @p plan's
