@@ -255,6 +255,8 @@ void bindController(py::module_& m, const std::string& prefix, const char* model
       .def_readonly("desired", &Output::desired, "Desired object pose and twist used.")
       .def_readonly("object_error", &Output::object_error, "Desired minus measured object pose.")
       .def_readonly("object_step", &Output::object_step, "The (clipped) correction requested this cycle.")
+      .def_readonly("error_change", &Output::error_change,
+                    "object_error minus the last cycle's (with FingerMotionOptions.derivative_time > 0).")
       .def_readonly("planned_step", &Output::planned_step, "The plan's own motion over this cycle.")
       .def_readonly("residual_force", &Output::residual_force, "The planner's sum f n minus load_force [N].")
       .def_readonly("load_force", &Output::load_force, "The resultant asked of the planner [N].")
@@ -704,10 +706,12 @@ PYBIND11_MODULE(inhand, m) {
       .def_readwrite("kIf", &Gains::kIf, "Force integral gain [m/(s^2 N)].")
       .def_readwrite("max_force_speed", &Gains::max_force_speed, "Bound on the force part [m/s].");
   using FMO = inhand::FingerMotionOptions<double>;
-  py::class_<FMO>(m, "FingerMotionOptions", "Object correction speed limits.")
+  py::class_<FMO>(m, "FingerMotionOptions", "Object correction speed limits and derivative time.")
       .def(py::init<>())
       .def_readwrite("max_linear_speed", &FMO::max_linear_speed, "[m/s]")
-      .def_readwrite("max_angular_speed", &FMO::max_angular_speed, "[rad/s]");
+      .def_readwrite("max_angular_speed", &FMO::max_angular_speed, "[rad/s]")
+      .def_readwrite("derivative_time", &FMO::derivative_time,
+                     "The correction acts on the pose error plus this times its rate [s] (0: none).");
   using SMO = inhand::StateMonitorOptions<double>;
   py::class_<SMO>(m, "StateMonitorOptions")
       .def(py::init<>())

@@ -578,6 +578,13 @@ std::vector<OptionSpec> buildTable() {
       "--kif", kController, "K", "composite controller force integral gain", {{"K", 0, 10, "m/(s^2 N)"}},
       [](C& c, const V& v) { c.controller.kIf = v.numbers()[0]; },
       [](const C& c) { return Groups{{c.controller.kIf}}; }));
+  t.push_back(numberOption(
+      "--derivative-time", kController, "T",
+      "the object correction's derivative time: the correction acts on the pose error plus T times its rate, "
+      "so the servo targets carry kPp T/dt times the error beside its integral, a stiffness against it on top of "
+      "the servos' (0: the paper's law)",
+      {{"T", 0, 1, "s"}}, [](C& c, const V& v) { c.controller.motion.derivative_time = v.numbers()[0]; },
+      [](const C& c) { return Groups{{c.controller.motion.derivative_time}}; }));
   t.push_back(flagOption(
       "--feedforward", kController,
       "velocity feed-forward: the planned object motion moves the contacts at gain 1, kPp acts on "

@@ -800,6 +800,7 @@ Json parametersJson(const ExperimentOptions& c) {
                 {"force_rigid_rejection", k.force_rigid_rejection},
                 {"velocity_feedforward", k.velocity_feedforward},
                 {"max_speed", {k.motion.max_linear_speed, k.motion.max_angular_speed}},
+                {"derivative_time", k.motion.derivative_time},
                 {"period", k.period},
                 {"grip_adaptation", k.grip_adaptation},
                 {"max_finger_force", std::isfinite(k.max_finger_force) ? Json(k.max_finger_force) : Json(nullptr)},

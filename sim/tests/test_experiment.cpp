@@ -704,6 +704,32 @@ TEST(PalmRoom, TheTasksTurnsFollowedOnlyClearOfThePalm) {
   EXPECT_LT(task.angle_rms, 0.01) << "within the demo's tolerance";
 }
 
+// --derivative-time: a 481 g box on the wider campaign's draws (seed 101,
+// trial 248, with its noise and 5 N grip; the Simbody rig gives 0.016 and
+// 0.0004 rad) swings on the harness's 2 N m/rad servos through the
+// waypoints (0.026 rad RMS against the demo's 0.01). With the correction
+// taken on the error plus 80 ms of its rate the servo targets carry 8 times
+// the error beside its integral, a stiffness against it that holds the
+// turns to 0.0006 rad.
+TEST(DerivativeTime, AHeavyBoxFollowsTheWaypointsWithoutSwinging) {
+  // clang-format off
+  const std::vector<std::string> trial = {
+      "--object", "box", "--box", "0.0568257,0.0422164,0.216173", "--mass", "0.481289",
+      "--friction", "1.08009,0.864068",
+      "--offset", "-0.00326537,-0.00458272,-0.0039292,-0.0497546,0.0902913,0.0351259",
+      "--task", "waypoints", "--waypoints",
+      "-0.00212885,0.0013177,0.00127293,-0.0445992,0.0435851,0.0683551,1;"
+      "0.00212532,0.00234622,0.000361554,0.0805217,-0.0258115,0.0561964,1",
+      "--noise", "0.005,0.3", "--seed", "101000551", "--max-finger-force", "5", "--release-grip", "5,60,0.01",
+      "--thumb-midline", "on", "--palm-room", "task"};
+  // clang-format on
+  const TrialRun without = runTrial(trial, {"--derivative-time", "0"});
+  const TrialRun with = runTrial(trial, {"--derivative-time", "0.08"});
+  EXPECT_GT(without.angle_rms, 0.015) << "swinging on the servos";
+  EXPECT_GE(with.angle_rms, 0.0);
+  EXPECT_LT(with.angle_rms, 0.003) << "held by the derivative term";
+}
+
 // The release after the grasp's squeeze on the frozen object: the fingertips
 // slide over it at ~0.1 mm/s, and below the transition velocity that slide
 // builds a friction the lock carries and the release lets go at once. At

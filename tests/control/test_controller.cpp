@@ -740,6 +740,33 @@ TEST(ControllerClosedLoop, AVelocityLimitedFingerIsNamed) {
   EXPECT_GT(limited, 100);
 }
 
+// FingerMotionOptions::derivative_time T_d: the correction is taken on the
+// error plus T_d/dt times its change from the last cycle
+// (ControllerOutput::error_change); a cycle without a usable pose in between
+// restarts the change at zero.
+TEST_F(ControllerBadInput, TheDerivativeTimeAddsTheErrorsChangeToTheCorrection) {
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));
+  const auto low = [](double dz) { return [dz](auto& in) { in.object_pose.translation.z() -= dz; }; };
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(20e-6))));
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(10e-6))));
+  EXPECT_EQ(loop.out.error_change.translation, Eigen::Vector3d::Zero()) << "T_d = 0: not taken";
+  EXPECT_LT((loop.out.object_step.translation - loop.out.object_error.translation).norm(), 1e-15);
+  loop.controller->options().motion.derivative_time = 0.002;  // 2 cycles
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(20e-6))));
+  Eigen::Vector3d before = loop.out.object_error.translation;
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(10e-6))));
+  const Eigen::Vector3d change = loop.out.object_error.translation - before;
+  EXPECT_LT((loop.out.error_change.translation - change).norm(), 1e-12);
+  EXPECT_NEAR(change.z(), -10e-6, 1e-7);
+  EXPECT_LT((loop.out.object_step.translation - (loop.out.object_error.translation + 2.0 * change)).norm(), 1e-12);
+  EXPECT_EQ(stepWith([](auto& in) { in.object_pose.translation.x() = kNaN; }), ControllerStatus::kInvalidObjectPose);
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(30e-6))));
+  EXPECT_EQ(loop.out.error_change.translation, Eigen::Vector3d::Zero()) << "restarted after the bad pose";
+  before = loop.out.object_error.translation;
+  EXPECT_TRUE(inhand::isUsable(stepWith(low(0))));
+  EXPECT_LT((loop.out.error_change.translation - (loop.out.object_error.translation - before)).norm(), 1e-12);
+}
+
 TEST_F(ControllerBadInput, LoadCompensationIsAPiLawOnThePositionError) {
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(inhand::isUsable(loop.cycle()));  // settled to < 10 um
   // A near-exact balance, so that the planner meets the resultant it is asked for.

@@ -177,7 +177,13 @@ struct ControllerOutput {
   /// Desired minus measured object pose (the desired pose at t + dt; at t
   /// with ControllerOptions::velocity_feedforward).
   PoseError<Scalar> object_error;
-  ObjectStep<Scalar> object_step;  ///< The (clipped) correction requested this cycle.
+  /// The (clipped) correction requested this cycle: object_error, with
+  /// FingerMotionOptions::derivative_time T_d plus T_d/dt times error_change.
+  ObjectStep<Scalar> object_step;
+  /// object_error minus the last cycle's (with derivative_time > 0; zero
+  /// without, and in the first cycle with a pose and a trajectory after one
+  /// without).
+  PoseError<Scalar> error_change;
   /// The plan's own motion over this cycle, from the trajectory at t to t + dt
   /// (clipped to the speed limits), carried to the contacts at gain 1
   /// (ControllerOptions::velocity_feedforward; zero when off).

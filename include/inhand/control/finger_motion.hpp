@@ -21,6 +21,15 @@ struct FingerMotionOptions {
   /// Largest object rotation per cycle, as a speed [rad/s] (as above: at
   /// most kPp times it is asked for). +inf disables.
   Scalar max_angular_speed = Scalar(3.0);
+  /// Derivative time T_d [s]: the correction is taken on the pose error plus
+  /// T_d times its rate, e + T_d (e - e_prev)/dt, with e_prev the last
+  /// cycle's error, before the clip. The IK integrates the contacts' motion
+  /// into the servo targets, so the targets then carry kPp T_d/dt times the
+  /// current error on top of its integral: on compliant position servos a
+  /// stiffness against the object's pose error beside the servos' own, which
+  /// keeps an object that would swing on them from swinging. 0: none (the
+  /// paper's law).
+  Scalar derivative_time = Scalar(0);
 };
 
 /// The rigid object motion for this cycle: the (clipped) pose error.

@@ -91,6 +91,7 @@ class HierarchicalController {
     clock_.initialized = false;
     has_start_command_ = false;
     has_trajectory_ = false;
+    error_cycle_ = 0;
   }
 
   /// The joint command the servos hold now, for the first step() to integrate
@@ -136,6 +137,7 @@ class HierarchicalController {
   ///         failures kIkFailure, kNonFiniteInput (q), kSizeMismatch, kInvalidTimeStep
   ///         (hold); ControllerStatus gives their order of severity.
   [[nodiscard]] ControllerStatus step(const Input& in, Output& out) {
+    ++cycle_;
     out.flags = 0;
     out.active_contacts = 0;
     if (in.q.size() != model_.nq() || out.q_target.size() != model_.nq())
@@ -237,6 +239,7 @@ class HierarchicalController {
     if (!has_trajectory_ && pose_ok) (void)holdPose(pose);  // a validated pose: always taken
     out.desired = trajectory_.evaluate(time + dt);
     out.planned_step = ObjectStep<Scalar>();
+    out.error_change = PoseError<Scalar>();
     out.object_error = PoseError<Scalar>();
     out.object_step = ObjectStep<Scalar>();
     if (!pose_ok || !has_trajectory_) return;
@@ -246,7 +249,17 @@ class HierarchicalController {
       out.planned_step = objectStep(out.desired.pose, goal, dt, options_.motion);
     }
     out.object_error = poseError(goal, pose);
-    out.object_step = objectStep(out.object_error, dt, options_.motion);
+    PoseError<Scalar> correction = out.object_error;
+    const Scalar td = options_.motion.derivative_time;
+    if (td > Scalar(0) && error_cycle_ != 0 && error_cycle_ + 1 == cycle_) {  // the last cycle had an error too
+      out.error_change.translation = out.object_error.translation - last_error_.translation;
+      out.error_change.rotation = out.object_error.rotation - last_error_.rotation;
+      correction.translation += (td / dt) * out.error_change.translation;
+      correction.rotation += (td / dt) * out.error_change.rotation;
+    }
+    last_error_ = out.object_error;
+    error_cycle_ = cycle_;
+    out.object_step = objectStep(correction, dt, options_.motion);
     if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
   }
 
@@ -296,6 +309,9 @@ class HierarchicalController {
   typename Model::JointVector q_cmd_, q_, lower_, upper_;
   BoundedVector<Scalar, Model::kMaxContactRows> u_;
   Trajectory trajectory_;
+  PoseError<Scalar> last_error_;   // object_error of cycle error_cycle_
+  std::uint64_t cycle_ = 0;        // step() calls
+  std::uint64_t error_cycle_ = 0;  // the cycle last_error_ is from (0: none)
   bool has_trajectory_ = false;
   bool has_start_command_ = false;
 };
