@@ -249,17 +249,21 @@ class HierarchicalController {
       out.planned_step = objectStep(out.desired.pose, goal, dt, options_.motion);
     }
     out.object_error = poseError(goal, pose);
-    PoseError<Scalar> correction = out.object_error;
     const Scalar td = options_.motion.derivative_time;
-    if (td > Scalar(0) && error_cycle_ != 0 && error_cycle_ + 1 == cycle_) {  // the last cycle had an error too
-      out.error_change.translation = out.object_error.translation - last_error_.translation;
-      out.error_change.rotation = out.object_error.rotation - last_error_.rotation;
-      correction.translation += (td / dt) * out.error_change.translation;
-      correction.rotation += (td / dt) * out.error_change.rotation;
+    if (td > Scalar(0)) {
+      PoseError<Scalar> correction = out.object_error;
+      if (error_cycle_ != 0 && error_cycle_ + 1 == cycle_) {  // the last cycle had an error too
+        out.error_change.translation = out.object_error.translation - last_error_.translation;
+        out.error_change.rotation = out.object_error.rotation - last_error_.rotation;
+        correction.translation += (td / dt) * out.error_change.translation;
+        correction.rotation += (td / dt) * out.error_change.rotation;
+      }
+      last_error_ = out.object_error;
+      error_cycle_ = cycle_;
+      out.object_step = objectStep(correction, dt, options_.motion);
+    } else {
+      out.object_step = objectStep(out.object_error, dt, options_.motion);
     }
-    last_error_ = out.object_error;
-    error_cycle_ = cycle_;
-    out.object_step = objectStep(correction, dt, options_.motion);
     if (out.object_step.clipped || out.planned_step.clipped) out.flags |= kFlagMotionClipped;
   }
 
@@ -311,7 +315,7 @@ class HierarchicalController {
   Trajectory trajectory_;
   PoseError<Scalar> last_error_;   // object_error of cycle error_cycle_
   std::uint64_t cycle_ = 0;        // step() calls
-  std::uint64_t error_cycle_ = 0;  // the cycle last_error_ is from (0: none)
+  std::uint64_t error_cycle_ = 0;  // the cycle last_error_ is from (0: none; kept with derivative_time > 0)
   bool has_trajectory_ = false;
   bool has_start_command_ = false;
 };
