@@ -252,13 +252,26 @@ double palmOverlap(const ObjectOptions& object, double palm_face_y) {
   return object.pose.translation.y() + extentAlongY(object, object.pose.rotation) - palm_face_y;
 }
 
+namespace {
+
+/// @p pose displaced by @p move, given in the frame @p reference and turned
+/// about the pose's own origin (an offset or a task displacement of the object).
+inhand::Pose<double> displaced(const inhand::Pose<double>& pose, const Eigen::Matrix3d& reference,
+                               const inhand::Pose<double>& move) {
+  inhand::Pose<double> out = pose;
+  out.translation += reference * move.translation;
+  out.rotation = reference * move.rotation * reference.transpose() * pose.rotation;
+  return out;
+}
+
+}  // namespace
+
 double taskPalmOverlap(const ObjectOptions& object, double palm_face_y, const Eigen::Matrix3d& reference,
                        const std::vector<inhand::Pose<double>>& task) {
   double overlap = palmOverlap(object, palm_face_y);
   for (const inhand::Pose<double>& move : task) {
     ObjectOptions moved = object;
-    moved.pose.translation += reference * move.translation;
-    moved.pose.rotation = reference * move.rotation * reference.transpose() * object.pose.rotation;
+    moved.pose = displaced(object.pose, reference, move);
     overlap = std::max(overlap, palmOverlap(moved, palm_face_y));
   }
   return overlap;
@@ -266,10 +279,7 @@ double taskPalmOverlap(const ObjectOptions& object, double palm_face_y, const Ei
 
 double placeForGrasp(SimOptions& config, const GraspPlan& plan, const inhand::Pose<double>& offset,
                      const std::vector<inhand::Pose<double>>& task) {
-  config.object.pose = plan.object_pose;
-  config.object.pose.translation += plan.reference * offset.translation;
-  config.object.pose.rotation =
-      plan.reference * offset.rotation * plan.reference.transpose() * config.object.pose.rotation;
+  config.object.pose = displaced(plan.object_pose, plan.reference, offset);
   config.gravity_vector = plan.reference * Eigen::Vector3d(0, 0, -config.gravity_vector.norm());
   // Not inside the palm: frozen there, its face would kick the object away at
   // the release (a box 7 mm in left at 0.9 m/s, before any finger could act);

@@ -4,7 +4,6 @@
 // experiments issue's accuracy targets where they are met.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
